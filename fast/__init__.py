@@ -1,0 +1,1 @@
+"""voxline.fast: the span-by-span line (filled by the fast issue)."""

@@ -1,0 +1,119 @@
+"""Kaufman's 3D DDA (the paper's "previous method"), generalized to D dimensions.
+
+The walk steps one voxel at a time along the driving axis (the axis with
+``|d_k| == n``). Every other axis keeps one integer decision variable, updated
+with additions only, Bresenham's way; no division or multiplication happens
+inside the loop. Every tie policy of the spec is supported exactly.
+
+Normalized frame of one minor axis: ``e = |d_k|`` (``0 < e < n``), ``y`` is the
+distance travelled from ``p_k`` toward ``q_k``, so the world coordinate is
+``p_k + s * y`` with ``s = sign(d_k)``; ``Y(j)`` is the spec's ``y`` at step
+``j``.
+
+Invariant (I), before deciding step ``j`` (``1 <= j <= n``)::
+
+    y   == Y(j - 1)
+    err == 2*j*e - (2*y + 1)*n      # = 2n * (j*e/n - (y + 1/2))
+
+so ``err > 0`` means the exact point is past the half-way mark between ``y``
+and ``y + 1`` (step), ``err < 0`` means before it (stay), and ``err == 0`` is
+a tie, settled by :func:`tie_up`. Initially ``j = 1``, ``y = 0``,
+``err = 2e - n``. Since ``e <= n``, ``Y(j) - Y(j - 1)`` is 0 or 1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from voxline.spec.inputs import (
+    Point,
+    PointLike,
+    as_points,
+    as_policy,
+    chebyshev_length,
+)
+
+from voxline._select import select
+
+
+def tie_up(ties: str, j: Any, half: Any, n_odd: Any, reflected: Any, odd_here: Any) -> Any:
+    """Whether a tie at step ``j`` moves ``y`` up (toward ``q_k``), per policy.
+
+    ``half = n // 2``; ``n_odd`` is ``n % 2 == 1``; ``reflected`` is True when
+    the axis runs downward in world coordinates (``s = -1``), so the world's
+    "lower" is the frame's "up"; ``odd_here`` is True when the world coordinate
+    at ``y`` is odd. Plain comparisons and :func:`select` only, so the proofs
+    can evaluate it on z3 terms.
+    """
+    if ties == "symmetric":
+        # 2j < n: toward p (stay); 2j > n: toward q (up); 2j == n: world lower.
+        middle = select(n_odd, False, reflected)
+        return select(j > half, True, select(j == half, middle, False))
+    if ties == "start":
+        return False
+    if ties == "end":
+        return True
+    if ties == "floor":
+        return reflected
+    if ties == "ceil":
+        return select(reflected, False, True)
+    return odd_here  # "even": move off an odd value, stay on an even one
+
+
+def step(err: Any, y: Any, two_e: Any, two_e_minus_two_n: Any, up_at_tie: Any) -> tuple[Any, Any]:
+    """One DDA step on one minor axis: ``(err, y)`` at step ``j`` to step ``j + 1``.
+
+    If (I) holds for ``j`` before the call, it holds for ``j + 1`` after it, and
+    the returned ``y`` is ``Y(j)``. ``two_e = 2e``, ``two_e_minus_two_n = 2e - 2n``.
+    """
+    up = select(err > 0, True, select(err == 0, up_at_tie, False))
+    return select(up, err + two_e_minus_two_n, err + two_e), select(up, y + 1, y)
+
+
+def _walk(p: Point, q: Point, n: int, ties: str) -> Iterator[Point]:
+    voxel = list(p)
+    yield p
+    if n == 0:
+        return
+    half, n_odd = n // 2, n % 2 == 1
+    driving = [k for k in range(len(p)) if abs(q[k] - p[k]) == n]
+    minor = [k for k in range(len(p)) if 0 < abs(q[k] - p[k]) < n]
+    sign = [1 if q[k] > p[k] else -1 for k in range(len(p))]
+    two_e = {k: 2 * abs(q[k] - p[k]) for k in minor}
+    two_e_minus_two_n = {k: two_e[k] - 2 * n for k in minor}
+    err = {k: two_e[k] - n for k in minor}  # (I) at j = 1, y = 0
+    y = dict.fromkeys(minor, 0)
+    for j in range(1, n + 1):
+        for k in driving:
+            voxel[k] += sign[k]  # the driving axis moves at every step
+        for k in minor:
+            at_tie = tie_up(ties, j, half, n_odd, sign[k] < 0, voxel[k] & 1 == 1)
+            err[k], y_next = step(err[k], y[k], two_e[k], two_e_minus_two_n[k], at_tie)
+            if y_next != y[k]:
+                voxel[k] += sign[k]
+                y[k] = y_next
+        yield tuple(voxel)
+
+
+def iter_line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> Iterator[Point]:
+    """Yield the voxels of the line from ``p`` to ``q`` by Kaufman's DDA.
+
+    Guarantee: exactly the voxels of ``voxline.spec.line(p, q, ties=ties)``, in
+    order, with integers of any size. Arguments are validated at the call.
+
+    >>> next(iter_line((0, 0, 0), (27, 11, 4)))
+    (0, 0, 0)
+    """
+    p_, q_ = as_points(p, q)
+    ties = as_policy(ties)
+    return _walk(p_, q_, chebyshev_length(p_, q_), ties)
+
+
+def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> list[Point]:
+    """The line from ``p`` to ``q`` by Kaufman's DDA; equal to ``spec.line``.
+
+    >>> line((0, 0, 0), (27, 11, 4))[:5]
+    [(0, 0, 0), (1, 0, 0), (2, 1, 0), (3, 1, 0), (4, 2, 1)]
+    """
+    return list(iter_line(p, q, ties=ties))

@@ -1,0 +1,14 @@
+"""voxline.spec: the executable specification of the nearest-voxel 3D line.
+
+Everything else in voxline is judged against this package. It uses integers and
+``fractions.Fraction`` only and depends on nothing outside the standard library.
+
+- :func:`line`, :func:`iter_line`, :func:`voxel`: the definition (``spec.line``).
+- :data:`TIES`: the tie policies, in the order of the definition's table.
+- :mod:`voxline.spec.inputs`: what every implementation accepts, and the errors.
+"""
+
+from .inputs import TIES
+from .line import iter_line, line, voxel
+
+__all__ = ["TIES", "iter_line", "line", "voxel"]

@@ -1,0 +1,137 @@
+"""The nearest-voxel discrete line, by its definition, in exact arithmetic.
+
+Definition. For integer points ``p``, ``q`` of dimension ``D >= 1`` let
+``d = q - p`` and ``n = max_k |d_k|``. The line has the ``n + 1`` voxels
+``V(0), ..., V(n)``. Voxel ``V(i)`` rounds the continuous point
+``c(i) = p + i * d / n`` coordinate by coordinate to the nearest integer; for
+``n == 0`` the line is the single voxel ``p``. When ``c_k(i)`` is exactly half
+way between two integers (a *tie*) the policy ``ties`` decides:
+
+============  ==============================================================
+``symmetric``  toward ``p_k`` if ``2i < n``, toward ``q_k`` if ``2i > n``,
+               to the lower integer if ``2i == n``
+``start``      toward ``p_k``
+``end``        toward ``q_k``
+``floor``      to the lower integer
+``ceil``       to the upper integer
+``even``       to the even integer
+============  ==============================================================
+
+Only integers and ``fractions.Fraction`` are used: no float, no ``round()``.
+This module is the truth the other implementations are judged by; nothing in it
+is written for speed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from fractions import Fraction
+
+from .inputs import (
+    Point,
+    PointLike,
+    as_points,
+    as_policy,
+    as_step,
+    chebyshev_length,
+)
+
+HALF = Fraction(1, 2)
+
+
+def tie_goes_down(ties: str, i: int, n: int, start: int, end: int, lower: int) -> bool:
+    """Whether a tie between ``lower`` and ``lower + 1`` at step ``i`` goes to ``lower``.
+
+    ``start`` and ``end`` are the coordinate's values at ``p`` and ``q``. A tie
+    only happens strictly between them, so "toward ``start``" means "down"
+    exactly when ``start < end``.
+    """
+    if ties == "symmetric":
+        if 2 * i == n:
+            return True
+        toward = start if 2 * i < n else end
+        return toward <= lower
+    if ties == "start":
+        return start < end
+    if ties == "end":
+        return end < start
+    if ties == "floor":
+        return True
+    if ties == "ceil":
+        return False
+    return lower % 2 == 0  # "even"
+
+
+def nearest(c: Fraction, goes_down: bool) -> int:
+    """The integer nearest to ``c``; at a tie, the lower one iff ``goes_down``."""
+    lower = c.numerator // c.denominator  # floor of a Fraction, exact
+    excess = c - lower  # 0 <= excess < 1
+    if excess < HALF:
+        return lower
+    if excess > HALF:
+        return lower + 1
+    return lower if goes_down else lower + 1
+
+
+def _coordinate(a: int, b: int, i: int, n: int, ties: str) -> int:
+    """``V_k(i)`` for one coordinate running from ``a`` (at p) to ``b`` (at q)."""
+    c = a + Fraction(i * (b - a), n)
+    lower = c.numerator // c.denominator
+    return nearest(c, tie_goes_down(ties, i, n, a, b, lower))
+
+
+def _voxel(p: Point, q: Point, i: int, n: int, ties: str) -> Point:
+    if n == 0:
+        return p
+    return tuple(_coordinate(a, b, i, n, ties) for a, b in zip(p, q, strict=True))
+
+
+def voxel(p: PointLike, q: PointLike, i: int, *, ties: str = "symmetric") -> Point:
+    """The voxel ``V(i)`` of the line from ``p`` to ``q``, in O(D) exact operations.
+
+    Guarantee: ``voxel(p, q, i, ties=t) == line(p, q, ties=t)[i]`` for every
+    ``0 <= i <= n``; any other ``i`` raises ``IndexError``.
+
+    >>> voxel((0, 0, 0), (27, 11, 4), 13)
+    (13, 5, 2)
+    """
+    p_, q_ = as_points(p, q)
+    ties = as_policy(ties)
+    n = chebyshev_length(p_, q_)
+    return _voxel(p_, q_, as_step(i, n), n, ties)
+
+
+def iter_line(
+    p: PointLike, q: PointLike, *, ties: str = "symmetric"
+) -> Iterator[Point]:
+    """Yield the voxels ``V(0), ..., V(n)`` of the line from ``p`` to ``q`` lazily.
+
+    Guarantee: the same voxels as :func:`line`, one at a time, in constant
+    memory, so a line of 10**12 voxels can be walked. The arguments are
+    validated when this function is called, not at the first ``next()``.
+
+    >>> next(iter_line((0, 0, 0), (27, 11, 4)))
+    (0, 0, 0)
+    """
+    p_, q_ = as_points(p, q)
+    ties = as_policy(ties)
+    n = chebyshev_length(p_, q_)
+    return (_voxel(p_, q_, i, n, ties) for i in range(n + 1))
+
+
+def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> list[Point]:
+    """The nearest-voxel discrete line from ``p`` to ``q``, both included.
+
+    Guarantee: ``n + 1`` voxels, ``n = max_k |q_k - p_k|``; voxel ``i`` is
+    ``c(i) = p + i * (q - p) / n`` rounded to the nearest integer in every
+    coordinate, ties decided by ``ties`` (one of :data:`TIES`). Exact for
+    integers of any size.
+
+    >>> line((0, 0, 0), (27, 11, 4))  # doctest: +NORMALIZE_WHITESPACE
+    [(0, 0, 0), (1, 0, 0), (2, 1, 0), (3, 1, 0), (4, 2, 1), (5, 2, 1),
+     (6, 2, 1), (7, 3, 1), (8, 3, 1), (9, 4, 1), (10, 4, 1), (11, 4, 2),
+     (12, 5, 2), (13, 5, 2), (14, 6, 2), (15, 6, 2), (16, 7, 2), (17, 7, 3),
+     (18, 7, 3), (19, 8, 3), (20, 8, 3), (21, 9, 3), (22, 9, 3), (23, 9, 3),
+     (24, 10, 4), (25, 10, 4), (26, 11, 4), (27, 11, 4)]
+    """
+    return list(iter_line(p, q, ties=ties))

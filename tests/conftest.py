@@ -1,0 +1,38 @@
+"""Hypothesis profiles, chosen by ``HYPOTHESIS_PROFILE`` (default ``dev``).
+
+- ``dev``: quick, for editing;
+- ``ci``: what ``make test`` uses: derandomized (the same examples every run),
+  no deadline (the machines are shared and noisy), several times more examples;
+- ``thorough``: tens of thousands of examples per test, for a long run
+  (``make test-thorough``).
+
+Tests read :data:`THOROUGH` to widen their exhaustive ranges.
+"""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+settings.register_profile("dev", max_examples=100, deadline=None)
+settings.register_profile(
+    "ci",
+    max_examples=400,
+    derandomize=True,
+    deadline=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.register_profile(
+    "thorough",
+    max_examples=20_000,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+
+PROFILE = os.environ.get("HYPOTHESIS_PROFILE", "dev")
+settings.load_profile(PROFILE)
+
+#: True under the ``thorough`` profile: exhaustive tests then cover larger cubes.
+THOROUGH = PROFILE == "thorough"

@@ -1,0 +1,31 @@
+"""voxline: the formally specified nearest-voxel discrete line.
+
+Layers, each with the same ``line(p, q, *, ties="symmetric")`` signature:
+
+- :mod:`voxline.spec`: the definition, exact (the truth);
+- :mod:`voxline.reference`: Kaufman's DDA, clear and exact;
+- :mod:`voxline.fast`: the span algorithm, in Python and C, exact.
+
+``voxline.line``, ``voxline.indices`` and ``voxline.lines`` are the fast ones.
+They are loaded on first use, so ``import voxline.spec`` needs nothing outside
+the standard library.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from voxline.spec import TIES
+
+__all__ = ["TIES", "indices", "line", "lines"]
+__version__ = "0.1.0"
+
+_FAST = ("line", "indices", "lines")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _FAST:
+        from voxline import fast
+
+        return getattr(fast, name)
+    raise AttributeError(f"module 'voxline' has no attribute {name!r}")
