@@ -36,3 +36,8 @@ settings.load_profile(PROFILE)
 
 #: True under the ``thorough`` profile: exhaustive tests then cover larger cubes.
 THOROUGH = PROFILE == "thorough"
+
+
+def fewer_examples(fraction: float) -> settings:
+    """Settings with ``fraction`` of the profile's examples, for costly tests (at least 10)."""
+    return settings(max_examples=max(10, int(settings.default.max_examples * fraction)))
