@@ -1,0 +1,118 @@
+"""Check a lemma: write its SMT-LIB2 text, have z3 decide that text, keep a record.
+
+The text is built in a fixed order from named constants only, so the same
+lemma at the same bound always gives the same bytes (the tests regenerate and
+compare). The solver is handed the *text*, parsed back, not the Python terms:
+the ``.smt2`` file is exactly what was checked.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import z3
+
+from .lemma import Lemma, Query
+
+SCHEMA = "voxline-proof-record/1"
+
+
+def bound_text(bound: int | None) -> str:
+    """``unbounded`` or ``u <= N``: how the records and the table name a bound."""
+    return "unbounded" if bound is None else f"u <= {bound}"
+
+
+def smt2_text(lemma: Lemma, bound: int | None, query: Query | None = None) -> str:
+    """The exact SMT-LIB2 text of ``lemma`` at ``bound``: comment header, then the query."""
+    solver = z3.Solver()
+    solver.add(*(query or lemma.build(bound)).assertions)
+    header = [
+        f"; voxline lemma {lemma.name} ({lemma.group})",
+        f"; claim: {lemma.statement}",
+        f"; formula: {lemma.formula}",
+        f"; bound: {bound_text(bound)}",
+        f"; expected: {lemma.expected}"
+        + (" (no counterexample: the claim holds)" if lemma.expected == "unsat"
+           else " (a model is a counterexample: the claim is false)"),
+    ]
+    return "\n".join(header) + "\n" + solver.to_smt2()
+
+
+def sha256(text: str) -> str:
+    """The hex SHA-256 of ``text`` encoded as UTF-8 (what the records store)."""
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _value(term: z3.ExprRef, model: z3.ModelRef) -> Any:
+    value = model.eval(term, model_completion=True)
+    if z3.is_int_value(value):
+        return value.as_long()
+    if z3.is_true(value) or z3.is_false(value):
+        return z3.is_true(value)
+    return str(value)
+
+
+def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float
+           ) -> tuple[str, dict[str, Any] | None, str]:
+    """``(verdict, counterexample or None, reason if unknown)`` for ``text``.
+
+    The counterexample gives the value of every term in ``shown`` in the model.
+    """
+    solver = z3.Solver()
+    solver.set("timeout", int(timeout_s * 1000))
+    solver.from_string(text)
+    verdict = str(solver.check())
+    if verdict == "sat":
+        model = solver.model()
+        return verdict, {k: _value(t, model) for k, t in shown.items()}, ""
+    return verdict, None, solver.reason_unknown() if verdict == "unknown" else ""
+
+
+def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None
+          ) -> tuple[dict[str, Any], str]:
+    """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text."""
+    timeout = lemma.timeout_s if timeout_s is None else timeout_s
+    query = lemma.build(bound)
+    text = smt2_text(lemma, bound, query)
+    start = time.perf_counter()
+    verdict, counterexample, reason = decide(text, query.shown, timeout)
+    seconds = time.perf_counter() - start
+    record: dict[str, Any] = {
+        "schema": SCHEMA,
+        "lemma": lemma.name,
+        "group": lemma.group,
+        "statement": lemma.statement,
+        "formula": lemma.formula,
+        "policy": lemma.policy,
+        "bound": bound,
+        "bounds": bound_text(bound),
+        "expected": lemma.expected,
+        "verdict": verdict,
+        "agrees": verdict == lemma.expected,
+        "seconds": round(seconds, 3),
+        "timeout_seconds": timeout,
+        "solver": f"z3 {z3.get_full_version()} (z3.Solver(), default tactic)",
+        "z3_version": z3.get_full_version(),
+        "smt2": f"{lemma.name}.smt2",
+        "smt2_sha256": sha256(text),
+        "counterexample": counterexample,
+        "reason_unknown": reason or None,
+        "world": lemma.world,
+        "ties_to": lemma.ties_to,
+        "recheck": f"voxline prove {lemma.name}"
+        + ("" if bound is None else f" --bound {bound}")
+        + f"   (or: z3 {lemma.name}.smt2)",
+    }
+    return record, text
+
+
+def write(record: dict[str, Any], text: str, out: Path) -> None:
+    """Write ``NAME.smt2`` and ``NAME.json`` into ``out`` (created if missing)."""
+    out.mkdir(parents=True, exist_ok=True)
+    (out / record["smt2"]).write_text(text, encoding="utf-8")
+    path = out / f"{record['lemma']}.json"
+    path.write_text(json.dumps(record, indent=2, sort_keys=False) + "\n", encoding="utf-8")
