@@ -2,10 +2,13 @@
 
 - :func:`line`, :func:`iter_line`: Kaufman's DDA (:mod:`.kaufman`), equal to
   ``voxline.spec.line`` for every tie policy.
+- :mod:`.paper`: the paper's Figure 1 as printed (typos corrected), a record
+  of what was published; its line is not the nearest-voxel line.
 
 Standard library only.
 """
 
+from . import paper as paper  # the submodule, for `voxline.reference.paper`
 from .kaufman import iter_line, line
 
 __all__ = ["iter_line", "line"]
