@@ -8,21 +8,28 @@ STAMP  := $(VENV)/.voxline-installed
 HYPOTHESIS_PROFILE ?= ci
 export HYPOTHESIS_PROFILE
 
-.PHONY: run test lint clean
+.PHONY: run test lint clean bench
 
 # Re-install when the packaging or the C sources change.
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check --upgrade pip
-	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev]"
+	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench]"
 	touch $(STAMP)
 
 run: $(STAMP)
 	$(PY) -m voxline demo
+	$(PY) -m voxline bench --x 100 --no-python
 
 test: $(STAMP)
 	$(PY) -m pytest -q
 	$(VENV)/bin/ruff check .
+
+# The paper's Table 2 on this machine up to x = 500 (several minutes). The set-up
+# installs the bench extra: matplotlib for --plot, scikit-image for the line_nd peer.
+bench: $(STAMP)
+	mkdir -p build
+	$(PY) -m voxline bench --x 100 200 500 --json build/bench.json --plot build/bench.png
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

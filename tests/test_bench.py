@@ -1,0 +1,231 @@
+"""``voxline bench``: its workloads, its exact NumPy peer, its bookkeeping, end to end.
+
+Speed is never asserted here. These tests check that the benchmark measures
+what it says: the pyramid has the lines section 6 of the paper describes, the
+closed-form peer is the spec, rounds are interleaved, a kernel whose checksum
+differs is caught, Ctrl-C keeps what finished, and the JSON record has every
+field of its schema.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import types
+from fractions import Fraction
+
+import jsonschema
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from voxline import spec
+from voxline.bench import closed_form, native, python_table, table2, timing, workloads
+from voxline.bench.schema import SCHEMA
+from voxline.cli import main
+
+
+def brute_pyramid(x: int) -> list[tuple[int, int, int]]:
+    """Integer points of the pyramid ((0,0,0),(x,0,0),(x,x/2,0),(x,x/2,x/2),(x,0,x/2))."""
+    return [(a, b, c) for a in range(x + 1) for b in range(x + 1) for c in range(x + 1)
+            if b <= Fraction(a, 2) and c <= Fraction(a, 2)]
+
+
+@pytest.mark.parametrize("x", [0, 1, 2, 3, 7, 10, 13])
+def test_pyramid_counts_are_the_integer_points_of_the_paper_pyramid(x: int) -> None:
+    points = brute_pyramid(x)
+    assert workloads.pyramid_lines(x) == len(points)
+    assert workloads.pyramid_voxels(x) == sum(len(spec.line((0, 0, 0), e)) for e in points)
+
+
+@pytest.mark.parametrize(("x", "max_lines"), [(9, 1), (9, 7), (12, 40), (12, 10**6)])
+def test_pyramid_chunks_hold_every_line_once_in_order(x: int, max_lines: int) -> None:
+    chunks = list(workloads.pyramid_chunks(x, max_lines))
+    ends = np.concatenate([c.ends for c in chunks])
+    assert [tuple(e) for e in ends.tolist()] == brute_pyramid(x)
+    for c in chunks:
+        assert c.starts.shape == c.ends.shape and not c.starts.any()
+        assert c.ends.dtype == np.int64 and c.ends.flags.c_contiguous
+        assert len(c.ends) <= max_lines or c.a_first == c.a_last
+        assert c.voxels == workloads.total_voxels(c.starts, c.ends)
+
+
+def test_pyramid_sample_is_seeded_and_inside_the_pyramid() -> None:
+    starts, ends = workloads.pyramid_sample(40, 500, seed=7)
+    inside = set(brute_pyramid(40))
+    assert all(tuple(e) in inside for e in ends.tolist())
+    assert not starts.any()
+    again = workloads.pyramid_sample(40, 500, seed=7)[1]
+    assert np.array_equal(ends, again)
+    assert len({tuple(e) for e in ends.tolist()}) > 300  # not one line repeated
+
+
+def test_random_lines_reach_every_octant_and_respect_the_length() -> None:
+    starts, ends = workloads.random_lines(4000, 30, seed=3)
+    d = ends - starts
+    n = np.abs(d).max(axis=1)
+    assert n.min() >= 1 and n.max() == 30
+    octants = {tuple(s) for s in np.sign(d).tolist() if 0 not in s}
+    assert len(octants) == 8
+    driving = {int(k) for k in np.abs(d).argmax(axis=1)}
+    assert driving == {0, 1, 2}
+    assert np.array_equal(ends, workloads.random_lines(4000, 30, seed=3)[1])
+
+
+small = st.integers(-300, 300)
+points3 = st.tuples(small, small, small)
+
+
+@given(p=st.lists(small, min_size=1, max_size=4), data=st.data(),
+       ties=st.sampled_from(spec.TIES))
+def test_closed_form_line_is_the_spec(p: list[int], data: st.DataObject, ties: str) -> None:
+    q = [data.draw(st.integers(c - 40, c + 40)) for c in p]
+    want = [list(v) for v in spec.line(p, q, ties=ties)]
+    assert closed_form.line(tuple(p), tuple(q), ties).tolist() == want
+
+
+@given(pairs=st.lists(st.tuples(points3, points3), max_size=12),
+       ties=st.sampled_from(spec.TIES))
+def test_closed_form_batch_is_the_spec_line_by_line(pairs: list, ties: str) -> None:
+    starts = np.array([p for p, _ in pairs], dtype=np.int64).reshape(-1, 3)
+    ends = np.array([q for _, q in pairs], dtype=np.int64).reshape(-1, 3)
+    voxels, offsets = closed_form.lines(starts, ends, ties)
+    assert offsets[-1] == len(voxels)
+    for j, (p, q) in enumerate(pairs):
+        got = voxels[offsets[j]:offsets[j + 1]].tolist()
+        assert got == [list(v) for v in spec.line(p, q, ties=ties)]
+
+
+def test_paper_table2_seconds_give_the_ratios_the_paper_quotes() -> None:
+    quoted = {100: (7.8, 1.16), 500: (10.6, 1.26), 1000: (11.1, 1.27)}
+    for x, (kaufman_over_new, spans_over_new) in quoted.items():
+        ratios = table2.paper_ratios(x)
+        assert ratios is not None
+        assert round(ratios["kaufman_over_spans2"], 1) == kaufman_over_new
+        assert round(ratios["spans_over_spans2"], 2) == spans_over_new
+    assert table2.paper_ratios(200) is None
+
+
+def test_rounds_are_interleaved_and_summarized() -> None:
+    calls: list[str] = []
+    cands = {k: (lambda k=k: calls.append(k) or len(calls)) for k in "ABC"}
+    rounds = timing.interleaved(cands, 3, timing.Progress(enabled=False), "t")
+    assert calls == list("ABCABCABC")
+    assert rounds.complete_rounds == 3
+    assert rounds.unstable == {"A", "B", "C"}  # each returned a different count per round
+    s = timing.Summary((3.0, 1.0, 2.0, 10.0))
+    assert (s.median, s.low, s.high) == (2.5, 1.0, 10.0)
+
+
+def test_mismatch_count_catches_a_path_that_is_off_by_one_voxel() -> None:
+    starts, ends = workloads.pyramid_sample(20, 30, seed=1)
+    expected = [spec.line(p, q) for p, q in zip(starts.tolist(), ends.tolist(), strict=True)]
+    exact = python_table.Path("exact", "", line=closed_form.line)
+
+    def shifted(p: tuple[int, ...], q: tuple[int, ...]) -> np.ndarray:
+        out = closed_form.line(p, q)
+        out[len(out) // 2, 1] += 1
+        return out
+
+    wrong = python_table.Path("wrong", "", line=shifted)
+    assert python_table.mismatches(exact, starts, ends, expected) == 0
+    assert python_table.mismatches(wrong, starts, ends, expected) == 30
+
+
+def fake_native(bad_kernel: str | None = None, interrupt_after: int | None = None):
+    """A stand-in C module computing lines with the closed form (checks the bookkeeping)."""
+    state = {"calls": 0}
+
+    def workload(kernel: str, starts, ends, ties: str = "symmetric") -> int:
+        state["calls"] += 1
+        if interrupt_after is not None and state["calls"] > interrupt_after:
+            raise KeyboardInterrupt
+        voxels, _ = closed_form.lines(starts, ends, ties)
+        if kernel == "floor":
+            voxels[:, 1:] = 0
+        total = int((voxels * np.arange(1, len(voxels) + 1)[:, None]).sum())
+        return (total + (kernel == bad_kernel)) & native.MASK64
+
+    return types.SimpleNamespace(KERNELS=native.KERNELS, workload=workload,
+                                 build_info=lambda: {"compiler": "fake", "cflags": ""})
+
+
+TINY = ["bench", "--x", "6", "9", "--repeat", "2", "--lines", "300", "--len", "12",
+        "--sample", "8", "--quiet"]
+
+
+def test_a_kernel_with_a_different_checksum_is_reported(monkeypatch, capsys) -> None:
+    monkeypatch.setattr(native, "load_native", lambda: fake_native(bad_kernel="spans2"))
+    assert main([*TINY, "--no-python"]) == 1
+    out = capsys.readouterr().out
+    assert "DISAGREE" in out and " agree " not in out
+
+
+def test_ctrl_c_prints_what_finished_and_writes_it(monkeypatch, capsys, tmp_path) -> None:
+    # x = 6: 4 warm-up calls + 2 rounds of 4 kernels; x = 9: warm-up, then 2 kernels of
+    # round 1 finish before the 19th call is interrupted
+    monkeypatch.setattr(native, "load_native", lambda: fake_native(interrupt_after=18))
+    out_json = tmp_path / "partial.json"
+    assert main([*TINY, "--json", str(out_json)]) == 130
+    captured = capsys.readouterr()
+    assert "pyramid x=6" in captured.out and "interrupted" in captured.err
+    data = json.loads(out_json.read_text())
+    jsonschema.validate(data, SCHEMA)
+    assert data["interrupted"] == "native"
+    assert [t["x"] for t in data["native"]] == [6, 9]
+    assert data["native"][0]["rounds_completed"] == 2
+    partial = data["native"][1]
+    assert partial["rounds_completed"] == 0 and set(partial["kernels"]) == {"kaufman", "spans"}
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--x", "0"], "--x values must be integers in 1..5000"),
+    (["--repeat", "0"], "--repeat must be an integer >= 1"),
+    (["--ties", "up"], "--ties must be one of symmetric"),
+    (["--len", "-3"], "--len must be an integer >= 1"),
+])
+def test_bad_arguments_exit_2_with_one_line(args: list[str], message: str, capsys) -> None:
+    assert main(["bench", *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+
+
+def _native_built() -> bool:
+    try:
+        native.load_native()
+    except native.NativeUnavailable:
+        return False
+    return True
+
+
+@pytest.fixture
+def require_native() -> None:
+    if not _native_built():
+        if os.environ.get("VOXLINE_REQUIRE_NATIVE") == "1":
+            pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._native is not built")
+        pytest.skip("voxline.fast._native is not built")
+
+
+def test_bench_runs_end_to_end_on_the_real_kernels(require_native, tmp_path, capsys) -> None:
+    out_json, out_png = tmp_path / "out.json", tmp_path / "out.png"
+    argv = [*TINY, "--json", str(out_json)]
+    pytest.importorskip("matplotlib")
+    argv += ["--plot", str(out_png)]
+    assert main(argv) == 0
+    text = capsys.readouterr().out
+    assert "Native table: pyramid x=6: 44 lines" in text and "DISAGREE" not in text
+    data = json.loads(out_json.read_text())
+    jsonschema.validate(data, SCHEMA)
+    assert data["interrupted"] is None
+    for table in [*data["native"], data["random"]]:
+        assert table["checksums_agree"] is True
+        assert table["rounds_completed"] == 2
+        assert all(len(k["seconds"]) == 2 for k in table["kernels"].values())
+    assert [t["lines"] for t in data["native"]] == [44, 110]
+    assert data["machine"]["native"]["cflags"]
+    paths = data["python"]["paths"]
+    assert {"spec", "reference", "voxline.line", "voxline.lines"} <= set(paths)
+    exact = [k for k in paths if k != "skimage line_nd"]
+    assert all(paths[k]["lines_differing_from_spec"] == 0 for k in exact)
+    assert out_png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -1,0 +1,74 @@
+"""What a benchmark result was measured on: CPU, cores, compiler and flags, versions.
+
+Everything is read, never guessed: the CPU model comes from ``/proc/cpuinfo``
+(or :func:`platform.processor`), the compiler and flags from the C module's own
+``build_info()`` (recorded when it was compiled). A value that cannot be found
+is ``None``, not a placeholder.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+def cpu_model() -> str | None:
+    """The ``model name`` line of ``/proc/cpuinfo``, else :func:`platform.processor`."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or None
+
+
+def cpu_flags_of_note() -> list[str]:
+    """The vector extensions the CPU reports (sse4_2, avx2, avx512f), from /proc/cpuinfo."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return []
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            flags = set(line.split(":", 1)[1].split())
+            return [f for f in ("sse4_2", "avx2", "avx512f") if f in flags]
+    return []
+
+
+def build_info() -> dict[str, Any]:
+    """The C module's compiler and flags, or why there are none."""
+    try:
+        from voxline.fast import _native
+    except ImportError as exc:
+        return {"compiler": None, "cflags": None, "error": f"not built: {exc}"}
+    return dict(_native.build_info())
+
+
+def machine() -> dict[str, Any]:
+    """The record stored in every JSON result under ``machine``."""
+    return {
+        "cpu_model": cpu_model(),
+        "cpu_flags": cpu_flags_of_note(),
+        "logical_cores": os.cpu_count(),
+        "usable_cores": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
+        else os.cpu_count(),
+        "platform": platform.platform(),
+        "python": sys.version.split()[0],
+        "python_implementation": platform.python_implementation(),
+        "numpy": np.__version__,
+        "native": build_info(),
+    }
+
+
+def describe(info: dict[str, Any]) -> str:
+    """One line for the text output."""
+    native = info["native"]
+    return (f"{info['cpu_model']}, {info['usable_cores']} cores, {info['platform']}; "
+            f"Python {info['python']}, NumPy {info['numpy']}; "
+            f"C: {native.get('compiler')} {native.get('cflags')}")

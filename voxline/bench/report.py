@@ -1,0 +1,121 @@
+"""The readable tables ``voxline bench`` prints (the JSON record holds the raw rounds)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from voxline.bench import table2
+from voxline.bench.native import LINE_KERNELS, NativeResult
+from voxline.bench.python_table import SINGLE_P, SINGLE_Q, PythonResult
+from voxline.bench.suite import Batch
+
+
+def _fmt(value: float | None, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def _rounds_note(done: int, wanted: int) -> str:
+    return "" if done >= wanted else f" [INTERRUPTED: {done} of {wanted} rounds]"
+
+
+def native_table(result: NativeResult, repeat: int) -> str:
+    """Seconds, ns/voxel, speed-up over kaufman, cost vs floor; the paper's Table 2 beside."""
+    w = result.work
+    rows = result.rows()
+    paper = table2.SECONDS.get(w.x) if w.x is not None else None
+    head = (f"Native table: {w.name}: {w.lines:,} lines, {w.voxels:,} voxels; "
+            f"{len(w.parts)} call(s) per kernel per round, {repeat} interleaved rounds, "
+            f"ties={result.ties}{_rounds_note(result.rounds.complete_rounds, repeat)}")
+    lines = [head,
+             f"  {'kernel':<9}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"
+             f"{'x kaufman':>11}{'x floor':>9}  |{'paper s':>10}{'paper x kauf':>13}"]
+    for kernel, row in rows.items():
+        p_s = paper.get(kernel) if paper else None
+        p_x = paper["kaufman"] / p_s if paper and p_s else None
+        lines.append(
+            f"  {kernel:<9}{row['median']:>10.5f}{row['min']:>10.5f}{row['max']:>10.5f}"
+            f"{row['ns_per_voxel']:>10.3f}{_fmt(row.get('speedup_vs_kaufman'), '.2f'):>11}"
+            f"{_fmt(row.get('cost_vs_floor'), '.2f'):>9}  |{_fmt(p_s, '.2f'):>10}"
+            f"{_fmt(p_x, '.2f'):>13}")
+    lines.append(_checksum_line(result))
+    if {"kaufman", "spans", "spans2"} <= set(rows):
+        ours_k = rows["kaufman"]["median"] / rows["spans2"]["median"]
+        ours_s = rows["spans"]["median"] / rows["spans2"]["median"]
+        ratios = table2.paper_ratios(w.x) if w.x is not None else None
+        theirs = (f"; paper {ratios['kaufman_over_spans2']:.2f} and "
+                  f"{ratios['spans_over_spans2']:.2f}" if ratios else "")
+        lines.append(f"  kaufman/spans2 = {ours_k:.2f}, spans/spans2 = {ours_s:.2f}{theirs}")
+    return "\n".join(lines)
+
+
+def _checksum_line(result: NativeResult) -> str:
+    sums = result.checksums()
+    line_sums = {f"{sums[k]:#018x}" for k in LINE_KERNELS if k in sums}
+    floor = f"{sums['floor']:#018x}" if "floor" in sums else "-"
+    verdict = "agree" if result.checksums_agree() else "DISAGREE"
+    return (f"  checksums: kaufman, spans, spans2 {verdict} ({', '.join(sorted(line_sums))}); "
+            f"floor {floor} (no line logic)")
+
+
+def python_table(py: PythonResult, repeat: int) -> str:
+    """Per-line cost of each path on the sample, and how many lines differ from spec."""
+    s = py.sample.summaries()
+    base = s.get("voxline.line")
+    lines = [f"Python table: {py.count} seeded pyramid lines (x={py.x}, seed {py.seed}), "
+             f"{py.voxels:,} voxels, {repeat} interleaved rounds"
+             f"{_rounds_note(py.sample.complete_rounds, repeat)}",
+             f"  {'path':<26}{'us/line':>10}{'min':>10}{'max':>10}{'ns/voxel':>10}"
+             f"{'x voxline.line':>15}{'differ':>8}  note"]
+    for name, summ in s.items():
+        per = summ.median / py.count
+        rel = _fmt(summ.median / base.median if base else None, '.2f')
+        lines.append(
+            f"  {name:<26}{per * 1e6:>10.2f}{summ.low / py.count * 1e6:>10.2f}"
+            f"{summ.high / py.count * 1e6:>10.2f}{summ.median * 1e9 / py.voxels:>10.1f}"
+            f"{rel:>15}{py.differing[name]:>8}  {py.notes[name]}")
+    lines.append("  differ: sample lines whose voxels differ from voxline.spec "
+                 "(0 for an exact path)")
+    lines.extend(f"  skipped {note}" for note in py.skipped)
+    return "\n".join(lines)
+
+
+def single_table(py: PythonResult, repeat: int) -> str:
+    """Per-call cost on the one 100-voxel line."""
+    s = py.single.summaries()
+    per = {k: v.median / py.single_calls[k] for k, v in s.items()}
+    base = per.get("voxline.line")
+    lines = [f"One 100-voxel line {SINGLE_P} -> {SINGLE_Q}, per call, {repeat} interleaved "
+             f"rounds{_rounds_note(py.single.complete_rounds, repeat)}",
+             f"  {'path':<26}{'us/call':>10}{'min':>10}{'max':>10}{'x voxline.line':>15}"]
+    for name, summ in s.items():
+        calls = py.single_calls[name]
+        lines.append(f"  {name:<26}{per[name] * 1e6:>10.2f}{summ.low / calls * 1e6:>10.2f}"
+                     f"{summ.high / calls * 1e6:>10.2f}"
+                     f"{_fmt(per[name] / base if base else None, '.1f'):>15}")
+    return "\n".join(lines)
+
+
+def batch_table(batch: Batch, repeat: int) -> str:
+    """``voxline.lines`` on a whole workload beside the native ``spans2`` kernel."""
+    s = batch.rounds.summaries()
+    lines = [f"voxline.lines over the whole pyramid x={batch.x} ({batch.lines:,} lines, "
+             f"{batch.voxels:,} voxels) in one call, beside native spans2 (checksum only), "
+             f"{repeat} interleaved rounds{_rounds_note(batch.rounds.complete_rounds, repeat)}",
+             f"  {'path':<16}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"]
+    for name, summ in s.items():
+        lines.append(f"  {name:<16}{summ.median:>10.4f}{summ.low:>10.4f}{summ.high:>10.4f}"
+                     f"{summ.median * 1e9 / batch.voxels:>10.3f}")
+    if len(s) == 2:
+        ratio = s["voxline.lines"].median / s["native spans2"].median
+        lines.append(f"  voxline.lines / native spans2 = {ratio:.2f}")
+    return "\n".join(lines)
+
+
+def targets_table(items: list[dict[str, Any]]) -> str:
+    """Each target, its measured ratio and whether it is met."""
+    lines = ["Targets (issue 4; measured, not asserted)"]
+    for t in items:
+        verdict = {True: "met", False: "MISSED", None: "not measured"}[t["met"]]
+        lines.append(f"  {t['name']:<34}{t['target']:<34}"
+                     f"{_fmt(t['measured'], '.2f'):>8}  {verdict:<13}{t['where']}")
+    return "\n".join(lines)

@@ -1,0 +1,134 @@
+"""``voxline bench``: the paper's Table 2 on this machine, the Python table, JSON and plot.
+
+Exit status: 0 when every measurement finished and the line kernels' checksums
+agree, 1 when checksums disagree or the C kernels are missing (no native
+table), 2 for bad arguments, 130 after Ctrl-C (the finished tables are printed
+and, with ``--json``/``--plot``, written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from voxline.commands import UsageError
+from voxline.spec import TIES
+
+if TYPE_CHECKING:  # the bench package imports NumPy: loaded only when the command runs
+    from voxline.bench.suite import BenchRun
+
+NAME = "bench"
+HELP = ("time the C kernels on the paper's pyramid workload (Table 2, side by side "
+        "with the paper) and the Python paths; --json and --plot record the run")
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--x", type=int, nargs="+", default=[100, 200], metavar="X",
+                        help="pyramid sizes (default: 100 200; the paper's: 100 500 1000)")
+    parser.add_argument("--repeat", type=int, default=5,
+                        help="interleaved rounds per table (default 5, at least 1)")
+    parser.add_argument("--ties", default="symmetric", metavar="POLICY",
+                        help=f"tie policy, one of: {', '.join(TIES)} (default: symmetric)")
+    parser.add_argument("--len", type=int, default=100, dest="max_len",
+                        help="random-lines workload: longest line, n (default 100)")
+    parser.add_argument("--lines", type=int, default=100_000, dest="random_lines",
+                        help="random-lines workload: number of lines (default 100000)")
+    parser.add_argument("--sample", type=int, default=200,
+                        help="Python table: seeded pyramid lines timed per path (default 200)")
+    parser.add_argument("--seed", type=int, default=2026, help="random seed (default 2026)")
+    parser.add_argument("--no-python", action="store_true",
+                        help="skip the Python table (native tables only)")
+    parser.add_argument("--json", type=Path, metavar="FILE",
+                        help="write every raw timing, the machine and compiler flags")
+    parser.add_argument("--plot", type=Path, metavar="FILE.png",
+                        help="draw ns/voxel against x and speed-ups beside the paper's "
+                        "(needs matplotlib: pip install 'voxline[bench]')")
+    parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
+def _check(args: argparse.Namespace) -> None:
+    for name, value, low in (("--repeat", args.repeat, 1), ("--len", args.max_len, 1),
+                             ("--lines", args.random_lines, 1), ("--sample", args.sample, 1)):
+        if value < low:
+            raise UsageError(f"{name} must be an integer >= {low}, got {value}")
+    bad = [x for x in args.x if not 1 <= x <= 5000]
+    if bad:
+        raise UsageError(f"--x values must be integers in 1..5000, got {bad[0]}")
+    if args.ties not in TIES:
+        raise UsageError(f"--ties must be one of {', '.join(TIES)}, got {args.ties!r}")
+    if args.plot is not None:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            raise UsageError("--plot needs matplotlib: pip install 'voxline[bench]'") from None
+
+
+def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
+    """Print each table as soon as its section finishes."""
+    from voxline.bench import report
+    from voxline.bench.machine import describe
+
+    def emit(section: str, bench: BenchRun) -> None:
+        if section == "machine":
+            print(f"Machine: {describe(bench.machine)}", end="\n\n")
+        elif section == "native":
+            print(report.native_table(bench.native[-1], repeat), end="\n\n")
+        elif section == "random":
+            print(report.native_table(bench.random, repeat), end="\n\n")
+        elif section == "python":
+            print(report.python_table(bench.python, repeat), end="\n\n")
+            print(report.single_table(bench.python, repeat), end="\n\n")
+        elif section == "batch":
+            print(report.batch_table(bench.batch, repeat), end="\n\n")
+        sys.stdout.flush()
+    return emit
+
+
+def _print_partial(bench: BenchRun, repeat: int) -> None:
+    """After Ctrl-C: the table that was running, with the rounds that finished."""
+    from voxline.bench import report
+
+    if bench.interrupted == "native":
+        current = bench.random if bench.random is not None else (
+            bench.native[-1] if bench.native else None)
+        if current is not None and current.summaries():
+            print(report.native_table(current, repeat), end="\n\n")
+    elif bench.interrupted == "python" and bench.python and bench.python.sample.summaries():
+        print(report.python_table(bench.python, repeat), end="\n\n")
+    print(f"interrupted during the {bench.interrupted} section; tables above are what "
+          "finished", file=sys.stderr)
+
+
+def run(args: argparse.Namespace) -> int:
+    _check(args)
+    from voxline.bench import record, report, suite, targets
+    from voxline.bench.timing import Progress
+
+    settings = suite.Settings(xs=tuple(args.x), repeat=args.repeat, ties=args.ties,
+                              seed=args.seed, random_lines=args.random_lines,
+                              max_len=args.max_len, sample=args.sample,
+                              python=not args.no_python)
+    progress = Progress(enabled=not args.quiet)
+    bench = suite.run(settings, progress, _emitter(args.repeat))
+    if bench.interrupted:
+        _print_partial(bench, args.repeat)
+    for note in bench.notes:
+        print(f"note: {note}")
+    print(report.targets_table(targets.targets(bench)))
+    if args.json is not None:
+        record.write(bench, args.json)
+        print(f"wrote {args.json}")
+    if args.plot is not None:
+        from voxline.bench.plot import plot
+
+        plot(bench, args.plot)
+        print(f"wrote {args.plot}")
+    if bench.interrupted:
+        return 130
+    agree = all(r.checksums_agree() for r in bench.native)
+    if bench.random is not None:
+        agree = agree and bench.random.checksums_agree()
+    return 0 if agree and bench.native else 1
