@@ -1,9 +1,13 @@
 """Check a lemma: write its SMT-LIB2 text, have z3 decide that text, keep a record.
 
-The text is built in a fixed order from named constants only, so the same
-lemma at the same bound always gives the same bytes (the tests regenerate and
-compare). The solver is handed the *text*, parsed back, not the Python terms:
-the ``.smt2`` file is exactly what was checked.
+The text is built in a fixed order from named constants only, in a fresh z3
+context (z3 names the shared subterms of its output after internal term ids,
+which depend on everything built before in the same context), so the same
+lemma at the same bound always gives the same bytes: the tests regenerate and
+compare. The solver is handed the *text*, parsed back, not the Python terms:
+the ``.smt2`` file is exactly what was checked, and the whole sequence (build,
+print, parse, solve) runs in one fresh context, so a ``sat`` model does not
+depend on what else the process checked before.
 """
 
 from __future__ import annotations
@@ -11,6 +15,8 @@ from __future__ import annotations
 import hashlib
 import json
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -21,15 +27,32 @@ from .lemma import Lemma, Query
 SCHEMA = "voxline-proof-record/1"
 
 
+@contextmanager
+def fresh_context() -> Iterator[None]:
+    """Make z3's default context a new one for the duration (terms built inside use it)."""
+    saved = z3.z3._main_ctx
+    z3.z3._main_ctx = z3.Context()
+    try:
+        yield
+    finally:
+        z3.z3._main_ctx = saved
+
+
 def bound_text(bound: int | None) -> str:
     """``unbounded`` or ``u <= N``: how the records and the table name a bound."""
     return "unbounded" if bound is None else f"u <= {bound}"
 
 
-def smt2_text(lemma: Lemma, bound: int | None, query: Query | None = None) -> str:
-    """The exact SMT-LIB2 text of ``lemma`` at ``bound``: comment header, then the query."""
+def smt2_text(lemma: Lemma, bound: int | None) -> str:
+    """The exact SMT-LIB2 text of ``lemma`` at ``bound``, as :func:`check` writes it."""
+    with fresh_context():
+        return render(lemma, bound, lemma.build(bound))
+
+
+def render(lemma: Lemma, bound: int | None, query: Query) -> str:
+    """The SMT-LIB2 text of ``query``: a comment header naming the lemma, then the query."""
     solver = z3.Solver()
-    solver.add(*(query or lemma.build(bound)).assertions)
+    solver.add(*query.assertions)
     header = [
         f"; voxline lemma {lemma.name} ({lemma.group})",
         f"; claim: {lemma.statement}",
@@ -76,11 +99,12 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None
           ) -> tuple[dict[str, Any], str]:
     """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text."""
     timeout = lemma.timeout_s if timeout_s is None else timeout_s
-    query = lemma.build(bound)
-    text = smt2_text(lemma, bound, query)
-    start = time.perf_counter()
-    verdict, counterexample, reason = decide(text, query.shown, timeout)
-    seconds = time.perf_counter() - start
+    with fresh_context():
+        query = lemma.build(bound)
+        text = render(lemma, bound, query)
+        start = time.perf_counter()
+        verdict, counterexample, reason = decide(text, query.shown, timeout)
+        seconds = time.perf_counter() - start
     record: dict[str, Any] = {
         "schema": SCHEMA,
         "lemma": lemma.name,

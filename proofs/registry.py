@@ -1,0 +1,39 @@
+"""Every lemma of voxline, in the order of issue 5's groups, and the quick subset.
+
+Group 5b/5c (the fast span DDA) and group 6 (the paper's printed algorithm)
+live in :mod:`.fast` and :mod:`.paper`; the others in one module each.
+"""
+
+from __future__ import annotations
+
+from . import fast, kaufman, local, paper, reversal, spans, symmetry
+from .lemma import Lemma
+
+LEMMAS: tuple[Lemma, ...] = (
+    *symmetry.LEMMAS,
+    *reversal.LEMMAS,
+    *local.LEMMAS,
+    *spans.LEMMAS,
+    *kaufman.LEMMAS,
+    *fast.LEMMAS,
+    *paper.LEMMAS,
+)
+
+#: One lemma or two per group, a few seconds in all: what ``make run`` prints.
+QUICK: tuple[str, ...] = (
+    "symmetry",
+    "symmetry-middle",
+    "reversal-symmetric",
+    "nearest-symmetric",
+    "connected-symmetric",
+    "spans-naive-symmetric",
+    "spans-interior-symmetric",
+    "kaufman-step-symmetric",
+    "fast-span-step-symmetric",
+    "fast-mirror-symmetric",
+    "paper-not-nearest",
+)
+
+BY_NAME: dict[str, Lemma] = {lemma.name: lemma for lemma in LEMMAS}
+if len(BY_NAME) != len(LEMMAS):
+    raise RuntimeError("two lemmas share a name")
