@@ -18,7 +18,6 @@ the spec's line for every length. The queries are unbounded.
 from __future__ import annotations
 
 import z3
-
 from voxline.reference import kaufman
 from voxline.spec import TIES
 

@@ -7,7 +7,6 @@ Claims, normalized frame, every policy: ``|Y(i) - i*v/u| <= 1/2`` (stated as
 from __future__ import annotations
 
 import z3
-
 from voxline.spec import TIES
 
 from .lemma import Lemma, Query, negate

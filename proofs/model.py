@@ -31,7 +31,6 @@ from collections.abc import Callable
 from typing import NamedTuple
 
 import z3
-
 from voxline.spec import TIES
 
 #: ``rule(policy, i, lower, axis)``: whether a tie between ``lower`` and

@@ -25,7 +25,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import z3
-
 from voxline.spec import TIES
 
 from .lemma import Lemma, Query, negate
