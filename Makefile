@@ -8,17 +8,18 @@ STAMP  := $(VENV)/.voxline-installed
 HYPOTHESIS_PROFILE ?= ci
 export HYPOTHESIS_PROFILE
 
-.PHONY: run test lint clean bench
+.PHONY: run test lint clean bench prove
 
 # Re-install when the packaging or the C sources change.
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check --upgrade pip
-	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench]"
+	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench,proofs]"
 	touch $(STAMP)
 
 run: $(STAMP)
 	$(PY) -m voxline demo
+	$(PY) -m voxline prove --quick --out build/proofs
 	$(PY) -m voxline bench --x 100 --no-python
 
 test: $(STAMP)
@@ -30,6 +31,10 @@ test: $(STAMP)
 bench: $(STAMP)
 	mkdir -p build
 	$(PY) -m voxline bench --x 100 200 500 --json build/bench.json --plot build/bench.png
+
+# Re-check every z3 lemma and rewrite the committed records (proofs/README.md).
+prove: $(STAMP)
+	$(PY) -m voxline prove --out proofs/artifacts
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
