@@ -1,0 +1,601 @@
+/*
+ * voxline.fast._native: the line kernels in plain C99 (Python C API + buffer protocol).
+ *
+ * Every kernel writes one line into a (D, n + 1) int32 block: row k holds
+ * coordinate k of voxels 0..n, rows `stride` entries apart (D = 2 or 3). The
+ * algorithm and its invariants are documented in fast/spans.py (the readable
+ * twin of this file); the comments here name the step each line implements.
+ *
+ * Range (checked before any kernel runs): every coordinate of p and q lies in
+ * int32, so n <= 2**32 - 1 and every intermediate below stays far inside
+ * int64 (|err|, rem, q, 4n < 2**35). No signed overflow, no write outside
+ * row[0..n].
+ *
+ *   kaufman  voxel by voxel, one decision per minor axis per voxel (paper section 3)
+ *   spans    span by span, half computed and mirrored (sections 4-5)
+ *   spans2   spans with Rokne's double step (section 5)
+ *   floor    writes n + 1 voxels with no line logic: the cost of the output alone
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <stdint.h>
+#include <string.h>
+
+#ifndef VOXLINE_CC
+#define VOXLINE_CC "unknown"
+#endif
+#ifndef VOXLINE_CFLAGS
+#define VOXLINE_CFLAGS "unknown"
+#endif
+
+enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NPOLICIES };
+static const char *const POLICY_NAMES[NPOLICIES] = {
+    "symmetric", "start", "end", "floor", "ceil", "even"};
+
+enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, NKERNELS };
+static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2", "floor"};
+
+/* The longest line workload() allocates a buffer for (ValueError beyond). */
+#define MAX_COLUMNS ((int64_t)1 << 28)
+
+typedef void (*kernel_fn)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                          int policy, int32_t *out, int64_t stride);
+
+/* ---------------------------------------------------------------- rows */
+
+static void fill_run(int32_t *row, int64_t lo, int64_t hi, int64_t value)
+{
+    for (int64_t j = lo; j < hi; j++)
+        row[j] = (int32_t)value;
+}
+
+/* A driving axis (e == n): a, a + s, ..., a + s*n. */
+static void fill_iota(int32_t *row, int64_t n, int64_t a, int64_t s)
+{
+    for (int64_t j = 0; j <= n; j++)
+        row[j] = (int32_t)(a + s * j);
+}
+
+/* ------------------------------------------------------------ kaufman */
+
+/* Tie at step j of Kaufman's walk: move up (toward q_k)? `v` is the world value. */
+static int tie_up_step(int policy, int64_t j, int64_t n, int reflected, int64_t v)
+{
+    switch (policy) {
+    case SYMMETRIC: return 2 * j > n ? 1 : (2 * j == n ? reflected : 0);
+    case START: return 0;
+    case END: return 1;
+    case FLOOR: return reflected;
+    case CEIL: return !reflected;
+    default: return (int)(v & 1); /* even: leave an odd value */
+    }
+}
+
+typedef struct {
+    int32_t *row;
+    int64_t v, s, err, stay, move; /* invariant (I) of reference/kaufman.py */
+    int reflected;
+} dda_t;
+
+static dda_t dda_init(int32_t *row, int64_t a, int64_t b, int64_t n)
+{
+    int64_t e = b >= a ? b - a : a - b;
+    dda_t m = {row, a, b >= a ? 1 : -1, 2 * e - n, 2 * e, 2 * e - 2 * n, b < a};
+    row[0] = (int32_t)a;
+    return m;
+}
+
+/* One Kaufman step on one minor axis: err > 0 moves, err == 0 is a tie. */
+static inline void dda_step(dda_t *m, int64_t j, int64_t n, int policy)
+{
+    if (m->err > 0 || (m->err == 0 && tie_up_step(policy, j, n, m->reflected, m->v))) {
+        m->v += m->s;
+        m->err += m->move;
+    } else {
+        m->err += m->stay;
+    }
+    m->row[j] = (int32_t)m->v;
+}
+
+static void kernel_kaufman(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                           int policy, int32_t *out, int64_t stride)
+{
+    int drive = 0, k, minor[2], nminor = 0;
+    for (k = 0; k < dim; k++)
+        if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) == n) {
+            drive = k;
+            break;
+        }
+    for (k = 0; k < dim; k++)
+        if (k != drive)
+            minor[nminor++] = k;
+    int32_t *xrow = out + drive * stride;
+    int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;
+    dda_t a = dda_init(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
+    xrow[0] = (int32_t)x;
+    if (nminor == 1) {
+        for (int64_t j = 1; j <= n; j++) {
+            x += sx;
+            xrow[j] = (int32_t)x;
+            dda_step(&a, j, n, policy);
+        }
+        return;
+    }
+    dda_t b = dda_init(out + minor[1] * stride, p[minor[1]], q[minor[1]], n);
+    for (int64_t j = 1; j <= n; j++) {
+        x += sx;
+        xrow[j] = (int32_t)x;
+        dda_step(&a, j, n, policy);
+        dda_step(&b, j, n, policy);
+    }
+}
+
+/* -------------------------------------------------------------- spans */
+
+/* Tie at increment y (crossing x_y = (2y+1)n/2e): move up? (spans.tie_up) */
+static int tie_up_span(int policy, int64_t y, int64_t e, int reflected, int64_t parity)
+{
+    switch (policy) {
+    case SYMMETRIC: return 2 * y + 1 < e ? 0 : (2 * y + 1 > e ? 1 : reflected);
+    case START: return 0;
+    case END: return 1;
+    case FLOOR: return reflected;
+    case CEIL: return !reflected;
+    default: return (int)((parity + y) & 1);
+    }
+}
+
+typedef struct {
+    int32_t *row;
+    int64_t n, e, a0, s, parity;
+    int policy, reflected;
+    int64_t lo, hi; /* row[0..lo) and row[hi..n] are written */
+} axis_t;
+
+/*
+ * Write span y (from the front) and its mirror e - y (from the back), given
+ * state (q, rem) of invariant S for y. Change point c_y = q + 1, or q at a
+ * tie that moves up; mirror c_{e-1-y} = n + 1 - c_y, corrected by
+ * 1 - t_y - t_{e-1-y} when the two mirrored ties do not go opposite ways.
+ */
+static inline void place(axis_t *ax, int64_t y, int64_t q, int64_t rem)
+{
+    int64_t c = q + 1, m = ax->n - q;
+    if (rem == 0) {
+        int up = tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
+        int up_there = tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
+        c = up ? q : q + 1;
+        m = ax->n + 1 - c + 1 - up - up_there;
+    }
+    fill_run(ax->row, ax->lo, c, ax->a0 + ax->s * y);
+    fill_run(ax->row, m, ax->hi, ax->a0 + ax->s * (ax->e - y));
+    ax->lo = c;
+    ax->hi = m;
+}
+
+/* The middle, between the computed half and the mirrored half. */
+static void place_middle(axis_t *ax, int64_t q, int64_t rem)
+{
+    int64_t half = ax->e / 2;
+    if (ax->e % 2 == 0) {
+        fill_run(ax->row, ax->lo, ax->hi, ax->a0 + ax->s * half);
+        return;
+    }
+    /* odd e: increment `half` crosses at x = n/2, its own mirror; computed directly */
+    int up = tie_up_span(ax->policy, half, ax->e, ax->reflected, ax->parity);
+    int64_t c = (rem == 0 && up) ? q : q + 1;
+    fill_run(ax->row, ax->lo, c, ax->a0 + ax->s * half);
+    fill_run(ax->row, c, ax->hi, ax->a0 + ax->s * (half + 1));
+}
+
+/* One row by the span DDA; `dbl` selects Rokne's double step. */
+static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int policy, int dbl)
+{
+    int64_t e = b0 >= a0 ? b0 - a0 : a0 - b0, s = b0 >= a0 ? 1 : -1;
+    if (e == 0) {
+        fill_run(row, 0, n + 1, a0);
+        return;
+    }
+    if (e == n) {
+        fill_iota(row, n, a0, s);
+        return;
+    }
+    axis_t ax = {row, n, e, a0, s, a0 & 1, policy, b0 < a0, 0, n + 1};
+    /* invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2 */
+    int64_t two_e = 2 * e, a = n / e, b = 2 * (n % e), a2 = (2 * n) / e, b2 = (4 * n) % two_e;
+    int64_t q = n / two_e, rem = n % two_e, y = 0, half = e / 2;
+    if (dbl) {
+        for (; y + 1 < half; y += 2) {
+            int64_t r1 = rem + b, q1 = q + a; /* state y + 1, off the carried path */
+            int64_t r2 = rem + b2, q2 = q + a2; /* state y + 2: one decision */
+            if (r1 >= two_e) {
+                r1 -= two_e;
+                q1++;
+            }
+            if (r2 >= two_e) {
+                r2 -= two_e;
+                q2++;
+            }
+            place(&ax, y, q, rem);
+            place(&ax, y + 1, q1, r1);
+            q = q2;
+            rem = r2;
+        }
+    }
+    for (; y < half; y++) {
+        place(&ax, y, q, rem);
+        rem += b; /* span_step: one span, at most one carry */
+        q += a;
+        if (rem >= two_e) {
+            rem -= two_e;
+            q++;
+        }
+    }
+    place_middle(&ax, q, rem);
+}
+
+static void kernel_spans_dbl(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                             int policy, int32_t *out, int64_t stride, int dbl)
+{
+    for (int k = 0; k < dim; k++)
+        axis_spans(out + k * stride, n, p[k], q[k], policy, dbl);
+}
+
+static void kernel_spans(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                         int policy, int32_t *out, int64_t stride)
+{
+    kernel_spans_dbl(p, q, dim, n, policy, out, stride, 0);
+}
+
+static void kernel_spans2(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                          int policy, int32_t *out, int64_t stride)
+{
+    kernel_spans_dbl(p, q, dim, n, policy, out, stride, 1);
+}
+
+/* -------------------------------------------------------------- floor */
+
+static void kernel_floor(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                         int policy, int32_t *out, int64_t stride)
+{
+    (void)policy;
+    fill_iota(out, n, p[0], q[0] >= p[0] ? 1 : -1);
+    for (int k = 1; k < dim; k++)
+        fill_run(out + k * stride, 0, n + 1, p[k]);
+}
+
+static const kernel_fn KERNELS[NKERNELS] = {kernel_kaufman, kernel_spans, kernel_spans2,
+                                             kernel_floor};
+
+/* ------------------------------------------------------ shared checks */
+
+/* n = max |q_k - p_k|, or -1 (with ValueError set if `raise`) outside int32. */
+static int64_t chebyshev(const int64_t *p, const int64_t *q, int dim)
+{
+    int64_t n = 0;
+    for (int k = 0; k < dim; k++) {
+        if (p[k] < INT32_MIN || p[k] > INT32_MAX || q[k] < INT32_MIN || q[k] > INT32_MAX)
+            return -1;
+        int64_t d = q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k];
+        n = d > n ? d : n;
+    }
+    return n;
+}
+
+static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor'";
+static const char POLICY_LIST[] = "'symmetric', 'start', 'end', 'floor', 'ceil', 'even'";
+
+/* The index of `name` in `names`, or -1 with ValueError naming `what` and `accepted`. */
+static int lookup(PyObject *name, const char *const *names, int count, const char *what,
+                  const char *accepted)
+{
+    const char *s = PyUnicode_Check(name) ? PyUnicode_AsUTF8(name) : NULL;
+    if (s != NULL)
+        for (int i = 0; i < count; i++)
+            if (strcmp(s, names[i]) == 0)
+                return i;
+    if (PyErr_Occurred())
+        return -1;
+    PyErr_Format(PyExc_ValueError, "%s must be one of %s, got %R", what, accepted, name);
+    return -1;
+}
+
+/* A C-contiguous buffer of native signed integers of `itemsize` bytes. */
+static int get_ints(PyObject *obj, Py_buffer *view, Py_ssize_t itemsize, int writable,
+                    const char *name)
+{
+    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+    if (PyObject_GetBuffer(obj, view, flags) < 0) {
+        PyErr_Format(PyExc_ValueError, "%s must be a C-contiguous%s buffer of int%d", name,
+                     writable ? " writable" : "", (int)(8 * itemsize));
+        return -1;
+    }
+    const char *f = view->format ? view->format : "B";
+    if (*f == '@' || *f == '=' || (PY_LITTLE_ENDIAN && *f == '<'))
+        f++;
+    if (view->itemsize != itemsize || f[0] == '\0' || f[1] != '\0' || !strchr("bhilq", f[0])) {
+        PyErr_Format(PyExc_ValueError, "%s must hold int%d, got format %s", name,
+                     (int)(8 * itemsize), view->format ? view->format : "B");
+        PyBuffer_Release(view);
+        return -1;
+    }
+    return 0;
+}
+
+/* starts/ends: int64 of shape (m, D), D = 2 or 3, both the same shape. */
+static int get_points(PyObject *starts, PyObject *ends, Py_buffer *s, Py_buffer *e)
+{
+    if (get_ints(starts, s, 8, 0, "starts") < 0)
+        return -1;
+    if (get_ints(ends, e, 8, 0, "ends") < 0) {
+        PyBuffer_Release(s);
+        return -1;
+    }
+    if (s->ndim != 2 || e->ndim != 2 || s->shape[0] != e->shape[0] ||
+        s->shape[1] != e->shape[1] || s->shape[1] < 2 || s->shape[1] > 3) {
+        PyErr_SetString(PyExc_ValueError,
+                        "starts and ends must have the same shape (m, D) with D = 2 or 3");
+        PyBuffer_Release(s);
+        PyBuffer_Release(e);
+        return -1;
+    }
+    return 0;
+}
+
+static int range_error(Py_ssize_t j)
+{
+    PyErr_Format(PyExc_ValueError,
+                 "line %zd: coordinates must lie in int32 [-2**31, 2**31 - 1] for the kernel",
+                 j);
+    return -1;
+}
+
+/* ------------------------------------------------------ Python entries */
+
+static PyObject *py_fill(PyObject *self, PyObject *args)
+{
+    PyObject *kname, *pobj, *qobj, *tname, *outobj;
+    int64_t p[3], q[3];
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOO:fill", &kname, &pobj, &qobj, &tname, &outobj))
+        return NULL;
+    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    int policy = kernel < 0 ? -1 : lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
+    if (policy < 0)
+        return NULL;
+    if (!PyTuple_Check(pobj) || !PyTuple_Check(qobj) || PyTuple_GET_SIZE(pobj) < 2 ||
+        PyTuple_GET_SIZE(pobj) > 3 || PyTuple_GET_SIZE(qobj) != PyTuple_GET_SIZE(pobj)) {
+        PyErr_SetString(PyExc_ValueError, "p and q must be tuples of 2 or 3 integers");
+        return NULL;
+    }
+    int dim = (int)PyTuple_GET_SIZE(pobj);
+    for (int k = 0; k < dim; k++) {
+        int of1 = 0, of2 = 0;
+        p[k] = PyLong_AsLongLongAndOverflow(PyTuple_GET_ITEM(pobj, k), &of1);
+        q[k] = PyLong_AsLongLongAndOverflow(PyTuple_GET_ITEM(qobj, k), &of2);
+        if (PyErr_Occurred())
+            return NULL;
+        if (of1 || of2)
+            return range_error(0), NULL;
+    }
+    int64_t n = chebyshev(p, q, dim);
+    if (n < 0)
+        return range_error(0), NULL;
+    Py_buffer out;
+    if (get_ints(outobj, &out, 4, 1, "out") < 0)
+        return NULL;
+    if (out.len != (Py_ssize_t)(4 * dim * (n + 1))) {
+        PyErr_Format(PyExc_ValueError, "out must hold D * (n + 1) = %lld int32, got %zd",
+                     (long long)(dim * (n + 1)), out.len / 4);
+        PyBuffer_Release(&out);
+        return NULL;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    KERNELS[kernel](p, q, dim, n, policy, (int32_t *)out.buf, n + 1);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&out);
+    Py_RETURN_NONE;
+}
+
+/* Check offsets against the lines' lengths; return the total, or -1 with an error set. */
+static int64_t check_offsets(const int64_t *st, const int64_t *en, Py_ssize_t m, int dim,
+                             const int64_t *offsets)
+{
+    if (offsets[0] != 0) {
+        PyErr_SetString(PyExc_ValueError, "offsets[0] must be 0");
+        return -1;
+    }
+    for (Py_ssize_t j = 0; j < m; j++) {
+        int64_t n = chebyshev(st + j * dim, en + j * dim, dim);
+        if (n < 0)
+            return range_error(j);
+        if (offsets[j + 1] - offsets[j] != n + 1) {
+            PyErr_Format(PyExc_ValueError, "offsets[%zd] - offsets[%zd] must be n + 1 = %lld",
+                         j + 1, j, (long long)(n + 1));
+            return -1;
+        }
+    }
+    return offsets[m];
+}
+
+static PyObject *fill_many_checked(int kernel, int policy, Py_buffer *s, Py_buffer *e,
+                                   Py_buffer *o, Py_buffer *out)
+{
+    Py_ssize_t m = s->shape[0];
+    int dim = (int)s->shape[1];
+    const int64_t *st = s->buf, *en = e->buf, *offsets = o->buf;
+    if (o->ndim != 1 || o->shape[0] != m + 1) {
+        PyErr_Format(PyExc_ValueError, "offsets must have m + 1 = %zd entries", m + 1);
+        return NULL;
+    }
+    int64_t total = check_offsets(st, en, m, dim, offsets);
+    if (total < 0)
+        return NULL;
+    if (out->len != (Py_ssize_t)(4 * dim * total)) {
+        PyErr_Format(PyExc_ValueError, "out must hold D * total = %lld int32",
+                     (long long)(dim * total));
+        return NULL;
+    }
+    int32_t *base = out->buf;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t j = 0; j < m; j++)
+        KERNELS[kernel](st + j * dim, en + j * dim, dim, offsets[j + 1] - offsets[j] - 1,
+                        policy, base + offsets[j], total);
+    Py_END_ALLOW_THREADS
+    Py_RETURN_NONE;
+}
+
+static PyObject *py_fill_many(PyObject *self, PyObject *args)
+{
+    PyObject *kname, *sobj, *eobj, *oobj, *tname, *outobj, *result = NULL;
+    Py_buffer s, e, o, out;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOOO:fill_many", &kname, &sobj, &eobj, &oobj, &tname,
+                          &outobj))
+        return NULL;
+    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    int policy = kernel < 0 ? -1 : lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
+    if (policy < 0 || get_points(sobj, eobj, &s, &e) < 0)
+        return NULL;
+    if (get_ints(oobj, &o, 8, 0, "offsets") == 0) {
+        if (get_ints(outobj, &out, 4, 1, "out") == 0) {
+            result = fill_many_checked(kernel, policy, &s, &e, &o, &out);
+            PyBuffer_Release(&out);
+        }
+        PyBuffer_Release(&o);
+    }
+    PyBuffer_Release(&s);
+    PyBuffer_Release(&e);
+    return result;
+}
+
+/* sum over rows k and voxels i of (v mod 2**32) * (8i + 2k + 1), modulo 2**64 */
+static uint64_t checksum(const int32_t *out, int64_t stride, int dim, int64_t len)
+{
+    uint64_t h = 0;
+    for (int k = 0; k < dim; k++) {
+        const int32_t *row = out + k * stride;
+        for (int64_t i = 0; i < len; i++)
+            h += (uint64_t)(uint32_t)row[i] * (uint64_t)(8 * i + 2 * k + 1);
+    }
+    return h;
+}
+
+static PyObject *workload_checked(int kernel, int policy, Py_buffer *s, Py_buffer *e)
+{
+    Py_ssize_t m = s->shape[0];
+    int dim = (int)s->shape[1];
+    const int64_t *st = s->buf, *en = e->buf;
+    int64_t longest = 0;
+    for (Py_ssize_t j = 0; j < m; j++) {
+        int64_t n = chebyshev(st + j * dim, en + j * dim, dim);
+        if (n < 0)
+            return range_error(j), NULL;
+        longest = n > longest ? n : longest;
+    }
+    if (longest + 1 > MAX_COLUMNS)
+        return PyErr_Format(PyExc_ValueError,
+                            "the longest line has %lld voxels, more than the kernel's "
+                            "buffer limit of 2**28", (long long)(longest + 1));
+    int32_t *buf = PyMem_RawMalloc((size_t)(dim * (longest + 1)) * sizeof(int32_t));
+    if (buf == NULL)
+        return PyErr_NoMemory();
+    uint64_t total = 0;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t j = 0; j < m; j++) {
+        const int64_t *p = st + j * dim, *q = en + j * dim;
+        int64_t n = chebyshev(p, q, dim);
+        KERNELS[kernel](p, q, dim, n, policy, buf, n + 1);
+        total += (2 * (uint64_t)j + 1) * checksum(buf, n + 1, dim, n + 1);
+    }
+    Py_END_ALLOW_THREADS
+    PyMem_RawFree(buf);
+    return PyLong_FromUnsignedLongLong(total);
+}
+
+static PyObject *py_workload(PyObject *self, PyObject *args, PyObject *kwargs)
+{
+    static char *keywords[] = {"kernel", "starts", "ends", "ties", NULL};
+    PyObject *kname, *sobj, *eobj, *tname = NULL, *result;
+    Py_buffer s, e;
+    (void)self;
+    if (!PyArg_ParseTupleAndKeywords(args, kwargs, "OOO|O:workload", keywords, &kname, &sobj,
+                                     &eobj, &tname))
+        return NULL;
+    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    int policy = 0;
+    if (kernel >= 0 && tname != NULL)
+        policy = lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
+    if (kernel < 0 || policy < 0 || get_points(sobj, eobj, &s, &e) < 0)
+        return NULL;
+    result = workload_checked(kernel, policy, &s, &e);
+    PyBuffer_Release(&s);
+    PyBuffer_Release(&e);
+    return result;
+}
+
+static PyObject *py_build_info(PyObject *self, PyObject *unused)
+{
+    (void)self;
+    (void)unused;
+#ifdef __VERSION__
+    const char *version = __VERSION__;
+#else
+    const char *version = "unknown version";
+#endif
+    return Py_BuildValue("{s:s,s:s,s:s}", "compiler", VOXLINE_CC, "version", version,
+                         "cflags", VOXLINE_CFLAGS);
+}
+
+static PyMethodDef methods[] = {
+    {"fill", py_fill, METH_VARARGS,
+     "fill(kernel, p, q, ties, out): one line into out, a (D, n + 1) int32 buffer."},
+    {"fill_many", py_fill_many, METH_VARARGS,
+     "fill_many(kernel, starts, ends, offsets, ties, out): many lines into a (D, total) "
+     "int32 buffer, line j in columns offsets[j]..offsets[j+1]; GIL released."},
+    {"workload", (PyCFunction)(void (*)(void))py_workload, METH_VARARGS | METH_KEYWORDS,
+     "workload(kernel, starts, ends, ties='symmetric') -> int: every line into one "
+     "reusable buffer; the checksum of all voxels written; GIL released."},
+    {"build_info", py_build_info, METH_NOARGS,
+     "build_info() -> dict: the compiler and the exact flags this module was built with."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "voxline.fast._native",
+                                    "The line kernels of voxline.fast, in C99.", -1,
+                                    methods, NULL, NULL, NULL, NULL};
+
+static PyObject *names_tuple(const char *const *names, int count)
+{
+    PyObject *t = PyTuple_New(count);
+    for (int i = 0; t != NULL && i < count; i++) {
+        PyObject *s = PyUnicode_FromString(names[i]);
+        if (s == NULL) {
+            Py_DECREF(t);
+            return NULL;
+        }
+        PyTuple_SET_ITEM(t, i, s);
+    }
+    return t;
+}
+
+PyMODINIT_FUNC PyInit__native(void)
+{
+    PyObject *mod = PyModule_Create(&module);
+    if (mod == NULL)
+        return NULL;
+    PyObject *kernels = names_tuple(KERNEL_NAMES, NKERNELS);
+    PyObject *ties = names_tuple(POLICY_NAMES, NPOLICIES);
+    if (kernels == NULL || ties == NULL || PyModule_AddObject(mod, "KERNELS", kernels) < 0) {
+        Py_XDECREF(kernels);
+        Py_XDECREF(ties);
+        Py_DECREF(mod);
+        return NULL;
+    }
+    if (PyModule_AddObject(mod, "TIES", ties) < 0) {
+        Py_DECREF(ties);
+        Py_DECREF(mod);
+        return NULL;
+    }
+    return mod;
+}

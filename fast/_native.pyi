@@ -1,0 +1,39 @@
+"""Type stub of ``voxline.fast._native`` (the C99 kernels in ``_native.c``).
+
+Layout: every kernel writes a line as a ``(D, n + 1)`` int32 block, row ``k``
+holding coordinate ``k`` (D = 2 or 3). Coordinates must lie in int32; other
+input raises ``ValueError``.
+
+Checksum of :func:`workload`: line ``j`` (0-based) contributes
+``(2j + 1) * sum_{k, i} (v[k, i] mod 2**32) * (8i + 2k + 1)``, all modulo 2**64.
+"""
+
+from typing import Any
+
+#: The kernel names, in this order.
+KERNELS: tuple[str, ...]  # ("kaufman", "spans", "spans2", "floor")
+#: The tie policies the kernels accept (all of voxline.spec.TIES).
+TIES: tuple[str, ...]
+
+def fill(kernel: str, p: tuple[int, ...], q: tuple[int, ...], ties: str, out: Any) -> None:
+    """Write the line from ``p`` to ``q`` into ``out``, a writable ``(D, n + 1)`` int32 buffer."""
+
+def fill_many(
+    kernel: str, starts: Any, ends: Any, offsets: Any, ties: str, out: Any
+) -> None:
+    """Write line ``j`` into columns ``offsets[j]:offsets[j + 1]`` of ``out`` (D, total).
+
+    ``starts``, ``ends``: C-contiguous int64 ``(m, D)``; ``offsets``: int64
+    ``(m + 1,)`` with ``offsets[j + 1] - offsets[j] == n_j + 1``. GIL released.
+    """
+
+def workload(kernel: str, starts: Any, ends: Any, ties: str = "symmetric") -> int:
+    """Compute every line into one reusable buffer; return the checksum (module doc).
+
+    ``starts``, ``ends``: C-contiguous int64 arrays of shape ``(m, 3)`` or
+    ``(m, 2)``. The loop over lines runs in C with the GIL released. Equal
+    checksums mean equal output (``floor`` writes different voxels by design).
+    """
+
+def build_info() -> dict[str, str]:
+    """``{"compiler", "version", "cflags"}``: how this module was compiled."""

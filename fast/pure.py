@@ -1,0 +1,101 @@
+"""The span algorithm in pure Python plus NumPy: ``line``, ``indices``, ``lines``.
+
+Each axis of the line is a row of ``n + 1`` values, built independently:
+
+- ``e == 0``: the constant ``p_k``;
+- ``e == n`` (a driving axis): ``p_k, p_k + s, ..., q_k``;
+- ``0 < e < n`` (a minor axis): the change points of :mod:`voxline.fast.spans`
+  (half computed, half mirrored, two spans per decision), then the ``e + 1``
+  values ``p_k + s*y`` each repeated over its span with ``np.repeat``. Python
+  does constant work per span, NumPy writes the voxels.
+
+Rows are assembled into one ``(D, n + 1)`` block (the native kernel's layout),
+and ``line`` returns its transposed view of shape ``(n + 1, D)``. Exact for
+coordinates in the whole int64 range and any dimension ``D >= 1``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from voxline.spec.inputs import Point, PointLike
+
+from . import checks
+from .spans import change_points, run_lengths
+
+
+def axis_row(a: int, b: int, n: int, ties: str, dtype: type) -> np.ndarray:
+    """The ``n + 1`` values of one coordinate running from ``a`` (at p) to ``b`` (at q)."""
+    e, s = abs(b - a), (1 if b >= a else -1)
+    if e == 0:
+        return np.full(n + 1, a, dtype=dtype)
+    values = a + s * np.arange(e + 1, dtype=np.int64)  # between a and b: no overflow
+    if e == n:
+        return values.astype(dtype)
+    c = change_points(n, e, ties, s < 0, a % 2)
+    return np.repeat(values, run_lengths(n, c)).astype(dtype)
+
+
+def block(p: Point, q: Point, n: int, ties: str) -> np.ndarray:
+    """The line as a ``(D, n + 1)`` block: one row per axis (validated arguments)."""
+    dtype = checks.output_dtype(p, q)
+    out = np.empty((len(p), n + 1), dtype=dtype)
+    for k, (a, b) in enumerate(zip(p, q, strict=True)):
+        out[k] = axis_row(a, b, n, ties, dtype)
+    return out
+
+
+def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
+    """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
+
+    Guarantee: ``line(p, q, ties=t).tolist()`` equals ``voxline.spec.line(p, q,
+    ties=t)`` (as lists) for every policy and every ``D >= 1``; int32 when every
+    coordinate of ``p`` and ``q`` fits int32, else int64.
+
+    >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
+    [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
+    """
+    p_, q_, policy, n = checks.line_args(p, q, ties)
+    return block(p_, q_, n, policy).T
+
+
+def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> tuple[np.ndarray, ...]:
+    """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``.
+
+    >>> [a.tolist() for a in indices((0, 0), (4, 2))]
+    [[0, 1, 2, 3, 4], [0, 0, 1, 2, 2]]
+    """
+    p_, q_, policy, n = checks.line_args(p, q, ties)
+    return tuple(block(p_, q_, n, policy))
+
+
+def batch(
+    starts: np.ndarray,
+    ends: np.ndarray,
+    lengths: np.ndarray,
+    ties: str,
+    line_block: Callable[[Point, Point, int, str], np.ndarray] = block,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``lines`` on validated int64 arrays and their lengths ``n + 1``, line by line."""
+    offsets = np.zeros(len(starts) + 1, dtype=np.int64)
+    np.cumsum(lengths, out=offsets[1:])
+    dtype = np.int32 if checks.arrays_fit_int32(starts, ends) else np.int64
+    out = np.empty((starts.shape[1], int(offsets[-1])), dtype=dtype)
+    for j, (s, t) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
+        out[:, offsets[j]:offsets[j + 1]] = line_block(tuple(s), tuple(t), int(lengths[j]) - 1, ties)
+    return out.T, offsets
+
+
+def lines(
+    starts: object, ends: object, *, ties: str = "symmetric"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Many lines in one call: ``(voxels, offsets)``, line ``j`` is ``voxels[offsets[j]:offsets[j+1]]``.
+
+    ``starts`` and ``ends`` have shape ``(m, D)`` and an integer dtype;
+    ``voxels`` has shape ``(total, D)`` (int32 when every coordinate fits,
+    else int64) and ``offsets`` has ``m + 1`` int64 entries from 0 to ``total``.
+    """
+    starts_, ends_, policy = checks.batch_args(starts, ends, ties)
+    return batch(starts_, ends_, checks.batch_lengths(starts_, ends_), policy)

@@ -1,0 +1,184 @@
+"""The span DDA of one minor axis: change points computed for half the line, then mirrored.
+
+Frame (the same as :mod:`voxline.reference.kaufman`). On one axis ``k`` of a line
+of ``n`` steps, ``e = |d_k|`` with ``0 < e < n``; ``y`` counts the unit moves
+made from ``p_k`` toward ``q_k`` (world value ``p_k + s*y``, ``s = sign(d_k)``).
+The spec's ``Y(j)`` (``0 <= j <= n``) is nondecreasing, ``Y(0) = 0``,
+``Y(n) = e``, with steps of 0 or 1 because ``e < n``.
+
+Change points (paper section 5, "spans"). The ``y``-th increment of ``Y`` (from
+``y`` to ``y + 1``, ``0 <= y < e``) sits at the crossing
+``x_y = (2y + 1) * n / (2e)``, where ``j * e / n`` passes ``y + 1/2``. Its change
+point ``c_y`` is the first step whose voxel has the new value::
+
+    c_y = floor(x_y) + 1        if x_y is not an integer, or a tie that stays down
+    c_y = x_y                   at a tie (x_y an integer) that moves up
+
+A span is the run of voxels between two change points: ``c_0``, ``c_1 - c_0``,
+..., ``n + 1 - c_{e-1}``. Ties need ``(2y + 1) * n`` divisible by ``2e``, so
+they only occur for even ``n``.
+
+State of the DDA (invariant S, after ``y`` spans)::
+
+    q   == floor((2y + 1) * n / (2e))
+    rem == (2y + 1) * n - 2e * q           # 0 <= rem < 2e; rem == 0 <=> a tie at x_y
+
+Moving from ``y`` to ``y + 1`` adds ``2n = a * 2e + b`` to the numerator, with
+``a = n // e`` and ``b = 2 * (n % e) < 2e``: ``q += a``, ``rem += b``, and one
+carry when ``rem`` reaches ``2e`` (Bresenham's run-length slice, paper section
+4). Additions and comparisons only: constant work per span.
+
+Half and mirror (the symmetry lemma, paper section 5). The exact points obey
+``(n - j) * e / n == e - j * e / n``, so away from ties
+``Y(n - j) == e - Y(j)`` and increment ``y`` mirrors to increment ``e - 1 - y``
+with ``c_{e-1-y} = n + 1 - c_y``. At a tie the mirror is also a tie, and that
+formula holds exactly when the two ties go opposite ways (always so for
+``symmetric``); :func:`mirror` adds the exact correction otherwise, so every
+policy can be mirrored. Only increments ``y < e // 2`` are computed; for odd
+``e`` the middle increment ``y = (e - 1) // 2`` (crossing ``x = n / 2``, its
+own mirror) is computed directly.
+
+Double step (Rokne, paper section 5). :func:`double_step` advances the state
+two spans with one addition and one decision on the loop-carried state
+(constants ``a2 = 2n // e``, ``b2 = 4n mod 2e``); the change
+point of the span in between comes from the same state, off the critical path.
+
+Every function below uses only integer arithmetic, comparisons and
+:func:`voxline._select.select`, so the proofs can evaluate it on z3 terms.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+from voxline._select import select
+
+
+class Increments(NamedTuple):
+    """The constants of the span DDA of one axis (``0 < e < n``)."""
+
+    two_e: int  # 2e, the denominator of the crossings
+    a: int  # n // e: whole part of the span length
+    b: int  # 2 * (n % e): what one span adds to rem
+    a2: int  # 2n // e: whole part of two span lengths
+    b2: int  # 4n mod 2e: what two spans add to rem
+
+
+def increments(n: int, e: int) -> Increments:
+    """The constants for an axis with ``e`` moves over ``n`` steps (``0 < e < n``)."""
+    return Increments(2 * e, n // e, 2 * (n % e), (2 * n) // e, (4 * n) % (2 * e))
+
+
+def first_state(n: Any, e: Any) -> tuple[Any, Any]:
+    """``(q, rem)`` satisfying invariant S for ``y = 0``: ``n = q * 2e + rem``."""
+    return n // (2 * e), n % (2 * e)
+
+
+def span_step(q: Any, rem: Any, a: Any, b: Any, two_e: Any) -> tuple[Any, Any]:
+    """Advance invariant S by one span: ``(q_y, rem_y) -> (q_{y+1}, rem_{y+1})``.
+
+    Requires ``0 <= rem < two_e`` and ``0 <= b < two_e``, so one carry at most.
+    """
+    rem = rem + b
+    carry = rem >= two_e
+    return select(carry, q + a + 1, q + a), select(carry, rem - two_e, rem)
+
+
+def double_step(
+    q: Any, rem: Any, inc: Increments | tuple[Any, Any, Any, Any, Any]
+) -> tuple[Any, Any, Any, Any]:
+    """Rokne's double step: from state ``y`` return states ``y + 1`` and ``y + 2``.
+
+    Returns ``(q_{y+1}, rem_{y+1}, q_{y+2}, rem_{y+2})``. State ``y + 2`` is
+    reached from state ``y`` in one step with ``(a2, b2)`` (``4n = a2 * 2e + b2``),
+    so the loop carries one decision per two spans; state ``y + 1`` is a side
+    result of the same ``(q, rem)``.
+    """
+    two_e, a, b, a2, b2 = inc
+    q1, rem1 = span_step(q, rem, a, b, two_e)
+    q2, rem2 = span_step(q, rem, a2, b2, two_e)
+    return q1, rem1, q2, rem2
+
+
+def change_point(q: Any, rem: Any, up_at_tie: Any) -> Any:
+    """``c_y`` from state ``y``: ``q + 1``, or ``q`` when ``x_y = q`` is a tie that moves up."""
+    return select(rem == 0, select(up_at_tie, q, q + 1), q + 1)
+
+
+def mirror(c: Any, n: Any, tie: Any, up_here: Any, up_there: Any) -> Any:
+    """``c_{e-1-y}`` from ``c_y`` (the symmetry lemma).
+
+    ``tie``: whether ``x_y`` is a tie (then so is its mirror ``n - x_y``);
+    ``up_here`` / ``up_there``: the tie's direction at ``y`` and at ``e - 1 - y``.
+    Without a tie, or with opposite directions, ``c' = n + 1 - c``; two ties
+    that both stay down put ``c'`` one later, two that both move up one earlier.
+    """
+    t_here = select(up_here, 1, 0)
+    t_there = select(up_there, 1, 0)
+    return select(tie, n + 1 - c + 1 - t_here - t_there, n + 1 - c)
+
+
+def tie_up(ties: str, y: Any, e: Any, reflected: Any, start_parity: Any) -> Any:
+    """Whether a tie at increment ``y`` moves up (toward ``q_k``), per policy.
+
+    The tie lies at step ``j = x_y``, and ``2j < n`` exactly when ``2y + 1 < e``.
+    ``reflected``: the axis runs downward in world coordinates (``s = -1``), so
+    the world's "lower" is the frame's "up". ``start_parity``: ``p_k % 2``; the
+    world value at ``y`` is odd exactly when ``(start_parity + y) % 2 == 1``.
+    """
+    if ties == "symmetric":
+        # before the middle: toward p (stay); after: toward q (up); at j == n/2: lower
+        return select(2 * y + 1 < e, False, select(2 * y + 1 > e, True, reflected))
+    if ties == "start":
+        return False
+    if ties == "end":
+        return True
+    if ties == "floor":
+        return reflected
+    if ties == "ceil":
+        return select(reflected, False, True)
+    return (start_parity + y) % 2 == 1  # "even": leave an odd value, keep an even one
+
+
+def change_points(
+    n: int, e: int, ties: str, reflected: bool, start_parity: int, *, double: bool = True
+) -> list[int]:
+    """All ``e`` change points ``c_0 < ... < c_{e-1}`` of one axis (``0 < e < n``).
+
+    Guarantee: ``Y(j) = #{y : c_y <= j}`` is the spec's value on this axis, for
+    every policy in the spec. Work: ``e // 2`` spans computed (``e // 4``
+    decisions with ``double``), the rest mirrored.
+    """
+    inc = increments(n, e)
+    c = [0] * e
+    half = e // 2
+
+    def up(y: int) -> bool:
+        return bool(tie_up(ties, y, e, reflected, start_parity))
+
+    def place(y: int, q_y: int, rem_y: int) -> None:
+        c[y] = change_point(q_y, rem_y, up(y))
+        if y < half:
+            c[e - 1 - y] = mirror(c[y], n, rem_y == 0, up(y), up(e - 1 - y))
+
+    q, rem = first_state(n, e)
+    y = 0
+    if double:
+        while y + 1 < half:
+            q1, rem1, q2, rem2 = double_step(q, rem, inc)
+            place(y, q, rem)
+            place(y + 1, q1, rem1)
+            q, rem, y = q2, rem2, y + 2
+    while y < half:
+        place(y, q, rem)
+        q, rem = span_step(q, rem, inc.a, inc.b, inc.two_e)
+        y += 1
+    if e % 2:
+        place(half, q, rem)  # the middle increment, x = n / 2: its own mirror
+    return c
+
+
+def run_lengths(n: int, c: list[int]) -> list[int]:
+    """The spans: ``[c_0, c_1 - c_0, ..., n + 1 - c_{e-1}]`` (they sum to ``n + 1``)."""
+    bounds = [0, *c, n + 1]
+    return [hi - lo for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)]
