@@ -75,6 +75,7 @@ def test_random_lines_reach_every_octant_and_respect_the_length() -> None:
 
 small = st.integers(-300, 300)
 points3 = st.tuples(small, small, small)
+steps3 = st.tuples(*[st.integers(-40, 40)] * 3)
 
 
 @given(p=st.lists(small, min_size=1, max_size=4), data=st.data(),
@@ -85,9 +86,10 @@ def test_closed_form_line_is_the_spec(p: list[int], data: st.DataObject, ties: s
     assert closed_form.line(tuple(p), tuple(q), ties).tolist() == want
 
 
-@given(pairs=st.lists(st.tuples(points3, points3), max_size=12),
+@given(moves=st.lists(st.tuples(points3, steps3), max_size=12),
        ties=st.sampled_from(spec.TIES))
-def test_closed_form_batch_is_the_spec_line_by_line(pairs: list, ties: str) -> None:
+def test_closed_form_batch_is_the_spec_line_by_line(moves: list, ties: str) -> None:
+    pairs = [(p, tuple(a + b for a, b in zip(p, d, strict=True))) for p, d in moves]
     starts = np.array([p for p, _ in pairs], dtype=np.int64).reshape(-1, 3)
     ends = np.array([q for _, q in pairs], dtype=np.int64).reshape(-1, 3)
     voxels, offsets = closed_form.lines(starts, ends, ties)
@@ -229,3 +231,31 @@ def test_bench_runs_end_to_end_on_the_real_kernels(require_native, tmp_path, cap
     exact = [k for k in paths if k != "skimage line_nd"]
     assert all(paths[k]["lines_differing_from_spec"] == 0 for k in exact)
     assert out_png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def documented_checksum(lines: list[np.ndarray]) -> int:
+    """``workload``'s checksum as ``_native.pyi`` states it, over lines of shape (n+1, D)."""
+    total = 0
+    for j, voxels in enumerate(lines):
+        inner = sum((int(v) % 2**32) * (8 * i + 2 * k + 1)
+                    for i, voxel in enumerate(voxels.tolist()) for k, v in enumerate(voxel))
+        total += (2 * j + 1) * inner
+    return total % 2**64
+
+
+def test_timed_kernels_compute_the_spec_lines_by_their_checksum(require_native) -> None:
+    mod = native.load_native()
+    work = native.pyramid_workload(14, 1 << 24)
+    rand_s, rand_e = workloads.random_lines(150, 25, seed=5)
+    for starts, ends in [*work.parts, (rand_s, rand_e)]:
+        voxels, offsets = closed_form.lines(starts, ends)
+        spec_lines = [voxels[offsets[j]:offsets[j + 1]] for j in range(len(starts))]
+        # floor: row 0 counts from p[0] toward q[0] for n + 1 voxels, the others stay at p
+        floor_lines = [np.column_stack([s[0] + (1 if e[0] >= s[0] else -1) * np.arange(len(ln)),
+                                        np.tile(s[1:], (len(ln), 1))])
+                       for s, e, ln in zip(starts, ends, spec_lines, strict=True)]
+        for kernel in native.LINE_KERNELS:
+            assert mod.workload(kernel, starts, ends, "symmetric") == \
+                documented_checksum(spec_lines), kernel
+        assert mod.workload("floor", starts, ends, "symmetric") == \
+            documented_checksum(floor_lines)

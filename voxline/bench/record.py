@@ -96,6 +96,7 @@ def record(bench: BenchRun, argv: list[str]) -> dict[str, Any]:
         else None,
         "python": _python(bench),
         "batch": _batch(bench),
+        "instructions": bench.instructions,
         "targets": targets(bench),
         "notes": bench.notes,
     }

@@ -1,7 +1,8 @@
 """One benchmark run: settings in, every table's raw rounds out (partial if interrupted).
 
 :func:`run` measures, in this order, the native table for each pyramid ``x``,
-the native table on the random-lines workload, the Python table (sample,
+the native table on the random-lines workload, the callgrind instruction
+counts if asked, the Python table (sample,
 single 100-voxel line, ``voxline.lines`` batch against native ``spans2``).
 It calls ``emit("machine", run)`` first, then after each section
 ``emit(section_name, run)`` so the command can
@@ -18,6 +19,7 @@ from typing import Any
 
 import numpy as np
 
+from voxline.bench import instructions
 from voxline.bench import native as nat
 from voxline.bench import python_table as pyt
 from voxline.bench.machine import machine
@@ -41,12 +43,14 @@ class Settings:
     sample: int = 200
     chunk_lines: int = 1 << 24
     python: bool = True
+    #: pyramid x at which to count instructions with callgrind (None: skip)
+    callgrind_x: int | None = None
 
     def as_dict(self) -> dict[str, Any]:
         return {"x": list(self.xs), "repeat": self.repeat, "ties": self.ties,
                 "seed": self.seed, "random_lines": self.random_lines, "len": self.max_len,
                 "sample": self.sample, "chunk_lines": self.chunk_lines,
-                "python": self.python}
+                "python": self.python, "callgrind_x": self.callgrind_x}
 
 
 @dataclass
@@ -69,6 +73,8 @@ class BenchRun:
     random: nat.NativeResult | None = None
     python: pyt.PythonResult | None = None
     batch: Batch | None = None
+    #: callgrind instruction counts (:func:`voxline.bench.instructions.per_kernel`)
+    instructions: dict[str, Any] | None = None
     #: the section a Ctrl-C stopped, or None if the run finished
     interrupted: str | None = None
     notes: list[str] = field(default_factory=list)
@@ -140,6 +146,11 @@ def run(settings: Settings, progress: Progress, emit: Emit) -> BenchRun:
             bench.notes.append(str(exc))
         if mod is not None:
             _native_section(mod, bench, progress, emit)
+            if settings.callgrind_x is not None:
+                section = "callgrind"
+                bench.instructions = instructions.per_kernel(settings.callgrind_x,
+                                                             settings.ties, progress)
+                emit("callgrind", bench)
         if settings.python:
             section = "python"
             _python_section(bench, progress, emit)

@@ -9,6 +9,7 @@ and, with ``--json``/``--plot``, written).
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -46,6 +47,9 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--plot", type=Path, metavar="FILE.png",
                         help="draw ns/voxel against x and speed-ups beside the paper's "
                         "(needs matplotlib: pip install 'voxline[bench]')")
+    parser.add_argument("--callgrind", type=int, metavar="X", dest="callgrind_x",
+                        help="also count instructions per kernel at pyramid X with valgrind "
+                        "--tool=callgrind (slow: about a minute at X=100)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -54,6 +58,10 @@ def _check(args: argparse.Namespace) -> None:
                              ("--lines", args.random_lines, 1), ("--sample", args.sample, 1)):
         if value < low:
             raise UsageError(f"{name} must be an integer >= {low}, got {value}")
+    if args.callgrind_x is not None and not 1 <= args.callgrind_x <= 1000:
+        raise UsageError(f"--callgrind must be an integer in 1..1000, got {args.callgrind_x}")
+    if args.callgrind_x is not None and shutil.which("valgrind") is None:
+        raise UsageError("--callgrind needs valgrind on PATH")
     bad = [x for x in args.x if not 1 <= x <= 5000]
     if bad:
         raise UsageError(f"--x values must be integers in 1..5000, got {bad[0]}")
@@ -68,7 +76,7 @@ def _check(args: argparse.Namespace) -> None:
 
 def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
     """Print each table as soon as its section finishes."""
-    from voxline.bench import report
+    from voxline.bench import instructions, report
     from voxline.bench.machine import describe
 
     def emit(section: str, bench: BenchRun) -> None:
@@ -81,6 +89,8 @@ def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
         elif section == "python":
             print(report.python_table(bench.python, repeat), end="\n\n")
             print(report.single_table(bench.python, repeat), end="\n\n")
+        elif section == "callgrind":
+            print(instructions.table(bench.instructions), end="\n\n")
         elif section == "batch":
             print(report.batch_table(bench.batch, repeat), end="\n\n")
         sys.stdout.flush()
@@ -110,7 +120,7 @@ def run(args: argparse.Namespace) -> int:
     settings = suite.Settings(xs=tuple(args.x), repeat=args.repeat, ties=args.ties,
                               seed=args.seed, random_lines=args.random_lines,
                               max_len=args.max_len, sample=args.sample,
-                              python=not args.no_python)
+                              python=not args.no_python, callgrind_x=args.callgrind_x)
     progress = Progress(enabled=not args.quiet)
     bench = suite.run(settings, progress, _emitter(args.repeat))
     if bench.interrupted:

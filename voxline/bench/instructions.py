@@ -1,0 +1,93 @@
+"""Instruction counts of the C kernels under ``valgrind --tool=callgrind``.
+
+Wall-clock time on a shared two-core machine is noisy; the number of
+instructions a kernel executes is not. For each kernel, a fresh Python process
+builds the pyramid workload and calls the kernel on it ``1`` and then ``2``
+times, each under callgrind (``PYTHONHASHSEED=0``); the difference of the two
+totals is the instructions of exactly one pass over the workload, with Python's
+start-up, the imports and the workload construction cancelled out. Counts are
+of instructions executed (``Ir``), not cycles: they ignore cache misses and
+instruction-level parallelism, so they bound rather than predict time ratios.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from voxline.bench.native import KERNELS
+from voxline.bench.timing import Progress
+from voxline.bench.workloads import pyramid_voxels
+
+SCRIPT = """\
+import sys
+from voxline.bench.workloads import pyramid_chunks
+from voxline.fast import _native
+x, kernel, calls, ties = int(sys.argv[1]), sys.argv[2], int(sys.argv[3]), sys.argv[4]
+parts = [(c.starts, c.ends) for c in pyramid_chunks(x, 1 << 24)]
+for _ in range(calls):
+    for starts, ends in parts:
+        _native.workload(kernel, starts, ends, ties)
+"""
+
+
+class CallgrindUnavailable(RuntimeError):
+    """valgrind is not installed, or callgrind failed."""
+
+
+def _total(out_file: Path) -> int:
+    for line in out_file.read_text().splitlines():
+        if line.startswith(("summary:", "totals:")):
+            return int(line.split()[1])
+    raise CallgrindUnavailable(f"no instruction total in {out_file}")
+
+
+def count(x: int, kernel: str, calls: int, ties: str) -> int:
+    """Instructions executed by a process doing ``calls`` passes of ``kernel`` over x."""
+    valgrind = shutil.which("valgrind")
+    if valgrind is None:
+        raise CallgrindUnavailable("--callgrind needs valgrind on PATH")
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "callgrind.out"
+        cmd = [valgrind, "--tool=callgrind", f"--callgrind-out-file={out}",
+               sys.executable, "-c", SCRIPT, str(x), kernel, str(calls), ties]
+        env = {**os.environ, "PYTHONHASHSEED": "0"}
+        done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
+        if done.returncode != 0:
+            tail = done.stderr.strip().splitlines()[-3:]
+            raise CallgrindUnavailable(f"callgrind failed for {kernel}: {' / '.join(tail)}")
+        return _total(out)
+
+
+def per_kernel(x: int, ties: str, progress: Progress) -> dict[str, Any]:
+    """Instructions of one pass over the pyramid for ``x``, per kernel, and per voxel."""
+    voxels = pyramid_voxels(x)
+    counts = {}
+    for kernel in KERNELS:
+        progress.note(f"callgrind x={x}: {kernel}")
+        one, two = count(x, kernel, 1, ties), count(x, kernel, 2, ties)
+        counts[kernel] = {"one_call_process": one, "two_call_process": two,
+                          "instructions": two - one, "per_voxel": (two - one) / voxels}
+    base, floor = counts["kaufman"]["instructions"], counts["floor"]["instructions"]
+    for row in counts.values():
+        row["kaufman_over_this"] = base / row["instructions"]
+        row["this_over_floor"] = row["instructions"] / floor
+    return {"x": x, "voxels": voxels, "ties": ties, "tool": "valgrind --tool=callgrind (Ir)",
+            "kernels": counts}
+
+
+def table(result: dict[str, Any]) -> str:
+    """The instruction counts as text."""
+    lines = [f"Instructions (callgrind Ir, one pass over pyramid x={result['x']}, "
+             f"{result['voxels']:,} voxels)",
+             f"  {'kernel':<9}{'instructions':>16}{'per voxel':>11}{'kaufman/this':>14}"
+             f"{'this/floor':>12}"]
+    for kernel, row in result["kernels"].items():
+        lines.append(f"  {kernel:<9}{row['instructions']:>16,}{row['per_voxel']:>11.2f}"
+                     f"{row['kaufman_over_this']:>14.2f}{row['this_over_floor']:>12.2f}")
+    return "\n".join(lines)
