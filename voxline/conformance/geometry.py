@@ -1,0 +1,91 @@
+"""What a received line shows, judged exactly in integers.
+
+Every function takes the request ``(p, q)`` and/or the received voxels and
+returns the index of the first voxel that breaks the property, or ``None`` when
+it holds. No floats: "within 1/2" is ``|2 * (n * v - (n * p + i * d))| <= n``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+Point = tuple[int, ...]
+
+
+def steps(p: Point, q: Point) -> int:
+    """``n = max_k |q_k - p_k|``: a nearest-voxel line has ``n + 1`` voxels."""
+    return max(abs(b - a) for a, b in zip(p, q, strict=True))
+
+
+def far_from_segment(p: Point, q: Point, voxels: Sequence[Point]) -> int | None:
+    """The first index ``i`` whose voxel is farther than 1/2 from ``c(i)`` in some coordinate.
+
+    ``c(i) = p + i * (q - p) / n`` is the exact point the spec rounds. A line
+    without this index is nearest-voxel under *some* tie choice per voxel. A
+    line of the wrong length is judged on its common prefix, and its first extra
+    or missing voxel is returned (index ``min(len, n + 1)``).
+    """
+    n = steps(p, q)
+    for i, voxel in enumerate(voxels[: n + 1]):
+        if len(voxel) != len(p):
+            return i
+        for a, b, v in zip(p, q, voxel, strict=True):
+            if (v != a) if n == 0 else abs(2 * (n * (v - a) - i * (b - a))) > n:
+                return i
+    if len(voxels) != n + 1:
+        return min(len(voxels), n + 1)
+    return None
+
+
+def missing_endpoint(p: Point, q: Point, voxels: Sequence[Point]) -> int | None:
+    """0 if the line does not start at ``p``, its last index if it does not end at ``q``."""
+    if not voxels or tuple(voxels[0]) != p:
+        return 0
+    if tuple(voxels[-1]) != q:
+        return len(voxels) - 1
+    return None
+
+
+def not_26_connected(voxels: Sequence[Point]) -> int | None:
+    """The first ``i`` such that voxels ``i`` and ``i + 1`` are not 26-neighbours.
+
+    26-neighbours differ by at most 1 in every coordinate and are not equal, so
+    a repeated voxel breaks the property too.
+    """
+    for i in range(len(voxels) - 1):
+        a, b = voxels[i], voxels[i + 1]
+        gap = max((abs(x - y) for x, y in zip(a, b, strict=True)), default=0)
+        if gap != 1:
+            return i
+    return None
+
+
+def not_centrally_symmetric(p: Point, q: Point, voxels: Sequence[Point]) -> int | None:
+    """The first ``i`` with ``V(i) + V(m - i) != p + q`` (``m`` the last index)."""
+    last = len(voxels) - 1
+    target = tuple(a + b for a, b in zip(p, q, strict=True))
+    for i in range(len(voxels) // 2 + 1):
+        pair = tuple(a + b for a, b in zip(voxels[i], voxels[last - i], strict=True))
+        if pair != target:
+            return i
+    return None
+
+
+def not_reversal_of(forward: Sequence[Point], backward: Sequence[Point]) -> int | None:
+    """The first ``i`` with ``forward[i] != backward[-1 - i]`` (or a length mismatch)."""
+    for i, (a, b) in enumerate(zip(forward, reversed(backward), strict=False)):
+        if tuple(a) != tuple(b):
+            return i
+    if len(forward) != len(backward):
+        return min(len(forward), len(backward))
+    return None
+
+
+def first_difference(expected: Sequence[Point], received: Sequence[Point]) -> int | None:
+    """The first index where the lines differ (a length mismatch counts), or ``None``."""
+    for i, (a, b) in enumerate(zip(expected, received, strict=False)):
+        if tuple(a) != tuple(b):
+            return i
+    if len(expected) != len(received):
+        return min(len(expected), len(received))
+    return None

@@ -1,0 +1,73 @@
+"""The line protocol spoken by ``cmd:`` targets (and by the checker's own workers).
+
+Request: one line of the ``2D`` integers of ``p`` then ``q``, space-separated
+(``x0 y0 z0 x1 y1 z1`` in 3D). Answer: one line holding the ``D * (n + 1)``
+integers of the voxels in order, space-separated. Two answers are not lines of
+voxels: ``overflow`` (the target declines a request whose coordinates exceed its
+integer range) and ``error MESSAGE`` (the target reports its own failure).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+Point = tuple[int, ...]
+
+_INTEGER = re.compile(rb"[-+]?[0-9]+\Z")
+
+
+class Declined:
+    """The answer ``overflow``: the target declined the request (see :data:`DECLINED`)."""
+
+    def __repr__(self) -> str:
+        return "DECLINED"
+
+
+DECLINED = Declined()
+
+
+class ProtocolError(Exception):
+    """An answer that is not a line of integers in the protocol: the message says why."""
+
+
+def request_line(p: Sequence[int], q: Sequence[int]) -> bytes:
+    """The request for the segment from ``p`` to ``q``, newline included."""
+    return (" ".join(str(c) for c in (*p, *q)) + "\n").encode("ascii")
+
+
+def answer_line(voxels: Sequence[Sequence[int]]) -> bytes:
+    """The answer holding ``voxels``, newline included."""
+    return (" ".join(str(c) for v in voxels for c in v) + "\n").encode("ascii")
+
+
+def _shorten(raw: bytes, limit: int = 60) -> str:
+    text = raw.decode("ascii", "backslashreplace")
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def parse_answer(raw: bytes, dim: int) -> list[Point] | Declined:
+    """The voxels of one answer line (without its newline), or :data:`DECLINED`.
+
+    Raises :class:`ProtocolError` for a reported ``error``, a token that is not
+    an integer, or a count of integers that is not a multiple of ``dim``. A
+    well-formed line with the wrong number of voxels is returned as it is: that
+    is a wrong answer, judged by the checker, not a protocol failure.
+    """
+    tokens = raw.split()
+    if tokens == [b"overflow"]:
+        return DECLINED
+    if tokens and tokens[0] == b"error":
+        raise ProtocolError(f"the target reported an error: {_shorten(raw[5:].strip())}")
+    for k, token in enumerate(tokens):
+        if not _INTEGER.match(token):
+            raise ProtocolError(
+                f"printed garbage: token {k + 1} is {_shorten(token)!r}, not an integer "
+                f"(answer {_shorten(raw)!r})"
+            )
+    if len(tokens) % dim:
+        raise ProtocolError(
+            f"printed {len(tokens)} integers, not a multiple of the dimension {dim}"
+        )
+    values = [int(t) for t in tokens]
+    return [tuple(values[i : i + dim]) for i in range(0, len(values), dim)]

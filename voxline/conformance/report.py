@@ -1,0 +1,200 @@
+"""A check's result as one screen of text, as a JSON report, and as a table of several."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
+
+from voxline.conformance.checker import MODES, Mismatch, Property, Result, Violation
+
+Point = tuple[int, ...]
+#: voxels shown on each side of the first difference
+WINDOW = 4
+
+
+def _point(v: Sequence[int]) -> str:
+    return "(" + ", ".join(str(c) for c in v) + ")"
+
+
+def _voxels(line: Sequence[Sequence[int]], index: int | None) -> str:
+    """The voxels as ``x,y,z`` tokens, the one at ``index`` in brackets, long runs elided."""
+    lo, hi = 0, len(line)
+    if index is not None and len(line) > 2 * WINDOW + 3:
+        lo, hi = max(0, index - WINDOW), min(len(line), index + WINDOW + 1)
+    tokens = [("[{}]" if i == index else "{}").format(",".join(map(str, v)))
+              for i, v in enumerate(line[lo:hi], start=lo)]
+    if lo:
+        tokens.insert(0, f"...({lo} voxels)")
+    if hi < len(line):
+        tokens.append(f"...({len(line) - hi} more)")
+    if index is not None and index >= len(line):
+        tokens.append("[end]")
+    return " ".join(tokens) or "(no voxels)"
+
+
+def mismatch_lines(m: Mismatch, indent: str = "") -> list[str]:
+    """p, q, the first differing index, then the expected and the received line."""
+    n = len(m.expected) - 1
+    extra = "" if len(m.received) == len(m.expected) else (
+        f" ({len(m.received)} voxels received, {len(m.expected)} expected)")
+    return [
+        f"{indent}p {_point(m.p)}  q {_point(m.q)}  n {n}  first differing index {m.index}{extra}",
+        f"{indent}expected {_voxels(m.expected, m.index)}",
+        f"{indent}received {_voxels(m.received, m.index)}",
+    ]
+
+
+def _exact_point(v: Violation) -> str:
+    n = max(abs(b - a) for a, b in zip(v.p, v.q, strict=True))
+    if n == 0:
+        return _point(v.p)
+    coords = [a + Fraction(v.index * (b - a), n) for a, b in zip(v.p, v.q, strict=True)]
+    return "(" + ", ".join(str(c) for c in coords) + ")"
+
+
+def _nearest_text(prop: Property) -> str:
+    if prop.holds is None:
+        return "not checked (no line received)"
+    if prop.holds:
+        return (f"yes: every voxel within 1/2 of the segment in every coordinate "
+                f"({prop.checked} lines)")
+    v = prop.violation
+    assert v is not None
+    n = max(abs(b - a) for a, b in zip(v.p, v.q, strict=True))
+    if v.index > n or v.index >= len(v.received):
+        return (f"no: p {_point(v.p)} q {_point(v.q)} got {len(v.received)} voxels, "
+                f"a nearest line has {n + 1}")
+    return (f"no: p {_point(v.p)} q {_point(v.q)}: voxel {v.index} "
+            f"{_point(v.received[v.index])} is farther than 1/2 from {_exact_point(v)}")
+
+
+def _property_text(prop: Property) -> str:
+    if prop.holds is None:
+        return "not checked"
+    if prop.holds:
+        return f"yes ({prop.checked} lines)"
+    v = prop.violation
+    assert v is not None
+    return f"no: p {_point(v.p)} q {_point(v.q)} at voxel {v.index}"
+
+
+def _cases_text(r: Result) -> str:
+    parts = [f"{mode} {r.cases[mode]}" for mode in MODES if mode in r.options.modes]
+    return (f"{sum(r.cases.values())} segments ({', '.join(parts)}); "
+            f"{r.declined} declined; {r.seconds:.1f} s")
+
+
+def verdict_text(r: Result) -> str:
+    """One line: the verdict and the policies it concerns."""
+    if r.verdict == "error":
+        return f"ERROR: the target failed on {len(r.errors)} request(s)"
+    if r.options.ties == "auto":
+        if r.matching:
+            return "CONFORMS to " + ", ".join(r.matching)
+        return "DOES NOT CONFORM to any tie policy"
+    if r.verdict == "conforms":
+        return f"CONFORMS to {r.options.ties}"
+    return f"DOES NOT CONFORM to {r.options.ties}"
+
+
+def text(r: Result) -> str:
+    """The one-screen report of :class:`Result` ``r``."""
+    o = r.options
+    out = [f"voxline check {r.target}  (dimension {o.dim}, ties {o.ties})",
+           f"cases       {_cases_text(r)}",
+           f"verdict     {verdict_text(r)}"]
+    for failure in r.errors:
+        out.append(f"  p {_point(failure.p)} q {_point(failure.q)}: {failure.message}")
+    out.append("")
+    for t in r.scope:
+        m = r.mismatches[t]
+        status = "conforms" if m is None and r.compared[t] else (
+            "no line compared" if m is None else "does not conform")
+        out.append(f"{t:<11} {status} ({r.compared[t]} lines)")
+        if m is not None:
+            out.extend(mismatch_lines(m, indent=" " * 12))
+    out.append("")
+    out.append(f"{'nearest':<21} {_nearest_text(r.nearest)}")
+    for name, prop in r.properties.items():
+        out.append(f"{name:<21} {_property_text(prop)}")
+    out.extend(f"note: {note}" for note in r.notes)
+    return "\n".join(out)
+
+
+def describe_failure(r: Result) -> str:
+    """The failure of a non-conforming result, for an ``AssertionError`` message."""
+    lines = [f"{r.target} {verdict_text(r)} (dimension {r.options.dim})"]
+    lines.extend(f"p {_point(f.p)} q {_point(f.q)}: {f.message}" for f in r.errors)
+    m = r.counterexample
+    if m is not None:
+        lines.append(f"minimal counterexample for ties={m.ties}:")
+        lines.extend(mismatch_lines(m, indent="  "))
+    lines.append(f"nearest: {_nearest_text(r.nearest)}")
+    return "\n".join(lines)
+
+
+def _lines(line: Sequence[Point]) -> list[list[int]]:
+    return [list(v) for v in line]
+
+
+def _mismatch_json(m: Mismatch | None) -> dict[str, Any] | None:
+    if m is None:
+        return None
+    return {"ties": m.ties, "p": list(m.p), "q": list(m.q), "index": m.index,
+            "expected": _lines(m.expected), "received": _lines(m.received)}
+
+
+def _property_json(prop: Property) -> dict[str, Any]:
+    v = prop.violation
+    return {"holds": prop.holds, "checked": prop.checked,
+            "violation": None if v is None else {
+                "p": list(v.p), "q": list(v.q), "index": v.index, "ties": v.ties,
+                "received": _lines(v.received)}}
+
+
+def as_json(r: Result) -> dict[str, Any]:
+    """The JSON report: ``target``, ``verdict``, ``matching_policies``, ``nearest``,
+    ``counterexample``, ``cases`` and the details."""
+    return {
+        "target": r.target,
+        "dimension": r.options.dim,
+        "ties": r.options.ties,
+        "verdict": r.verdict,
+        "matching_policies": r.matching,
+        "policies": {t: {"conforms": (r.mismatches[t] is None) if r.compared[t] else None,
+                         "compared": r.compared[t],
+                         "counterexample": _mismatch_json(r.mismatches[t])} for t in r.scope},
+        "nearest": _property_json(r.nearest),
+        "properties": {name: _property_json(p) for name, p in r.properties.items()},
+        "counterexample": _mismatch_json(r.counterexample),
+        "cases": {"total": sum(r.cases.values()), **{m: r.cases[m] for m in MODES},
+                  "declined": r.declined},
+        "errors": [{"p": list(f.p), "q": list(f.q), "message": f.message} for f in r.errors],
+        "notes": r.notes,
+        "seconds": round(r.seconds, 3),
+    }
+
+
+def table(results: Sequence[Result]) -> str:
+    """One row per result, then each non-conforming one's smallest counterexample."""
+    if not results:
+        return "no implementation to check"
+    o = results[0].options
+    out = [f"Conformance of the project's implementations (dimension {o.dim}, "
+           f"{' + '.join(o.modes)})",
+           f"  {'implementation':<15}{'verdict':<15}{'matching policies':<40}"
+           f"{'nearest':<9}{'cases':>7}{'seconds':>9}"]
+    for r in results:
+        nearest = {True: "yes", False: "no", None: "-"}[r.nearest.holds]
+        out.append(f"  {r.target:<15}{r.verdict:<15}{' '.join(r.matching) or '-':<40}"
+                   f"{nearest:<9}{sum(r.cases.values()):>7}{r.seconds:>9.1f}")
+    for r in results:
+        m = r.counterexample
+        if r.verdict != "conforms" and m is not None:
+            out.append(f"{r.target}: smallest counterexample (ties={m.ties}):")
+            out.extend(mismatch_lines(m, indent="  "))
+        for failure in r.errors:
+            out.append(f"{r.target}: p {_point(failure.p)} q {_point(failure.q)}: "
+                       f"{failure.message}")
+    return "\n".join(out)

@@ -1,0 +1,177 @@
+"""The implementation under test, by the TARGET string of ``voxline check``.
+
+- ``python:MODULE:FUNCTION`` (or ``python:FILE.py:FUNCTION``): ``f(p, q)``;
+- ``cmd:'PROGRAM ARGS'``: a program speaking the line protocol (:mod:`.protocol`);
+- ``lib:PATH.so:SYMBOL``: a C function with the ABI of :mod:`.worker`;
+- a name from :mod:`voxline.implementations` (``spec``, ``reference``, ...).
+
+``python:`` and ``lib:`` targets run in a worker process, so every untrusted
+target is a child process: its crash, hang or garbage is an error reported
+with the request that caused it, never the checker's own crash.
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+from voxline.conformance.process import Child, ChildError
+from voxline.conformance.protocol import (
+    DECLINED,
+    Declined,
+    ProtocolError,
+    parse_answer,
+    request_line,
+)
+from voxline.spec import TIES
+
+Point = tuple[int, ...]
+Answer = list[Point] | Declined
+KINDS = "python:MODULE:FUNCTION, cmd:'PROGRAM ARGS', lib:PATH.so:SYMBOL"
+
+
+class TargetError(Exception):
+    """The target failed on one request (crash, hang, garbage, exception)."""
+
+
+class TargetUnavailable(Exception):
+    """The target cannot be run at all (bad name, missing file, failed start)."""
+
+
+class Target:
+    """An implementation under test: :meth:`line` answers one request."""
+
+    #: the name shown in reports
+    label: str = ""
+    #: the policies it can be checked under
+    policies: tuple[str, ...] = TIES
+    #: True when the answer depends on the policy asked for (the project's own)
+    policy_aware: bool = False
+    #: True when requests outside int64 are never sent (declined for it)
+    int64_only: bool = False
+
+    def line(self, p: Point, q: Point, ties: str) -> Answer:
+        """The target's line from ``p`` to ``q`` (``ties`` only for policy-aware targets)."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Release whatever the target holds (child processes)."""
+
+
+class FunctionTarget(Target):
+    """An in-process callable: ``func(p, q)``, or ``func(p, q, ties)`` if policy-aware."""
+
+    def __init__(self, func: Callable[..., Any], label: str, *,
+                 policies: tuple[str, ...] = (), dim: int = 3) -> None:
+        self._func = func
+        self.label = label
+        self.policy_aware = bool(policies)
+        self.policies = policies or TIES
+        self._dim = dim
+
+    def line(self, p: Point, q: Point, ties: str) -> Answer:
+        try:
+            result = self._func(p, q, ties) if self.policy_aware else self._func(p, q)
+            if hasattr(result, "tolist"):
+                result = result.tolist()
+            return [tuple(int(c) for c in v) for v in result]
+        except OverflowError:
+            return DECLINED
+        except Exception as exc:  # the implementation's failure, reported with the request
+            raise TargetError(f"raised {type(exc).__name__}: {exc}") from None
+
+
+class ChildTarget(Target):
+    """A program speaking the line protocol, restarted after each failure."""
+
+    def __init__(self, argv: Sequence[str], label: str, dim: int, timeout: float, *,
+                 handshake: bool = False) -> None:
+        self.label = label
+        self._argv = list(argv)
+        self._dim = dim
+        self._timeout = timeout
+        self._handshake = handshake
+        self._child: Child | None = None
+
+    def _started(self) -> Child:
+        if self._child is None:
+            try:
+                child = Child(self._argv)
+                hello = child.exchange(b"", max(self._timeout, 30.0), 1 << 16) if (
+                    self._handshake) else b"ready"
+            except ChildError as exc:
+                raise TargetUnavailable(str(exc)) from None
+            if hello != b"ready":
+                child.close(grace=0.0)
+                raise TargetUnavailable(hello.decode("ascii", "replace").removeprefix(
+                    "error ") or "the worker did not start")
+            self._child = child
+        return self._child
+
+    def line(self, p: Point, q: Point, ties: str) -> Answer:
+        n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+        width = max(len(str(c)) for c in (*p, *q)) + 2
+        limit = 4 * (n + 1) * self._dim * width + 4096
+        try:
+            raw = self._started().exchange(request_line(p, q), self._timeout, limit)
+            return parse_answer(raw, self._dim)
+        except ChildError as exc:
+            self._child = None
+            raise TargetError(str(exc)) from None
+        except ProtocolError as exc:
+            raise TargetError(str(exc)) from None
+
+    def close(self) -> None:
+        if self._child is not None:
+            self._child.close()
+            self._child = None
+
+
+def _worker(*args: str) -> list[str]:
+    return [sys.executable, "-m", "voxline.conformance.worker", *args]
+
+
+def own_target(name: str) -> Target:
+    """The project's implementation ``name``, in process."""
+    from voxline.implementations import available
+
+    impls = available()
+    if name not in impls:
+        raise TargetUnavailable(
+            f"TARGET must be {KINDS} or one of {', '.join(impls)}, got {name!r}"
+        )
+    impl = impls[name]
+    return FunctionTarget(impl.line, name, policies=impl.policies)
+
+
+def parse_target(text: str, *, dim: int, timeout: float) -> Target:
+    """The :class:`Target` named by ``text``; :class:`TargetUnavailable` if it cannot be."""
+    kind, _, rest = text.partition(":")
+    if kind == "cmd" and rest:
+        try:
+            argv = shlex.split(rest)
+        except ValueError as exc:
+            raise TargetUnavailable(f"cmd: cannot split {rest!r}: {exc}") from None
+        if not argv:
+            raise TargetUnavailable("cmd: needs a program, e.g. cmd:'./myline --fast'")
+        return ChildTarget(argv, text, dim, timeout)
+    if kind == "python" and rest:
+        if ":" not in rest:
+            raise TargetUnavailable(f"python: needs MODULE:FUNCTION, got {rest!r}")
+        return ChildTarget(_worker("python", rest), text, dim, timeout, handshake=True)
+    if kind == "lib" and rest:
+        path, _, symbol = rest.rpartition(":")
+        if not path or not symbol:
+            raise TargetUnavailable(f"lib: needs PATH.so:SYMBOL, got {rest!r}")
+        if not Path(path).is_file():
+            raise TargetUnavailable(f"lib: no such file {path!r}")
+        if dim != 3:
+            raise TargetUnavailable(f"lib: targets use the 3D ABI; --dim must be 3, got {dim}")
+        target = ChildTarget(_worker("lib", str(Path(path).resolve()), symbol), text, dim,
+                             timeout, handshake=True)
+        target.int64_only = True
+        return target
+    return own_target(text)
