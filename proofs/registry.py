@@ -29,11 +29,11 @@ QUICK: tuple[str, ...] = (
     "spans-naive-symmetric",
     "spans-interior-symmetric",
     "kaufman-step-symmetric",
-    "fast-span-step-symmetric",
-    "fast-mirror-symmetric",
     "paper-not-nearest",
 )
 
 BY_NAME: dict[str, Lemma] = {lemma.name: lemma for lemma in LEMMAS}
 if len(BY_NAME) != len(LEMMAS):
     raise RuntimeError("two lemmas share a name")
+if not set(QUICK) <= set(BY_NAME):
+    raise RuntimeError(f"QUICK names unknown lemmas: {sorted(set(QUICK) - set(BY_NAME))}")

@@ -1,0 +1,52 @@
+; voxline lemma connected-end (3 nearest and connected)
+; claim: end policy: Y(i+1) - Y(i) is 0 or 1
+; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(declare-fun yup_next () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (< i u))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u)))))))
+(assert
+ (let ((?x29 (+ (* (* 2 (+ i 1)) v) u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x30 (* ?x15 yup_next)))
+ (<= ?x30 ?x29)))))
+(assert
+ (let ((?x29 (+ (* (* 2 (+ i 1)) v) u)))
+ (< ?x29 (+ (* (* 2 u) yup_next) (* 2 u)))))
+(assert
+ (let (($x22 (and (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u)) false)))
+(let ((?x24 (ite $x22 (- yup_i 1) yup_i)))
+(let ((?x29 (+ (* (* 2 (+ i 1)) v) u)))
+(let ((?x15 (* 2 u)))
+(let ((?x30 (* ?x15 yup_next)))
+(let ((?x37 (ite (and (= ?x30 ?x29) false) (- yup_next 1) yup_next)))
+(let ((?x44 (- ?x37 ?x24)))
+(not (or (= ?x44 0) (= ?x44 1)))))))))))
+(check-sat)

@@ -1,0 +1,55 @@
+; voxline lemma connected-even (3 nearest and connected)
+; claim: even policy: Y(i+1) - Y(i) is 0 or 1
+; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(declare-fun yup_next () Int)
+(declare-fun p_odd () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (< i u))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u)))))))
+(assert
+ (let ((?x33 (+ (* (* 2 (+ i 1)) v) u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x34 (* ?x15 yup_next)))
+ (<= ?x34 ?x33)))))
+(assert
+ (let ((?x33 (+ (* (* 2 (+ i 1)) v) u)))
+ (< ?x33 (+ (* (* 2 u) yup_next) (* 2 u)))))
+(assert
+ (let ((?x22 (- yup_i 1)))
+(let (($x23 (and (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u)) (not (xor p_odd (= (mod ?x22 2) 1))))))
+(let ((?x28 (ite $x23 ?x22 yup_i)))
+(let ((?x39 (- yup_next 1)))
+(let ((?x33 (+ (* (* 2 (+ i 1)) v) u)))
+(let ((?x15 (* 2 u)))
+(let ((?x34 (* ?x15 yup_next)))
+(let ((?x45 (ite (and (= ?x34 ?x33) (not (xor p_odd (= (mod ?x39 2) 1)))) ?x39 yup_next)))
+(let ((?x52 (- ?x45 ?x28)))
+(not (or (= ?x52 0) (= ?x52 1)))))))))))))
+(check-sat)

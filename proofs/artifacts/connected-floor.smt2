@@ -1,0 +1,54 @@
+; voxline lemma connected-floor (3 nearest and connected)
+; claim: floor policy: Y(i+1) - Y(i) is 0 or 1
+; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(declare-fun yup_next () Int)
+(declare-fun reflected () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (< i u))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u)))))))
+(assert
+ (let ((?x30 (+ (* (* 2 (+ i 1)) v) u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x31 (* ?x15 yup_next)))
+ (<= ?x31 ?x30)))))
+(assert
+ (let ((?x30 (+ (* (* 2 (+ i 1)) v) u)))
+ (< ?x30 (+ (* (* 2 u) yup_next) (* 2 u)))))
+(assert
+ (let (($x23 (not reflected)))
+(let (($x22 (and (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u)) $x23)))
+(let ((?x25 (ite $x22 (- yup_i 1) yup_i)))
+(let ((?x30 (+ (* (* 2 (+ i 1)) v) u)))
+(let ((?x15 (* 2 u)))
+(let ((?x31 (* ?x15 yup_next)))
+(let ((?x38 (ite (and (= ?x31 ?x30) $x23) (- yup_next 1) yup_next)))
+(let ((?x45 (- ?x38 ?x25)))
+(not (or (= ?x45 0) (= ?x45 1))))))))))))
+(check-sat)

@@ -1,0 +1,55 @@
+; voxline lemma connected-symmetric (3 nearest and connected)
+; claim: symmetric policy: Y(i+1) - Y(i) is 0 or 1
+; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(declare-fun yup_next () Int)
+(declare-fun reflected () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (< i u))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u)))))))
+(assert
+ (let ((?x34 (+ (* (* 2 (+ i 1)) v) u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x35 (* ?x15 yup_next)))
+ (<= ?x35 ?x34)))))
+(assert
+ (let ((?x34 (+ (* (* 2 (+ i 1)) v) u)))
+ (< ?x34 (+ (* (* 2 u) yup_next) (* 2 u)))))
+(assert
+ (let (($x27 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected)))))
+(let (($x22 (and (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u)) $x27)))
+(let ((?x29 (ite $x22 (- yup_i 1) yup_i)))
+(let (($x44 (ite (< (* 2 (+ i 1)) u) true (ite (> (* 2 (+ i 1)) u) false (not reflected)))))
+(let ((?x34 (+ (* (* 2 (+ i 1)) v) u)))
+(let ((?x15 (* 2 u)))
+(let ((?x35 (* ?x15 yup_next)))
+(let ((?x46 (ite (and (= ?x35 ?x34) $x44) (- yup_next 1) yup_next)))
+(let ((?x53 (- ?x46 ?x29)))
+(not (or (= ?x53 0) (= ?x53 1)))))))))))))
+(check-sat)

@@ -1,0 +1,74 @@
+; voxline lemma kaufman-step-floor (5a Kaufman step)
+; claim: floor policy: one step of reference.kaufman.step (with its tie_up) from invariant (I) at j emits Y(j) and re-establishes (I) at j+1; (I) holds at j=1
+; formula: y = Y(j-1), err = 2jv - (2y+1)u, 1 <= j <= u  =>  step(...) = (err', y') with y' = Y(j), err' = 2(j+1)v - (2y'+1)u; and Y(0) = 0
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun j () Int)
+(declare-fun yup_prev () Int)
+(declare-fun yup_now () Int)
+(declare-fun yup_zero () Int)
+(declare-fun reflected () Bool)
+(declare-fun y () Int)
+(declare-fun err () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= j 1))
+(assert
+ (<= j u))
+(assert
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x20 (* ?x19 yup_prev)))
+ (<= ?x20 ?x18)))))
+(assert
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (< ?x18 (+ (* (* 2 u) yup_prev) (* 2 u)))))
+(assert
+ (let ((?x30 (* 2 j)))
+ (let ((?x31 (* ?x30 v)))
+ (let ((?x32 (+ ?x31 u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x33 (* ?x19 yup_now)))
+ (<= ?x33 ?x32)))))))
+(assert
+ (let ((?x30 (* 2 j)))
+ (let ((?x31 (* ?x30 v)))
+ (let ((?x32 (+ ?x31 u)))
+ (< ?x32 (+ (* (* 2 u) yup_now) (* 2 u)))))))
+(assert
+ (let ((?x45 (+ (* (* 2 0) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x46 (* ?x19 yup_zero)))
+ (<= ?x46 ?x45)))))
+(assert
+ (let ((?x45 (+ (* (* 2 0) v) u)))
+ (< ?x45 (+ (* (* 2 u) yup_zero) (* 2 u)))))
+(assert
+ (let (($x26 (not reflected)))
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x20 (* ?x19 yup_prev)))
+ (= y (ite (and (= ?x20 ?x18) $x26) (- yup_prev 1) yup_prev)))))))
+(assert
+ (= err (- (* (* 2 j) v) (* (+ (* 2 y) 1) u))))
+(assert
+ (let (($x68 (ite (> err 0) true (ite (= err 0) reflected false))))
+(let ((?x73 (ite $x68 (+ y 1) y)))
+(let ((?x82 (- (* (* 2 (+ j 1)) v) (* (+ (* 2 ?x73) 1) u))))
+(let ((?x71 (ite $x68 (+ err (- (* 2 v) (* 2 u))) (+ err (* 2 v)))))
+(let (($x26 (not reflected)))
+(let (($x38 (and (= (* (* 2 u) yup_now) (+ (* (* 2 j) v) u)) $x26)))
+(let ((?x40 (ite $x38 (- yup_now 1) yup_now)))
+(let (($x51 (and (= (* (* 2 u) yup_zero) (+ (* (* 2 0) v) u)) $x26)))
+(let (($x84 (and (= (ite $x51 (- yup_zero 1) yup_zero) 0) (= ?x73 ?x40) (= ?x71 ?x82))))
+(not $x84)))))))))))
+(check-sat)

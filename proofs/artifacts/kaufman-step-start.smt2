@@ -1,0 +1,71 @@
+; voxline lemma kaufman-step-start (5a Kaufman step)
+; claim: start policy: one step of reference.kaufman.step (with its tie_up) from invariant (I) at j emits Y(j) and re-establishes (I) at j+1; (I) holds at j=1
+; formula: y = Y(j-1), err = 2jv - (2y+1)u, 1 <= j <= u  =>  step(...) = (err', y') with y' = Y(j), err' = 2(j+1)v - (2y'+1)u; and Y(0) = 0
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun j () Int)
+(declare-fun yup_prev () Int)
+(declare-fun yup_now () Int)
+(declare-fun yup_zero () Int)
+(declare-fun y () Int)
+(declare-fun err () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= j 1))
+(assert
+ (<= j u))
+(assert
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x20 (* ?x19 yup_prev)))
+ (<= ?x20 ?x18)))))
+(assert
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (< ?x18 (+ (* (* 2 u) yup_prev) (* 2 u)))))
+(assert
+ (let ((?x29 (* 2 j)))
+ (let ((?x30 (* ?x29 v)))
+ (let ((?x31 (+ ?x30 u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x32 (* ?x19 yup_now)))
+ (<= ?x32 ?x31)))))))
+(assert
+ (let ((?x29 (* 2 j)))
+ (let ((?x30 (* ?x29 v)))
+ (let ((?x31 (+ ?x30 u)))
+ (< ?x31 (+ (* (* 2 u) yup_now) (* 2 u)))))))
+(assert
+ (let ((?x44 (+ (* (* 2 0) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x45 (* ?x19 yup_zero)))
+ (<= ?x45 ?x44)))))
+(assert
+ (let ((?x44 (+ (* (* 2 0) v) u)))
+ (< ?x44 (+ (* (* 2 u) yup_zero) (* 2 u)))))
+(assert
+ (let ((?x18 (+ (* (* 2 (- j 1)) v) u)))
+ (let ((?x19 (* 2 u)))
+ (let ((?x20 (* ?x19 yup_prev)))
+ (= y (ite (and (= ?x20 ?x18) true) (- yup_prev 1) yup_prev))))))
+(assert
+ (= err (- (* (* 2 j) v) (* (+ (* 2 y) 1) u))))
+(assert
+ (let (($x67 (ite (> err 0) true (ite (= err 0) false false))))
+(let ((?x72 (ite $x67 (+ y 1) y)))
+(let ((?x81 (- (* (* 2 (+ j 1)) v) (* (+ (* 2 ?x72) 1) u))))
+(let ((?x70 (ite $x67 (+ err (- (* 2 v) (* 2 u))) (+ err (* 2 v)))))
+(let (($x37 (and (= (* (* 2 u) yup_now) (+ (* (* 2 j) v) u)) true)))
+(let ((?x39 (ite $x37 (- yup_now 1) yup_now)))
+(let (($x50 (and (= (* (* 2 u) yup_zero) (+ (* (* 2 0) v) u)) true)))
+(let (($x83 (and (= (ite $x50 (- yup_zero 1) yup_zero) 0) (= ?x72 ?x39) (= ?x70 ?x81))))
+(not $x83))))))))))
+(check-sat)

@@ -1,0 +1,38 @@
+; voxline lemma nearest-end (3 nearest and connected)
+; claim: end policy: Y(i) is within 1/2 of i*v/u
+; formula: forall 0 <= i <= u: |2u*Y(i) - 2i*v| <= u
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (<= i u))
+(assert
+ (let ((?x13 (* (* 2 i) v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14))))))
+(assert
+ (let ((?x13 (* (* 2 i) v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u))))))
+(assert
+ (let ((?x13 (* (* 2 i) v)))
+(let ((?x24 (ite (and (= (* (* 2 u) yup_i) (+ ?x13 u)) false) (- yup_i 1) yup_i)))
+(let ((?x15 (* 2 u)))
+(let ((?x26 (- (* ?x15 ?x24) ?x13)))
+(not (and (<= (- u) ?x26) (<= ?x26 u))))))))
+(check-sat)

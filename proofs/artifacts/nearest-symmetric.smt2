@@ -1,0 +1,43 @@
+; voxline lemma nearest-symmetric (3 nearest and connected)
+; claim: symmetric policy: Y(i) is within 1/2 of i*v/u
+; formula: forall 0 <= i <= u: |2u*Y(i) - 2i*v| <= u
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_i () Int)
+(declare-fun reflected () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (<= i u))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (let ((?x15 (* 2 u)))
+ (let ((?x16 (* ?x15 yup_i)))
+ (<= ?x16 ?x14)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+ (let ((?x13 (* ?x12 v)))
+ (let ((?x14 (+ ?x13 u)))
+ (< ?x14 (+ (* (* 2 u) yup_i) (* 2 u)))))))
+(assert
+ (let ((?x12 (* 2 i)))
+(let ((?x13 (* ?x12 v)))
+(let (($x22 (and (= (* (* 2 u) yup_i) (+ ?x13 u)) (ite (< ?x12 u) true (ite (> ?x12 u) false (not reflected))))))
+(let ((?x29 (ite $x22 (- yup_i 1) yup_i)))
+(let ((?x15 (* 2 u)))
+(let ((?x31 (- (* ?x15 ?x29) ?x13)))
+(not (and (<= (- u) ?x31) (<= ?x31 u))))))))))
+(check-sat)

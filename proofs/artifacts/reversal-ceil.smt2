@@ -1,0 +1,49 @@
+; voxline lemma reversal-ceil (2 reversal)
+; claim: ceil policy: the line from q to p is the line from p to q reversed
+; formula: forall u, v, i, reflected, p_odd: Y_ceil(i) + Y'_ceil(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_forward () Int)
+(declare-fun yup_backward () Int)
+(declare-fun reflected () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (<= i u))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x21 (* ?x20 yup_forward)))
+ (<= ?x21 ?x19)))))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (< ?x19 (+ (* (* 2 u) yup_forward) (* 2 u)))))
+(assert
+ (let ((?x33 (+ (* (* 2 (- u i)) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x34 (* ?x20 yup_backward)))
+ (<= ?x34 ?x33)))))
+(assert
+ (let ((?x33 (+ (* (* 2 (- u i)) v) u)))
+ (< ?x33 (+ (* (* 2 u) yup_backward) (* 2 u)))))
+(assert
+ (let (($x9 (not reflected)))
+(let ((?x33 (+ (* (* 2 (- u i)) v) u)))
+(let ((?x20 (* 2 u)))
+(let ((?x34 (* ?x20 yup_backward)))
+(let ((?x41 (ite (and (= ?x34 ?x33) $x9) (- yup_backward 1) yup_backward)))
+(let (($x26 (and (= (* ?x20 yup_forward) (+ (* (* 2 i) v) u)) reflected)))
+(let ((?x28 (ite $x26 (- yup_forward 1) yup_forward)))
+(not (= (+ ?x28 ?x41) v))))))))))
+(check-sat)

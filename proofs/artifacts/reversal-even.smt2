@@ -1,0 +1,51 @@
+; voxline lemma reversal-even (2 reversal)
+; claim: even policy: the line from q to p is the line from p to q reversed
+; formula: forall u, v, i, reflected, p_odd: Y_even(i) + Y'_even(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_forward () Int)
+(declare-fun yup_backward () Int)
+(declare-fun p_odd () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (<= i u))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x21 (* ?x20 yup_forward)))
+ (<= ?x21 ?x19)))))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (< ?x19 (+ (* (* 2 u) yup_forward) (* 2 u)))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x38 (* ?x20 yup_backward)))
+ (<= ?x38 ?x37)))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+ (< ?x37 (+ (* (* 2 u) yup_backward) (* 2 u)))))
+(assert
+ (let ((?x43 (- yup_backward 1)))
+(let (($x47 (xor (xor p_odd (= (mod v 2) 1)) (= (mod ?x43 2) 1))))
+(let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+(let ((?x20 (* 2 u)))
+(let ((?x38 (* ?x20 yup_backward)))
+(let ((?x49 (ite (and (= ?x38 ?x37) (not $x47)) ?x43 yup_backward)))
+(let ((?x26 (- yup_forward 1)))
+(let (($x31 (and (= (* ?x20 yup_forward) (+ (* (* 2 i) v) u)) (not (xor p_odd (= (mod ?x26 2) 1))))))
+(let ((?x32 (ite $x31 ?x26 yup_forward)))
+(not (= (+ ?x32 ?x49) v))))))))))))
+(check-sat)

@@ -1,0 +1,49 @@
+; voxline lemma reversal-symmetric (2 reversal)
+; claim: symmetric policy: the line from q to p is the line from p to q reversed
+; formula: forall u, v, i, reflected, p_odd: Y_symmetric(i) + Y'_symmetric(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun i () Int)
+(declare-fun yup_forward () Int)
+(declare-fun yup_backward () Int)
+(declare-fun reflected () Bool)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= i 0))
+(assert
+ (<= i u))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x21 (* ?x20 yup_forward)))
+ (<= ?x21 ?x19)))))
+(assert
+ (let ((?x19 (+ (* (* 2 i) v) u)))
+ (< ?x19 (+ (* (* 2 u) yup_forward) (* 2 u)))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x38 (* ?x20 yup_backward)))
+ (<= ?x38 ?x37)))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+ (< ?x37 (+ (* (* 2 u) yup_backward) (* 2 u)))))
+(assert
+ (let (($x48 (ite (< (* 2 (- u i)) u) true (ite (> (* 2 (- u i)) u) false (not (not reflected))))))
+(let ((?x37 (+ (* (* 2 (- u i)) v) u)))
+(let ((?x20 (* 2 u)))
+(let ((?x38 (* ?x20 yup_backward)))
+(let ((?x50 (ite (and (= ?x38 ?x37) $x48) (- yup_backward 1) yup_backward)))
+(let (($x30 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected)))))
+(let ((?x32 (ite (and (= (* ?x20 yup_forward) (+ (* (* 2 i) v) u)) $x30) (- yup_forward 1) yup_forward)))
+(not (= (+ ?x32 ?x50) v))))))))))
+(check-sat)

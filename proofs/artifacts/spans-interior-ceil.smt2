@@ -1,0 +1,118 @@
+; voxline lemma spans-interior-ceil (4 span structure)
+; claim: ceil policy: every interior run has length floor(u/v) or ceil(u/v)
+; formula: forall 1 <= k <= v-1: interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)}
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun k () Int)
+(declare-fun c_next () Int)
+(declare-fun c_k () Int)
+(declare-fun f () Int)
+(declare-fun g () Int)
+(declare-fun yup_k_before () Int)
+(declare-fun yup_k_at () Int)
+(declare-fun reflected () Bool)
+(declare-fun yup_next_before () Int)
+(declare-fun yup_next_at () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (>= k 1))
+(assert
+ (<= k (- v 1)))
+(assert
+ (< c_k c_next))
+(assert
+ (let ((?x14 (* v f)))
+ (<= ?x14 u)))
+(assert
+ (< u (+ (* v f) v)))
+(assert
+ (let ((?x18 (* v g)))
+ (<= u ?x18)))
+(assert
+ (< (- (* v g) v) u))
+(assert
+ (>= c_k 1))
+(assert
+ (<= c_k u))
+(assert
+ (let ((?x37 (+ (* (* 2 (- c_k 1)) v) u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x39 (* ?x38 yup_k_before)))
+ (<= ?x39 ?x37)))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- c_k 1)) v) u)))
+ (< ?x37 (+ (* (* 2 u) yup_k_before) (* 2 u)))))
+(assert
+ (let ((?x48 (* 2 c_k)))
+ (let ((?x49 (* ?x48 v)))
+ (let ((?x50 (+ ?x49 u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x51 (* ?x38 yup_k_at)))
+ (<= ?x51 ?x50)))))))
+(assert
+ (let ((?x48 (* 2 c_k)))
+ (let ((?x49 (* ?x48 v)))
+ (let ((?x50 (+ ?x49 u)))
+ (< ?x50 (+ (* (* 2 u) yup_k_at) (* 2 u)))))))
+(assert
+ (let ((?x37 (+ (* (* 2 (- c_k 1)) v) u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x39 (* ?x38 yup_k_before)))
+ (let ((?x46 (ite (and (= ?x39 ?x37) reflected) (- yup_k_before 1) yup_k_before)))
+ (= ?x46 (- k 1)))))))
+(assert
+ (let (($x56 (and (= (* (* 2 u) yup_k_at) (+ (* (* 2 c_k) v) u)) reflected)))
+ (= (ite $x56 (- yup_k_at 1) yup_k_at) k)))
+(assert
+ (>= c_next 1))
+(assert
+ (<= c_next u))
+(assert
+ (let ((?x69 (+ (* (* 2 (- c_next 1)) v) u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x70 (* ?x38 yup_next_before)))
+ (<= ?x70 ?x69)))))
+(assert
+ (let ((?x69 (+ (* (* 2 (- c_next 1)) v) u)))
+ (< ?x69 (+ (* (* 2 u) yup_next_before) (* 2 u)))))
+(assert
+ (let ((?x79 (* 2 c_next)))
+ (let ((?x80 (* ?x79 v)))
+ (let ((?x81 (+ ?x80 u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x82 (* ?x38 yup_next_at)))
+ (<= ?x82 ?x81)))))))
+(assert
+ (let ((?x79 (* 2 c_next)))
+ (let ((?x80 (* ?x79 v)))
+ (let ((?x81 (+ ?x80 u)))
+ (< ?x81 (+ (* (* 2 u) yup_next_at) (* 2 u)))))))
+(assert
+ (let ((?x69 (+ (* (* 2 (- c_next 1)) v) u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x70 (* ?x38 yup_next_before)))
+ (let ((?x77 (ite (and (= ?x70 ?x69) reflected) (- yup_next_before 1) yup_next_before)))
+ (= ?x77 (- (+ k 1) 1)))))))
+(assert
+ (let ((?x64 (+ k 1)))
+ (let ((?x79 (* 2 c_next)))
+ (let ((?x80 (* ?x79 v)))
+ (let ((?x81 (+ ?x80 u)))
+ (let ((?x38 (* 2 u)))
+ (let ((?x82 (* ?x38 yup_next_at)))
+ (let ((?x89 (ite (and (= ?x82 ?x81) reflected) (- yup_next_at 1) yup_next_at)))
+ (= ?x89 ?x64)))))))))
+(assert
+ (not (or (= (- c_next c_k) f) (= (- c_next c_k) g))))
+(check-sat)

@@ -1,0 +1,98 @@
+"""The z3 lemmas: every verdict as expected, and the committed artifacts re-check.
+
+``make test`` reruns every lemma at a small bound and at its committed bound
+(most are unbounded and take well under a second), checks that each committed
+``.smt2`` hashes to its record, and that regenerating it gives the same text.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("z3", reason="the proofs need z3-solver (the proofs extra)")
+
+import z3  # noqa: E402
+from voxline.proofs import registry, runner  # noqa: E402
+
+ARTIFACTS = Path(registry.__file__).parent / "artifacts"
+SMALL_BOUND = 12
+NAMES = [lemma.name for lemma in registry.LEMMAS]
+GROUPS = ("1", "2", "3", "4", "5a", "5b", "5c", "6")
+
+
+def committed(name: str) -> dict:
+    return json.loads((ARTIFACTS / f"{name}.json").read_text(encoding="utf-8"))
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_lemma_holds_at_a_small_bound(name):
+    record, _ = runner.check(registry.BY_NAME[name], SMALL_BOUND)
+    assert record["verdict"] == record["expected"], record
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_lemma_reproduces_its_committed_verdict(name):
+    lemma = registry.BY_NAME[name]
+    old = committed(name)
+    record, _ = runner.check(lemma, old["bound"])
+    assert old["verdict"] == old["expected"] == lemma.expected
+    assert record["verdict"] == old["verdict"]
+    assert record["counterexample"] == old["counterexample"]
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_committed_smt2_is_what_the_record_hashes_and_what_regenerates(name):
+    old = committed(name)
+    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+    assert runner.sha256(text) == old["smt2_sha256"]
+    assert runner.smt2_text(registry.BY_NAME[name], old["bound"]) == text
+
+
+def test_regenerating_twice_in_one_process_gives_the_same_text():
+    lemma = registry.BY_NAME["spans-interior-symmetric"]
+    first = runner.smt2_text(lemma, None)
+    registry.BY_NAME["symmetry"].build(None)  # terms built in between change z3's ids
+    assert runner.smt2_text(lemma, None) == first
+
+
+def test_every_committed_record_says_what_a_citation_needs():
+    on_disk = {p.stem for p in ARTIFACTS.glob("*.json")}
+    assert on_disk == set(NAMES), "artifacts and registry disagree: run `make prove`"
+    for name in NAMES:
+        record = committed(name)
+        assert record["schema"] == runner.SCHEMA
+        assert record["lemma"] == name and record["statement"] and record["formula"]
+        assert record["bounds"] == runner.bound_text(record["bound"])
+        assert record["z3_version"] == z3.get_full_version()
+        assert record["agrees"] is True
+        assert (record["counterexample"] is not None) == (record["expected"] == "sat")
+        assert record["world"], f"{name}: no world-coordinate argument"
+
+
+def test_each_of_the_six_groups_has_an_artifact():
+    groups = {committed(n)["group"].split()[0] for n in NAMES}
+    assert set(GROUPS) <= groups
+
+
+def test_the_symmetry_artifact_says_it_is_unbounded():
+    for name in ("symmetry", "symmetry-middle"):
+        record = committed(name)
+        assert record["bound"] is None and record["bounds"] == "unbounded"
+        assert record["verdict"] == "unsat"
+
+
+def test_the_refuted_naive_span_statement_is_kept_with_its_counterexample():
+    record = committed("spans-naive-symmetric")
+    assert record["verdict"] == "sat" and "REFUTED" in record["statement"]
+    cex = record["counterexample"]
+    from voxline import spec
+
+    u, v = cex["u"], cex["v"]
+    sign = -1 if cex["reflected"] else 1
+    ys = [sign * spec.voxel((0, 0), (u, sign * v), i)[1] for i in range(u + 1)]
+    run = [i for i, y in enumerate(ys) if y == cex["k"]]
+    assert run == list(range(cex["c_k"], cex["c_(k+1)"]))
+    assert len(run) not in (u // v, -(-u // v))
