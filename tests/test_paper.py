@@ -9,6 +9,7 @@ shorter departs the same way.
 
 from __future__ import annotations
 
+import doctest
 import itertools
 from fractions import Fraction
 
@@ -280,3 +281,9 @@ def test_inputs_are_checked_like_everywhere_else():
 def test_degenerate_segments():
     assert paper.line((4, 5, 6), (4, 5, 6)) == [(4, 5, 6)]
     assert paper.line((0, 0, 0), (0, 0, -3)) == [(0, 0, 0), (0, 0, -1), (0, 0, -2), (0, 0, -3)]
+
+
+def test_docstring_examples_hold():
+    result = doctest.testmod(paper, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0
+    assert result.failed == 0

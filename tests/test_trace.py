@@ -7,6 +7,7 @@ z steps at x = 4, 11, 17, 24).
 
 from __future__ import annotations
 
+import doctest
 import subprocess
 import sys
 
@@ -167,3 +168,11 @@ def test_trace_command_rejects_bad_input_in_one_line(args, message):
     assert result.stdout == ""
     assert message in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_docstring_examples_hold():
+    import voxline.trace
+
+    result = doctest.testmod(voxline.trace, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0
+    assert result.failed == 0
