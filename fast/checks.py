@@ -19,7 +19,6 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-
 from voxline.spec.inputs import Point, PointLike, as_integer, as_points, as_policy
 
 INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1

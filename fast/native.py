@@ -10,7 +10,6 @@ Importing this module raises ``ImportError`` when the extension is not built.
 from __future__ import annotations
 
 import numpy as np
-
 from voxline.spec.inputs import Point, PointLike
 
 from . import _native, checks, pure

@@ -19,7 +19,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-
 from voxline.spec.inputs import Point, PointLike
 
 from . import checks
@@ -84,15 +83,17 @@ def batch(
     dtype = np.int32 if checks.arrays_fit_int32(starts, ends) else np.int64
     out = np.empty((starts.shape[1], int(offsets[-1])), dtype=dtype)
     for j, (s, t) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
-        out[:, offsets[j]:offsets[j + 1]] = line_block(tuple(s), tuple(t), int(lengths[j]) - 1, ties)
+        n = int(lengths[j]) - 1
+        out[:, offsets[j]:offsets[j + 1]] = line_block(tuple(s), tuple(t), n, ties)
     return out.T, offsets
 
 
 def lines(
     starts: object, ends: object, *, ties: str = "symmetric"
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Many lines in one call: ``(voxels, offsets)``, line ``j`` is ``voxels[offsets[j]:offsets[j+1]]``.
+    """Many lines in one call: ``(voxels, offsets)``.
 
+    Line ``j`` is ``voxels[offsets[j]:offsets[j + 1]]``.
     ``starts`` and ``ends`` have shape ``(m, D)`` and an integer dtype;
     ``voxels`` has shape ``(total, D)`` (int32 when every coordinate fits,
     else int64) and ``offsets`` has ``m + 1`` int64 entries from 0 to ``total``.
