@@ -19,6 +19,7 @@ $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
 
 run: $(STAMP)
 	$(PY) -m voxline demo
+	$(PY) -m voxline trace 0 0 0 27 11 4 --paper --table
 	$(PY) -m voxline prove --quick --out build/proofs
 	$(PY) -m voxline bench --x 100 --no-python
 
