@@ -153,8 +153,8 @@ def fake_native(bad_kernel: str | None = None, interrupt_after: int | None = Non
                                  build_info=lambda: {"compiler": "fake", "cflags": ""})
 
 
-TINY = ["bench", "--x", "6", "9", "--repeat", "2", "--lines", "300", "--len", "12",
-        "--sample", "8", "--quiet"]
+TINY = ["bench", "--x", "6", "9", "--repeat", "2", "--min-time", "0", "--lines", "300",
+        "--len", "12", "--sample", "8", "--quiet"]
 
 
 def test_a_kernel_with_a_different_checksum_is_reported(monkeypatch, capsys) -> None:

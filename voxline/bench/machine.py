@@ -62,6 +62,7 @@ def machine() -> dict[str, Any]:
         "python": sys.version.split()[0],
         "python_implementation": platform.python_implementation(),
         "numpy": np.__version__,
+        "load_average_at_start": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "native": build_info(),
     }
 
@@ -69,6 +70,8 @@ def machine() -> dict[str, Any]:
 def describe(info: dict[str, Any]) -> str:
     """One line for the text output."""
     native = info["native"]
-    return (f"{info['cpu_model']}, {info['usable_cores']} cores, {info['platform']}; "
+    load = info.get("load_average_at_start")
+    busy = f"; load average {load[0]:.2f}" if load else ""
+    return (f"{info['cpu_model']}, {info['usable_cores']} cores, {info['platform']}{busy}; "
             f"Python {info['python']}, NumPy {info['numpy']}; "
             f"C: {native.get('compiler')} {native.get('cflags')}")

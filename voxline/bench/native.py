@@ -123,7 +123,12 @@ class NativeResult:
         return len(sums) == 1 and None not in sums and stable
 
     def rows(self) -> dict[str, dict[str, float]]:
-        """Per kernel: median/min/max seconds, ns per voxel, x faster than kaufman, x floor."""
+        """Per kernel: median/min/max seconds, ns per voxel, x faster than kaufman, x floor.
+
+        ``logic_ns_per_voxel`` is the kernel's ns/voxel minus floor's: what the
+        line logic costs beyond writing and checksumming the voxels (noisy: a
+        difference of two medians; it can come out slightly negative).
+        """
         s = self.summaries()
         rows = {}
         for kernel, summary in s.items():
@@ -133,13 +138,17 @@ class NativeResult:
                 row["speedup_vs_kaufman"] = s["kaufman"].median / summary.median
             if "floor" in s:
                 row["cost_vs_floor"] = summary.median / s["floor"].median
+                floor_ns = s["floor"].median * 1e9 / max(self.work.voxels, 1)
+                row["logic_ns_per_voxel"] = row["ns_per_voxel"] - floor_ns
             rows[kernel] = row
         return rows
 
 
 def run_native(native: ModuleType, work: Workload, ties: str, repeat: int,
-               progress: Progress, result: NativeResult | None = None) -> NativeResult:
-    """Time every kernel on ``work``, ``repeat`` interleaved rounds.
+               progress: Progress, result: NativeResult | None = None,
+               min_seconds: float = 0.0) -> NativeResult:
+    """Time every kernel on ``work``: ``repeat`` interleaved rounds, more while under
+    ``min_seconds`` (see :func:`voxline.bench.timing.interleaved`).
 
     ``result``, if given, is filled in place (what finished survives a Ctrl-C).
     """
@@ -147,7 +156,7 @@ def run_native(native: ModuleType, work: Workload, ties: str, repeat: int,
     progress.note(f"{work.name}: {work.lines} lines, {work.voxels} voxels, warming up")
     warm_up(native, work, ties)
     candidates = {k: checksum_runner(native, k, work, ties) for k in KERNELS}
-    interleaved(candidates, repeat, progress, work.name, out.rounds)
+    interleaved(candidates, repeat, progress, work.name, out.rounds, min_seconds)
     return out
 
 

@@ -14,8 +14,10 @@ def _fmt(value: float | None, spec: str) -> str:
     return "-" if value is None else format(value, spec)
 
 
-def _rounds_note(done: int, wanted: int) -> str:
-    return "" if done >= wanted else f" [INTERRUPTED: {done} of {wanted} rounds]"
+def _rounds(done: int, wanted: int) -> str:
+    """``N interleaved rounds``, flagged when a Ctrl-C left fewer than asked for."""
+    flag = "" if done >= wanted else f" [INTERRUPTED: {wanted} asked for]"
+    return f"{done} interleaved rounds{flag}"
 
 
 def native_table(result: NativeResult, repeat: int) -> str:
@@ -24,18 +26,20 @@ def native_table(result: NativeResult, repeat: int) -> str:
     rows = result.rows()
     paper = table2.SECONDS.get(w.x) if w.x is not None else None
     head = (f"Native table: {w.name}: {w.lines:,} lines, {w.voxels:,} voxels; "
-            f"{len(w.parts)} call(s) per kernel per round, {repeat} interleaved rounds, "
-            f"ties={result.ties}{_rounds_note(result.rounds.complete_rounds, repeat)}")
+            f"{len(w.parts)} call(s) per kernel per round, "
+            f"{_rounds(result.rounds.complete_rounds, repeat)}, ties={result.ties}")
     lines = [head,
              f"  {'kernel':<9}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"
-             f"{'x kaufman':>11}{'x floor':>9}  |{'paper s':>10}{'paper x kauf':>13}"]
+             f"{'x kaufman':>11}{'x floor':>9}{'logic ns/v':>12}  |{'paper s':>10}"
+             f"{'paper x kauf':>13}"]
     for kernel, row in rows.items():
         p_s = paper.get(kernel) if paper else None
         p_x = paper["kaufman"] / p_s if paper and p_s else None
         lines.append(
             f"  {kernel:<9}{row['median']:>10.5f}{row['min']:>10.5f}{row['max']:>10.5f}"
             f"{row['ns_per_voxel']:>10.3f}{_fmt(row.get('speedup_vs_kaufman'), '.2f'):>11}"
-            f"{_fmt(row.get('cost_vs_floor'), '.2f'):>9}  |{_fmt(p_s, '.2f'):>10}"
+            f"{_fmt(row.get('cost_vs_floor'), '.2f'):>9}"
+            f"{_fmt(row.get('logic_ns_per_voxel'), '.3f'):>12}  |{_fmt(p_s, '.2f'):>10}"
             f"{_fmt(p_x, '.2f'):>13}")
     lines.append(_checksum_line(result))
     if {"kaufman", "spans", "spans2"} <= set(rows):
@@ -45,6 +49,9 @@ def native_table(result: NativeResult, repeat: int) -> str:
         theirs = (f"; paper {ratios['kaufman_over_spans2']:.2f} and "
                   f"{ratios['spans_over_spans2']:.2f}" if ratios else "")
         lines.append(f"  kaufman/spans2 = {ours_k:.2f}, spans/spans2 = {ours_s:.2f}{theirs}")
+    if {"kaufman", "spans2", "floor"} <= set(rows) and rows["spans2"]["logic_ns_per_voxel"] > 0:
+        logic = rows["kaufman"]["logic_ns_per_voxel"] / rows["spans2"]["logic_ns_per_voxel"]
+        lines.append(f"  line logic alone (kernel - floor): kaufman/spans2 = {logic:.2f}")
     return "\n".join(lines)
 
 
@@ -62,8 +69,7 @@ def python_table(py: PythonResult, repeat: int) -> str:
     s = py.sample.summaries()
     base = s.get("voxline.line")
     lines = [f"Python table: {py.count} seeded pyramid lines (x={py.x}, seed {py.seed}), "
-             f"{py.voxels:,} voxels, {repeat} interleaved rounds"
-             f"{_rounds_note(py.sample.complete_rounds, repeat)}",
+             f"{py.voxels:,} voxels, {_rounds(py.sample.complete_rounds, repeat)}",
              f"  {'path':<26}{'us/line':>10}{'min':>10}{'max':>10}{'ns/voxel':>10}"
              f"{'x voxline.line':>15}{'differ':>8}  note"]
     for name, summ in s.items():
@@ -84,8 +90,8 @@ def single_table(py: PythonResult, repeat: int) -> str:
     s = py.single.summaries()
     per = {k: v.median / py.single_calls[k] for k, v in s.items()}
     base = per.get("voxline.line")
-    lines = [f"One 100-voxel line {SINGLE_P} -> {SINGLE_Q}, per call, {repeat} interleaved "
-             f"rounds{_rounds_note(py.single.complete_rounds, repeat)}",
+    lines = [f"One 100-voxel line {SINGLE_P} -> {SINGLE_Q}, per call, "
+             f"{_rounds(py.single.complete_rounds, repeat)}",
              f"  {'path':<26}{'us/call':>10}{'min':>10}{'max':>10}{'x voxline.line':>15}"]
     for name, summ in s.items():
         calls = py.single_calls[name]
@@ -100,7 +106,7 @@ def batch_table(batch: Batch, repeat: int) -> str:
     s = batch.rounds.summaries()
     lines = [f"voxline.lines over the whole pyramid x={batch.x} ({batch.lines:,} lines, "
              f"{batch.voxels:,} voxels) in one call, beside native spans2 (checksum only), "
-             f"{repeat} interleaved rounds{_rounds_note(batch.rounds.complete_rounds, repeat)}",
+             f"{_rounds(batch.rounds.complete_rounds, repeat)}",
              f"  {'path':<16}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"]
     for name, summ in s.items():
         lines.append(f"  {name:<16}{summ.median:>10.4f}{summ.low:>10.4f}{summ.high:>10.4f}"

@@ -66,7 +66,8 @@ _PYTHON = {
 _MACHINE = {
     "type": "object",
     "required": ["cpu_model", "cpu_flags", "logical_cores", "usable_cores", "platform",
-                 "python", "python_implementation", "numpy", "native"],
+                 "python", "python_implementation", "numpy", "load_average_at_start",
+                 "native"],
     "properties": {"native": {"type": "object", "required": ["compiler", "cflags"]}},
 }
 
@@ -90,7 +91,7 @@ SCHEMA: dict[str, Any] = {
         "command": {"type": "array", "items": _STR},
         "interrupted": {"type": ["string", "null"]},
         "settings": {"type": "object",
-                     "required": ["x", "repeat", "ties", "seed", "random_lines", "len",
+                     "required": ["x", "repeat", "min_time", "ties", "seed", "random_lines", "len",
                                   "sample", "chunk_lines", "python", "callgrind_x"]},
         "machine": _MACHINE,
         "paper_table2": {"type": "object", "required": ["seconds", "machine", "names"]},

@@ -36,6 +36,8 @@ class Settings:
 
     xs: tuple[int, ...] = (100, 200)
     repeat: int = 5
+    #: native tables get extra rounds until they have run this long (seconds)
+    min_seconds: float = 2.0
     ties: str = "symmetric"
     seed: int = 2026
     random_lines: int = 100_000
@@ -47,7 +49,8 @@ class Settings:
     callgrind_x: int | None = None
 
     def as_dict(self) -> dict[str, Any]:
-        return {"x": list(self.xs), "repeat": self.repeat, "ties": self.ties,
+        return {"x": list(self.xs), "repeat": self.repeat, "min_time": self.min_seconds,
+                "ties": self.ties,
                 "seed": self.seed, "random_lines": self.random_lines, "len": self.max_len,
                 "sample": self.sample, "chunk_lines": self.chunk_lines,
                 "python": self.python, "callgrind_x": self.callgrind_x}
@@ -89,11 +92,11 @@ def _native_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: 
         work = nat.pyramid_workload(x, s.chunk_lines)
         result = nat.NativeResult(work, s.ties, Rounds(nat.KERNELS))
         bench.native.append(result)
-        nat.run_native(mod, work, s.ties, s.repeat, progress, result)
+        nat.run_native(mod, work, s.ties, s.repeat, progress, result, s.min_seconds)
         emit("native", bench)
     work = nat.random_workload(s.random_lines, s.max_len, s.seed)
     bench.random = nat.NativeResult(work, s.ties, Rounds(nat.KERNELS))
-    nat.run_native(mod, work, s.ties, s.repeat, progress, bench.random)
+    nat.run_native(mod, work, s.ties, s.repeat, progress, bench.random, s.min_seconds)
     emit("random", bench)
 
 
@@ -119,7 +122,7 @@ def _batch_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: E
     candidates = {"voxline.lines": runner,
                   "native spans2": nat.checksum_runner(mod, "spans2", work, bench.settings.ties)}
     interleaved(candidates, bench.settings.repeat, progress, f"voxline.lines x={x}",
-                bench.batch.rounds)
+                bench.batch.rounds, bench.settings.min_seconds)
     emit("batch", bench)
 
 

@@ -80,9 +80,19 @@ class Rounds:
         return min((len(self.seconds.get(k, ())) for k in self.order), default=0)
 
 
+#: The most rounds ``min_seconds`` may add.
+MAX_ROUNDS = 100
+
+
 def interleaved(candidates: Mapping[str, Callable[[], Any]], repeat: int,
-                progress: Progress, label: str, rounds: Rounds | None = None) -> Rounds:
+                progress: Progress, label: str, rounds: Rounds | None = None,
+                min_seconds: float = 0.0) -> Rounds:
     """Run every candidate ``repeat`` times, interleaved, timing each call.
+
+    Quick tables get more rounds: after ``repeat`` rounds, rounds continue
+    while the table has run for less than ``min_seconds`` (at most
+    :data:`MAX_ROUNDS` rounds), so a median is not taken over a few
+    milliseconds of a noisy machine.
 
     Returns the raw seconds per candidate and the value each candidate returned
     in its first round (``results``; the checksums of the native table), and
@@ -93,9 +103,11 @@ def interleaved(candidates: Mapping[str, Callable[[], Any]], repeat: int,
     if repeat < 1:
         raise ValueError(f"repeat must be a positive integer, got {repeat}")
     out = rounds if rounds is not None else Rounds(tuple(candidates))
-    for r in range(repeat):
+    began = time.perf_counter()
+    r = 0
+    while r < repeat or (time.perf_counter() - began < min_seconds and r < MAX_ROUNDS):
         for name, func in candidates.items():
-            progress.note(f"{label}: round {r + 1}/{repeat}, {name}")
+            progress.note(f"{label}: round {r + 1}, {name}")
             start = time.perf_counter()
             value = func()
             elapsed = time.perf_counter() - start
@@ -104,4 +116,5 @@ def interleaved(candidates: Mapping[str, Callable[[], Any]], repeat: int,
                 out.results[name] = value
             elif out.results.get(name) != value:
                 out.unstable.add(name)
+        r += 1
     return out

@@ -31,6 +31,9 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="pyramid sizes (default: 100 200; the paper's: 100 500 1000)")
     parser.add_argument("--repeat", type=int, default=5,
                         help="interleaved rounds per table (default 5, at least 1)")
+    parser.add_argument("--min-time", type=float, default=2.0, dest="min_seconds",
+                        metavar="SECONDS", help="native tables: add rounds (up to 100) until "
+                        "the table has run this long (default 2.0)")
     parser.add_argument("--ties", default="symmetric", metavar="POLICY",
                         help=f"tie policy, one of: {', '.join(TIES)} (default: symmetric)")
     parser.add_argument("--len", type=int, default=100, dest="max_len",
@@ -58,6 +61,8 @@ def _check(args: argparse.Namespace) -> None:
                              ("--lines", args.random_lines, 1), ("--sample", args.sample, 1)):
         if value < low:
             raise UsageError(f"{name} must be an integer >= {low}, got {value}")
+    if not 0 <= args.min_seconds <= 3600:
+        raise UsageError(f"--min-time must be in 0..3600 seconds, got {args.min_seconds}")
     if args.callgrind_x is not None and not 1 <= args.callgrind_x <= 1000:
         raise UsageError(f"--callgrind must be an integer in 1..1000, got {args.callgrind_x}")
     if args.callgrind_x is not None and shutil.which("valgrind") is None:
@@ -117,7 +122,8 @@ def run(args: argparse.Namespace) -> int:
     from voxline.bench import record, report, suite, targets
     from voxline.bench.timing import Progress
 
-    settings = suite.Settings(xs=tuple(args.x), repeat=args.repeat, ties=args.ties,
+    settings = suite.Settings(xs=tuple(args.x), repeat=args.repeat,
+                              min_seconds=args.min_seconds, ties=args.ties,
                               seed=args.seed, random_lines=args.random_lines,
                               max_len=args.max_len, sample=args.sample,
                               python=not args.no_python, callgrind_x=args.callgrind_x)
