@@ -71,7 +71,8 @@ def header(trace: Trace) -> list[str]:
     else:
         shapes = f"m = {f.m}: S = {'0' * f.m}1, D = {'0' * (f.m - 1)}1"
     return [
-        f"{trace.source}: {f.p} -> {f.q}, {len(trace.voxels)} voxels",
+        f"{trace.source}: {f.p} -> {f.q}, {len(trace.voxels)} "
+        + ("voxel" if len(trace.voxels) == 1 else "voxels"),
         roles,
         f"u = {f.u}, v = {f.v}, t = {f.t}, {shapes}",
         "moves: 0 = driving axis only, 1 = also the first minor axis, "
@@ -120,13 +121,14 @@ def departure(trace: Trace) -> list[str]:
     if len(trace.voxels) != n + 1 or trace.voxels[-1] != f.q:
         return [f"not a line from p to q: {len(trace.voxels)} voxels (expected {n + 1}), "
                 f"last {trace.voxels[-1]}"]
+    if n == 0:
+        return []
     want = spec.line(f.p, f.q)
     differ = sum(a != b for a, b in zip(trace.voxels, want, strict=True))
-    far = max(
+    distance, i, k = max(
         (abs(v[k] - (f.p[k] + Fraction(i * (f.q[k] - f.p[k]), n))), i, k)
         for i, v in enumerate(trace.voxels) for k in range(3)
-    ) if n else (Fraction(0), 0, 0)
-    distance, i, k = far
+    )
     return [
         f"differs from the spec line (ties=symmetric) at {differ} of {n + 1} voxels",
         f"farthest coordinate from the segment: {AXIS_NAMES[k]} of voxel {i}, "
@@ -152,11 +154,11 @@ def run(args: argparse.Namespace) -> int:
             trace = spec_trace(p, q, ties="symmetric" if args.ties is None else args.ties)
         except ValueError as exc:
             raise UsageError(str(exc)) from None
-    lines = [*header(trace), "", *span_rows(trace), "", f"spans: {trace.labels}",
-             f"moves: {trace.codes}"]
+    lines = [*header(trace), "", *span_rows(trace), "",
+             f"spans: {trace.labels or '(none)'}", f"moves: {trace.codes or '(none)'}"]
     if args.table and trace.spans:
         lines += ["", "Table 1 layout:", *table_rows(trace)]
-    if args.paper:
+    if args.paper and trace.frame.u:
         lines += ["", *departure(trace)]
     lines += [f"note: {note}" for note in trace.notes]
     print("\n".join(lines))
