@@ -53,6 +53,12 @@ made here (each one forced by Table 1 or by the declarations):
 8. The worked example "the line ((0,0,0) (21,11,4))" has ``u = 27``, as the
    next line and Table 1 say (27 moves: five ``S`` of 3 and six ``D`` of 2).
 
+Not a typo: the increments ``io = j-i``, ``ih = j``, ``iv = k-i`` are not
+doubled although ``d`` starts at ``2*j-i``. Together they make span ``s`` (from
+2 on) a ``D`` exactly when ``floor(s*j/i)`` grows, and give it a ``2`` exactly
+when ``floor(s*k/i)`` grows. Doubled increments also reproduce Table 1 but
+miss ``q`` for many reduced slopes.
+
 What the paper does not say, and what this module does there:
 
 - The paper assumes "reduced slopes", ``gcd(u, v) == gcd(v, t) == 1``, and
