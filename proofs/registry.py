@@ -29,6 +29,9 @@ QUICK: tuple[str, ...] = (
     "spans-naive-symmetric",
     "spans-interior-symmetric",
     "kaufman-step-symmetric",
+    "fast-span-step-symmetric",
+    "fast-double-step",
+    "fast-mirror-symmetric",
     "paper-not-nearest",
 )
 

@@ -1,0 +1,65 @@
+; voxline lemma fast-double-step (5b fast span step)
+; claim: Rokne's double step: from S(y), fast.spans.double_step returns states satisfying S(y+1) and S(y+2) (every policy: the state does not depend on it)
+; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q  =>  S(y+1), S(y+2) for double_step(q, rem, increments)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun y () Int)
+(declare-fun q () Int)
+(declare-fun rem () Int)
+(declare-fun r () Int)
+(declare-fun a () Int)
+(declare-fun r2 () Int)
+(declare-fun a2 () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (<= v (- u 1)))
+(assert
+ (>= y 0))
+(assert
+ (<= y (- v 1)))
+(assert
+ (let (($x33 (= rem (- (* (+ (* 2 y) 1) u) (* (* 2 v) q)))))
+ (let ((?x26 (* (+ (* 2 y) 1) u)))
+ (and (<= (* (* 2 v) q) ?x26) (< ?x26 (+ (* (* 2 v) q) (* 2 v))) $x33))))
+(assert
+ (= u (+ (* v a) r)))
+(assert
+ (>= r 0))
+(assert
+ (< r v))
+(assert
+ (let ((?x44 (* 2 u)))
+ (= ?x44 (+ (* v a2) r2))))
+(assert
+ (>= r2 0))
+(assert
+ (< r2 v))
+(assert
+ (let ((?x61 (+ q a2)))
+(let ((?x27 (* 2 v)))
+(let ((?x51 (* 2 r2)))
+(let ((?x59 (+ rem ?x51)))
+(let (($x60 (>= ?x59 ?x27)))
+(let ((?x81 (* ?x27 (ite $x60 (+ ?x61 1) ?x61))))
+(let ((?x80 (* (+ (* 2 (+ y 2)) 1) u)))
+(let (($x87 (and (<= ?x81 ?x80) (< ?x80 (+ ?x81 ?x27)) (= (ite $x60 (- ?x59 ?x27) ?x59) (- ?x80 ?x81)))))
+(let ((?x54 (+ q a)))
+(let ((?x50 (* 2 r)))
+(let ((?x52 (+ rem ?x50)))
+(let (($x53 (>= ?x52 ?x27)))
+(let ((?x70 (* ?x27 (ite $x53 (+ ?x54 1) ?x54))))
+(let ((?x69 (* (+ (* 2 (+ y 1)) 1) u)))
+(let (($x76 (and (<= ?x70 ?x69) (< ?x69 (+ ?x70 ?x27)) (= (ite $x53 (- ?x52 ?x27) ?x52) (- ?x69 ?x70)))))
+(not (and $x76 $x87))))))))))))))))))
+(check-sat)

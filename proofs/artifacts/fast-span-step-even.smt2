@@ -1,0 +1,112 @@
+; voxline lemma fast-span-step-even (5b fast span step)
+; claim: even policy: from invariant S(y), fast.spans.change_point gives the spec's change point c_y and span_step gives S(y+1); first_state gives S(0)
+; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v  =>  Y(c-1) = y, Y(c) = y+1 for c = change_point(q, rem, tie_up(y)); S(y+1) for span_step(q, rem, a, b, 2v); S(0) for (u div 2v, u mod 2v)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun y () Int)
+(declare-fun q () Int)
+(declare-fun rem () Int)
+(declare-fun r () Int)
+(declare-fun a () Int)
+(declare-fun r2 () Int)
+(declare-fun a2 () Int)
+(declare-fun p_odd () Bool)
+(declare-fun yup_c_before () Int)
+(declare-fun yup_c_at () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (<= v (- u 1)))
+(assert
+ (>= y 0))
+(assert
+ (<= y (- v 1)))
+(assert
+ (let (($x33 (= rem (- (* (+ (* 2 y) 1) u) (* (* 2 v) q)))))
+ (let ((?x26 (* (+ (* 2 y) 1) u)))
+ (and (<= (* (* 2 v) q) ?x26) (< ?x26 (+ (* (* 2 v) q) (* 2 v))) $x33))))
+(assert
+ (= u (+ (* v a) r)))
+(assert
+ (>= r 0))
+(assert
+ (< r v))
+(assert
+ (let ((?x44 (* 2 u)))
+ (= ?x44 (+ (* v a2) r2))))
+(assert
+ (>= r2 0))
+(assert
+ (< r2 v))
+(assert
+ (let ((?x64 (+ q 1)))
+ (let ((?x65 (ite (= (mod (+ (ite p_odd 1 0) y) 2) 1) q ?x64)))
+ (let (($x63 (= rem 0)))
+ (let ((?x66 (ite $x63 ?x65 ?x64)))
+ (let ((?x71 (+ (* (* 2 (- ?x66 1)) v) u)))
+ (let ((?x44 (* 2 u)))
+ (let ((?x72 (* ?x44 yup_c_before)))
+ (<= ?x72 ?x71)))))))))
+(assert
+ (let ((?x64 (+ q 1)))
+ (let ((?x65 (ite (= (mod (+ (ite p_odd 1 0) y) 2) 1) q ?x64)))
+ (let (($x63 (= rem 0)))
+ (let ((?x66 (ite $x63 ?x65 ?x64)))
+ (let ((?x71 (+ (* (* 2 (- ?x66 1)) v) u)))
+ (< ?x71 (+ (* (* 2 u) yup_c_before) (* 2 u)))))))))
+(assert
+ (let ((?x64 (+ q 1)))
+ (let ((?x65 (ite (= (mod (+ (ite p_odd 1 0) y) 2) 1) q ?x64)))
+ (let (($x63 (= rem 0)))
+ (let ((?x66 (ite $x63 ?x65 ?x64)))
+ (let ((?x87 (+ (* (* 2 ?x66) v) u)))
+ (let ((?x44 (* 2 u)))
+ (let ((?x88 (* ?x44 yup_c_at)))
+ (<= ?x88 ?x87)))))))))
+(assert
+ (let ((?x64 (+ q 1)))
+ (let ((?x65 (ite (= (mod (+ (ite p_odd 1 0) y) 2) 1) q ?x64)))
+ (let (($x63 (= rem 0)))
+ (let ((?x66 (ite $x63 ?x65 ?x64)))
+ (let ((?x87 (+ (* (* 2 ?x66) v) u)))
+ (< ?x87 (+ (* (* 2 u) yup_c_at) (* 2 u)))))))))
+(assert
+ (let ((?x54 (+ q a)))
+(let ((?x27 (* 2 v)))
+(let ((?x50 (* 2 r)))
+(let ((?x52 (+ rem ?x50)))
+(let (($x53 (>= ?x52 ?x27)))
+(let ((?x121 (* ?x27 (ite $x53 (+ ?x54 1) ?x54))))
+(let ((?x120 (* (+ (* 2 (+ y 1)) 1) u)))
+(let (($x127 (and (<= ?x121 ?x120) (< ?x120 (+ ?x121 ?x27)) (= (ite $x53 (- ?x52 ?x27) ?x52) (- ?x120 ?x121)))))
+(let ((?x103 (+ y 1)))
+(let ((?x93 (- yup_c_at 1)))
+(let ((?x64 (+ q 1)))
+(let ((?x65 (ite (= (mod (+ (ite p_odd 1 0) y) 2) 1) q ?x64)))
+(let (($x63 (= rem 0)))
+(let ((?x66 (ite $x63 ?x65 ?x64)))
+(let ((?x87 (+ (* (* 2 ?x66) v) u)))
+(let ((?x44 (* 2 u)))
+(let ((?x88 (* ?x44 yup_c_at)))
+(let ((?x99 (ite (and (= ?x88 ?x87) (not (xor p_odd (= (mod ?x93 2) 1)))) ?x93 yup_c_at)))
+(let ((?x77 (- yup_c_before 1)))
+(let ((?x71 (+ (* (* 2 (- ?x66 1)) v) u)))
+(let ((?x72 (* ?x44 yup_c_before)))
+(let ((?x83 (ite (and (= ?x72 ?x71) (not (xor p_odd (= (mod ?x77 2) 1)))) ?x77 yup_c_before)))
+(let ((?x107 (mod u ?x27)))
+(let (($x116 (= ?x107 (- (* (+ (* 2 0) 1) u) (* ?x27 (div u ?x27))))))
+(let ((?x110 (* (+ (* 2 0) 1) u)))
+(let (($x117 (and (<= (* ?x27 (div u ?x27)) ?x110) (< ?x110 (+ (* ?x27 (div u ?x27)) ?x27)) $x116)))
+(let (($x128 (and $x117 (and (>= ?x66 1) (<= ?x66 u) (= ?x83 y) (= ?x99 ?x103)) $x127)))
+(not $x128)))))))))))))))))))))))))))))
+(check-sat)

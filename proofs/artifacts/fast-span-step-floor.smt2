@@ -1,0 +1,105 @@
+; voxline lemma fast-span-step-floor (5b fast span step)
+; claim: floor policy: from invariant S(y), fast.spans.change_point gives the spec's change point c_y and span_step gives S(y+1); first_state gives S(0)
+; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v  =>  Y(c-1) = y, Y(c) = y+1 for c = change_point(q, rem, tie_up(y)); S(y+1) for span_step(q, rem, a, b, 2v); S(0) for (u div 2v, u mod 2v)
+; bound: unbounded
+; expected: unsat (no counterexample: the claim holds)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun y () Int)
+(declare-fun q () Int)
+(declare-fun rem () Int)
+(declare-fun r () Int)
+(declare-fun a () Int)
+(declare-fun r2 () Int)
+(declare-fun a2 () Int)
+(declare-fun reflected () Bool)
+(declare-fun yup_c_before () Int)
+(declare-fun yup_c_at () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (<= v (- u 1)))
+(assert
+ (>= y 0))
+(assert
+ (<= y (- v 1)))
+(assert
+ (let (($x33 (= rem (- (* (+ (* 2 y) 1) u) (* (* 2 v) q)))))
+ (let ((?x26 (* (+ (* 2 y) 1) u)))
+ (and (<= (* (* 2 v) q) ?x26) (< ?x26 (+ (* (* 2 v) q) (* 2 v))) $x33))))
+(assert
+ (= u (+ (* v a) r)))
+(assert
+ (>= r 0))
+(assert
+ (< r v))
+(assert
+ (let ((?x44 (* 2 u)))
+ (= ?x44 (+ (* v a2) r2))))
+(assert
+ (>= r2 0))
+(assert
+ (< r2 v))
+(assert
+ (let ((?x60 (+ q 1)))
+ (let (($x59 (= rem 0)))
+ (let ((?x62 (ite $x59 (ite reflected q ?x60) ?x60)))
+ (let ((?x67 (+ (* (* 2 (- ?x62 1)) v) u)))
+ (let ((?x44 (* 2 u)))
+ (let ((?x68 (* ?x44 yup_c_before)))
+ (<= ?x68 ?x67))))))))
+(assert
+ (let ((?x60 (+ q 1)))
+ (let (($x59 (= rem 0)))
+ (let ((?x62 (ite $x59 (ite reflected q ?x60) ?x60)))
+ (let ((?x67 (+ (* (* 2 (- ?x62 1)) v) u)))
+ (< ?x67 (+ (* (* 2 u) yup_c_before) (* 2 u))))))))
+(assert
+ (let ((?x60 (+ q 1)))
+ (let (($x59 (= rem 0)))
+ (let ((?x62 (ite $x59 (ite reflected q ?x60) ?x60)))
+ (let ((?x80 (+ (* (* 2 ?x62) v) u)))
+ (let ((?x44 (* 2 u)))
+ (let ((?x81 (* ?x44 yup_c_at)))
+ (<= ?x81 ?x80))))))))
+(assert
+ (let ((?x60 (+ q 1)))
+ (let (($x59 (= rem 0)))
+ (let ((?x62 (ite $x59 (ite reflected q ?x60) ?x60)))
+ (let ((?x80 (+ (* (* 2 ?x62) v) u)))
+ (< ?x80 (+ (* (* 2 u) yup_c_at) (* 2 u))))))))
+(assert
+ (let ((?x54 (+ q a)))
+(let ((?x27 (* 2 v)))
+(let ((?x50 (* 2 r)))
+(let ((?x52 (+ rem ?x50)))
+(let (($x53 (>= ?x52 ?x27)))
+(let ((?x110 (* ?x27 (ite $x53 (+ ?x54 1) ?x54))))
+(let ((?x109 (* (+ (* 2 (+ y 1)) 1) u)))
+(let (($x116 (and (<= ?x110 ?x109) (< ?x109 (+ ?x110 ?x27)) (= (ite $x53 (- ?x52 ?x27) ?x52) (- ?x109 ?x110)))))
+(let ((?x92 (+ y 1)))
+(let (($x74 (not reflected)))
+(let ((?x60 (+ q 1)))
+(let (($x59 (= rem 0)))
+(let ((?x62 (ite $x59 (ite reflected q ?x60) ?x60)))
+(let ((?x80 (+ (* (* 2 ?x62) v) u)))
+(let ((?x44 (* 2 u)))
+(let ((?x81 (* ?x44 yup_c_at)))
+(let (($x93 (= (ite (and (= ?x81 ?x80) $x74) (- yup_c_at 1) yup_c_at) ?x92)))
+(let ((?x67 (+ (* (* 2 (- ?x62 1)) v) u)))
+(let ((?x68 (* ?x44 yup_c_before)))
+(let (($x91 (= (ite (and (= ?x68 ?x67) $x74) (- yup_c_before 1) yup_c_before) y)))
+(let ((?x96 (mod u ?x27)))
+(let (($x105 (= ?x96 (- (* (+ (* 2 0) 1) u) (* ?x27 (div u ?x27))))))
+(let ((?x99 (* (+ (* 2 0) 1) u)))
+(let (($x106 (and (<= (* ?x27 (div u ?x27)) ?x99) (< ?x99 (+ (* ?x27 (div u ?x27)) ?x27)) $x105)))
+(not (and $x106 (and (>= ?x62 1) (<= ?x62 u) $x91 $x93) $x116)))))))))))))))))))))))))))
+(check-sat)
