@@ -110,6 +110,6 @@ def assert_conforms(func: Callable[[Any, Any], Any], *, ties: str = "symmetric",
     options = Options(ties=as_policy(ties), dim=dim, modes=("vectors", "fuzz"),
                       examples=examples, max_coord=max_coord)
     name = getattr(func, "__qualname__", repr(func))
-    result = Check(FunctionTarget(func, name, dim=dim), options).run()
+    result = Check(FunctionTarget(func, name), options).run()
     if result.verdict != "conforms":
         raise AssertionError(describe_failure(result))

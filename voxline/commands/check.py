@@ -26,6 +26,8 @@ HELP = ("check an implementation against the spec (vectors, fuzzing, exhaustive)
         "project implementation (spec, reference, fast, fast-pure, paper)")
 MODE_CHOICES = ("vectors", "fuzz", "exhaustive", "all")
 EXIT = {"conforms": 0, "nonconforming": 1, "error": 2}
+#: the exhaustive cube of --own (kept small so the table takes seconds; --cube widens it)
+OWN_CUBE = {2: 2, 3: 1}
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -49,7 +51,7 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="per-request timeout for child-process targets (default 5)")
     parser.add_argument("--cube", default=None, metavar="R",
                         help="exhaustive mode checks every segment in [-R, R]^D "
-                        "(default R = 2 in 3D, 4 in 2D)")
+                        "(default R = 2 in 3D, 4 in 2D; with --own 1 and 2)")
     parser.add_argument("--json", type=Path, default=None, metavar="FILE",
                         help="also write the report as JSON to FILE")
 
@@ -90,7 +92,8 @@ def options_from(args: argparse.Namespace) -> Any:
         max_coord=_integer(args.max_coord, "--max-coord", 1),
         examples=_integer(args.examples, "--examples", 1),
         timeout=_seconds(args.timeout),
-        cube=None if args.cube is None else _integer(args.cube, "--cube", 0),
+        cube=_integer(args.cube, "--cube", 0) if args.cube is not None else (
+            OWN_CUBE[int(args.dim)] if args.own else None),
         progress=True,
     )
 

@@ -60,13 +60,18 @@ class Mismatch:
 
     def size(self) -> tuple[Any, ...]:
         """Smaller is simpler: fewer voxels, then smaller coordinates."""
-        coords = [abs(c) for c in (*self.p, *self.q)]
-        return geometry.steps(self.p, self.q), max(coords), sum(coords), self.p, self.q
+        return _size(self.p, self.q)
+
+
+def _size(p: Point, q: Point) -> tuple[Any, ...]:
+    """Smaller is simpler: fewer voxels, then smaller coordinates."""
+    coords = [abs(c) for c in (*p, *q)]
+    return geometry.steps(p, q), max(coords), sum(coords), p, q
 
 
 @dataclass(frozen=True)
 class Violation:
-    """The first answer that breaks a property, at voxel ``index``."""
+    """An answer that breaks a property, first at voxel ``index``."""
 
     p: Point
     q: Point
@@ -77,15 +82,19 @@ class Violation:
 
 @dataclass
 class Property:
-    """How many answers a property was checked on, and the first that broke it."""
+    """How many answers a property was checked on, and the simplest one that broke it."""
 
     checked: int = 0
     violation: Violation | None = None
 
     def see(self, index: int | None, make: Any) -> None:
         self.checked += 1
-        if index is not None and self.violation is None:
-            self.violation = make(index)
+        if index is None:
+            return
+        found = make(index)
+        if self.violation is None or _size(found.p, found.q) < _size(
+                self.violation.p, self.violation.q):
+            self.violation = found
 
     @property
     def holds(self) -> bool | None:
@@ -112,7 +121,10 @@ class Result:
     options: Options
     scope: tuple[str, ...]
     mismatches: dict[str, Mismatch | None]
+    #: True when the target computes one line per policy (the project's own)
+    policy_aware: bool = False
     compared: Counter[str] = field(default_factory=Counter)
+    differing: Counter[str] = field(default_factory=Counter)
     nearest: Property = field(default_factory=Property)
     properties: dict[str, Property] = field(
         default_factory=lambda: {name: Property() for name in PROPERTIES})
@@ -160,7 +172,8 @@ class Check:
         else:
             raise ValueError(f"{target.label} does not support ties={options.ties!r}; "
                              f"it supports {', '.join(target.policies)}")
-        self.result = Result(target.label, options, scope, dict.fromkeys(scope))
+        self.result = Result(target.label, options, scope, dict.fromkeys(scope),
+                             policy_aware=target.policy_aware)
         self._answers: dict[tuple[Point, Point, str | None], Answer | str] = {}
         self._outcomes: dict[tuple[Point, Point], dict[str, bool | None]] = {}
         self._stopped = False
@@ -246,6 +259,7 @@ class Check:
             index = geometry.first_difference(want[t], got)
             outcome[t] = index is None
             if index is not None:
+                self.result.differing[t] += 1
                 self._keep(Mismatch(t, p, q, want[t], got, index))
         self._outcomes[(p, q)] = outcome
         self.result.cases[mode] += 1

@@ -111,11 +111,14 @@ def text(r: Result) -> str:
         m = r.mismatches[t]
         status = "conforms" if m is None and r.compared[t] else (
             "no line compared" if m is None else "does not conform")
-        out.append(f"{t:<11} {status} ({r.compared[t]} lines)")
+        differ = f", {r.differing[t]} differ" if r.differing[t] else ""
+        out.append(f"{t:<11} {status} ({r.compared[t]} lines{differ})")
         if m is not None:
             out.extend(mismatch_lines(m, indent=" " * 12))
     out.append("")
     out.append(f"{'nearest':<21} {_nearest_text(r.nearest)}")
+    if r.policy_aware:
+        out.append(f"properties of its ties={r.scope[0]} lines:")
     for name, prop in r.properties.items():
         out.append(f"{name:<21} {_property_text(prop)}")
     out.extend(f"note: {note}" for note in r.notes)

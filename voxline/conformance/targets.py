@@ -65,16 +65,19 @@ class FunctionTarget(Target):
     """An in-process callable: ``func(p, q)``, or ``func(p, q, ties)`` if policy-aware."""
 
     def __init__(self, func: Callable[..., Any], label: str, *,
-                 policies: tuple[str, ...] = (), dim: int = 3) -> None:
+                 policies: tuple[str, ...] = (), normalized: bool = False) -> None:
         self._func = func
         self.label = label
         self.policy_aware = bool(policies)
         self.policies = policies or TIES
-        self._dim = dim
+        #: True when ``func`` already returns a list of tuples of ``int``
+        self._normalized = normalized
 
     def line(self, p: Point, q: Point, ties: str) -> Answer:
         try:
             result = self._func(p, q, ties) if self.policy_aware else self._func(p, q)
+            if self._normalized:
+                return result  # type: ignore[no-any-return]
             if hasattr(result, "tolist"):
                 result = result.tolist()
             return [tuple(int(c) for c in v) for v in result]
@@ -144,7 +147,7 @@ def own_target(name: str) -> Target:
             f"TARGET must be {KINDS} or one of {', '.join(impls)}, got {name!r}"
         )
     impl = impls[name]
-    return FunctionTarget(impl.line, name, policies=impl.policies)
+    return FunctionTarget(impl.line, name, policies=impl.policies, normalized=True)
 
 
 def parse_target(text: str, *, dim: int, timeout: float) -> Target:
