@@ -1,0 +1,169 @@
+"""The C kernels one by one: each line kernel equals spec, ``floor`` writes the floor, ``workload``.
+
+These tests need the extension: they skip without it, or fail when
+``VOXLINE_REQUIRE_NATIVE=1`` (``make test``).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+from hypothesis import example, given
+from hypothesis import strategies as st
+from voxline.spec import TIES
+
+from tests.fast_paths import REQUIRE_NATIVE, native_module
+from voxline import spec
+
+LINE_KERNELS = ("kaufman", "spans", "spans2")
+INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
+
+
+@pytest.fixture(scope="module")
+def native():
+    return native_module()
+
+
+def kernel_line(native, kernel, p, q, ties):
+    n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+    out = np.full((len(p), n + 1), -7, dtype=np.int32)
+    native.fill(kernel, tuple(p), tuple(q), ties, out)
+    return [tuple(v) for v in out.T.tolist()]
+
+
+@st.composite
+def int32_segments(draw, max_len=80):
+    """Segments with D = 2 or 3 whose coordinates stay in int32, some at its very edges."""
+    dim = draw(st.integers(2, 3))
+    edge = st.sampled_from([0, INT32_MIN, INT32_MAX]) | st.integers(INT32_MIN, INT32_MAX)
+    p = [draw(edge) for _ in range(dim)]
+    q = [draw(st.integers(max(INT32_MIN, a - max_len), min(INT32_MAX, a + max_len)))
+         for a in p]
+    if draw(st.booleans()):
+        q[1] = p[1] + (q[0] - p[0]) * draw(st.sampled_from([1, -1]))  # a second driving axis
+        q[1] = max(INT32_MIN, min(INT32_MAX, q[1]))
+    return tuple(p), tuple(q)
+
+
+def test_the_kernels_are_the_contract(native):
+    assert native.KERNELS == ("kaufman", "spans", "spans2", "floor")
+    assert native.TIES == TIES
+
+
+@pytest.mark.parametrize("kernel", LINE_KERNELS)
+@given(int32_segments(), st.sampled_from(TIES))
+@example(((0, 0, 0), (27, 11, 4)), "symmetric")
+@example(((0, 0, 0), (6, 3, 1)), "symmetric")
+@example(((INT32_MAX, INT32_MIN, 0), (INT32_MAX - 6, INT32_MIN + 3, -1)), "even")
+@example(((INT32_MIN, INT32_MAX), (INT32_MIN + 10, INT32_MAX - 5)), "floor")
+def test_every_line_kernel_equals_spec(native, kernel, segment, ties):
+    p, q = segment
+    assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
+
+
+@pytest.mark.parametrize("kernel", LINE_KERNELS)
+@pytest.mark.parametrize("ties", TIES)
+def test_every_line_kernel_equals_spec_on_long_lines(native, kernel, ties):
+    for p, q in [((0, 0, 0), (3001, -1500, 999)), ((5, -5), (-2000, 1000)),
+                 ((0, 0, 0), (2048, 1024, 512)), ((1, 2, 3), (1, 2 + 4000, 3 - 2000))]:
+        assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
+
+
+def test_the_floor_kernel_writes_an_iota_and_constants(native):
+    n = 9
+    out = np.zeros((3, n + 1), dtype=np.int32)
+    native.fill("floor", (5, 6, 7), (-4, 0, 7), "symmetric", out)
+    assert out.tolist() == [list(range(5, -5, -1)), [6] * (n + 1), [7] * (n + 1)]
+
+
+def reference_checksum(voxels: np.ndarray, offsets: np.ndarray) -> int:
+    """The checksum formula of ``_native.pyi``, in NumPy over ``lines`` output."""
+    total = 0
+    for j in range(len(offsets) - 1):
+        block = voxels[offsets[j]:offsets[j + 1]].astype(np.int64) % 2**32  # (n + 1, D)
+        i = np.arange(len(block), dtype=np.uint64)[:, None]
+        k = np.arange(block.shape[1], dtype=np.uint64)[None, :]
+        h = int((block.astype(np.uint64) * (8 * i + 2 * k + 1)).sum(dtype=np.uint64))
+        total = (total + (2 * j + 1) * h) % 2**64
+    return total
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_workload_checksums_agree_with_the_formula_and_across_kernels(native, dim):
+    rng = np.random.default_rng(3)
+    starts = rng.integers(-(2**31) + 200, 2**31 - 200, size=(300, dim)).astype(np.int64)
+    ends = starts + rng.integers(-150, 150, size=(300, dim))
+    ends[::7] = starts[::7]  # some empty lines
+    from voxline.fast import native as fast_native
+
+    for ties in TIES:
+        want = reference_checksum(*fast_native.lines(starts, ends, ties=ties))
+        for kernel in LINE_KERNELS:
+            assert native.workload(kernel, starts, ends, ties) == want, (kernel, ties)
+    floor = native.workload("floor", starts, ends)
+    assert floor != native.workload("spans", starts, ends)
+
+
+def test_workload_of_an_empty_batch_is_zero(native):
+    empty = np.empty((0, 3), dtype=np.int64)
+    assert native.workload("kaufman", empty, empty) == 0
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("fast", np.zeros((2, 3), np.int64), np.ones((2, 3), np.int64)), "kernel must be one of"),
+        (("spans", np.zeros((2, 3), np.int64), np.ones((2, 3), np.int64), "round"),
+         "ties must be one of"),
+        (("spans", np.zeros((2, 3), np.int64), np.ones((3, 3), np.int64)), "same shape"),
+        (("spans", np.zeros((2, 4), np.int64), np.ones((2, 4), np.int64)), "D = 2 or 3"),
+        (("spans", np.zeros(6, np.int64), np.ones(6, np.int64)), "same shape"),
+        (("spans", np.zeros((2, 3), np.int32), np.ones((2, 3), np.int32)), "int64"),
+        (("spans", np.zeros((2, 3)), np.ones((2, 3))), "int64"),
+        (("spans", np.zeros((2, 3), np.int64), np.full((2, 3), 2**31, np.int64)), "int32"),
+        (("spans", np.zeros((4, 6), np.int64)[:, ::2], np.ones((4, 3), np.int64)),
+         "C-contiguous"),
+    ],
+)
+def test_workload_rejects_bad_input(native, args, message):
+    with pytest.raises(ValueError, match=message):
+        native.workload(*args)
+
+
+def test_fill_rejects_a_buffer_of_the_wrong_size_or_type(native):
+    with pytest.raises(ValueError, match="D \\* \\(n \\+ 1\\)"):
+        native.fill("spans", (0, 0), (3, 1), "symmetric", np.zeros((2, 3), np.int32))
+    with pytest.raises(ValueError, match="int32"):
+        native.fill("spans", (0, 0), (3, 1), "symmetric", np.zeros((2, 4), np.int64))
+    with pytest.raises(ValueError, match="int32"):
+        native.fill("spans", (0, 2**31), (3, 1), "symmetric", np.zeros((2, 4), np.int32))
+
+
+def test_fill_many_checks_the_offsets(native):
+    starts, ends = np.zeros((2, 2), np.int64), np.array([[3, 1], [2, 2]], np.int64)
+    out = np.zeros((2, 7), np.int32)
+    with pytest.raises(ValueError, match="offsets"):
+        native.fill_many("spans", starts, ends, np.array([0, 4, 8], np.int64), "symmetric", out)
+    native.fill_many("spans", starts, ends, np.array([0, 4, 7], np.int64), "symmetric", out)
+    assert out.T.tolist() == [[0, 0], [1, 0], [2, 1], [3, 1], [0, 0], [1, 1], [2, 2]]
+
+
+def test_build_info_records_the_compiler_and_flags(native):
+    info = native.build_info()
+    assert set(info) == {"compiler", "version", "cflags"}
+    assert "-O3" in info["cflags"].split() and "-std=c99" in info["cflags"].split()
+
+
+def test_the_public_api_uses_the_kernel_when_required():
+    import voxline
+    from voxline import fast
+
+    assert voxline.line is fast.line and voxline.lines is fast.lines
+    assert voxline.indices is fast.indices
+    if REQUIRE_NATIVE:
+        assert fast.NATIVE is True
+        assert fast.line.__module__ == "voxline.fast.native"
+    elif os.environ.get("VOXLINE_PUREPYTHON") == "1":
+        assert fast.NATIVE is False
