@@ -1,0 +1,158 @@
+"""Bad input to ``voxline.fast``: the spec's errors exactly, plus int64, length and batch errors.
+
+Through ``line``, ``indices`` and ``lines`` on both paths, through the command
+line (``voxline line --impl fast``), and the environment switches.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+from tests.fast_paths import fast  # noqa: F401 - the fixture
+from voxline import spec
+from voxline.cli import main
+
+SPEC_REJECTS = [
+    ((0, 0, 0), (1.5, 0, 0), {}),
+    ((0, 0, 0), (2.0, 0, 0), {}),
+    ((True, 0), (1, 0), {}),
+    ((0, 0), (1, np.bool_(True)), {}),
+    ((0, "1"), (1, 0), {}),
+    ((0, None), (1, 0), {}),
+    ((Fraction(1, 2), 0), (1, 0), {}),
+    ((0, 0), (1, 0, 0), {}),
+    ((), (), {}),
+    (5, (1, 2), {}),
+    ("ab", "cd", {}),
+    (np.zeros((2, 2), dtype=int), (1, 2), {}),
+    ((0, 0), (3, 1), {"ties": "round"}),
+    ((0, 0), (3, 1), {"ties": None}),
+    ((0, 0), (3, 1), {"ties": "Symmetric"}),
+]
+
+
+@pytest.mark.parametrize(("p", "q", "kwargs"), SPEC_REJECTS)
+def test_line_and_indices_reject_what_spec_rejects_with_its_message(fast, p, q, kwargs):  # noqa: F811
+    with pytest.raises((TypeError, ValueError)) as want:
+        spec.line(p, q, **kwargs)
+    for func in (fast.line, fast.indices):
+        with pytest.raises(want.type) as got:
+            func(p, q, **kwargs)
+        assert str(got.value) == str(want.value)
+
+
+@pytest.mark.parametrize(
+    ("p", "q", "name"),
+    [((0, 0), (2**63, 0), "q[0]"), ((-(2**63) - 1, 0), (0, 0), "p[0]"),
+     ((0, 0, 0), (1, 2, 10**30), "q[2]")],
+)
+def test_coordinates_beyond_int64_raise_overflow_naming_the_exact_paths(fast, p, q, name):  # noqa: F811
+    with pytest.raises(OverflowError, match=r"voxline\.spec\.line or voxline\.reference") as exc:
+        fast.line(p, q)
+    assert str(exc.value).startswith(name)
+    with pytest.raises(OverflowError, match="int64"):
+        fast.lines(np.array([p], dtype=object), np.array([q], dtype=object))
+
+
+def test_a_line_longer_than_the_limit_is_refused_naming_its_length(fast):  # noqa: F811
+    with pytest.raises(ValueError, match="has 1099511627777 voxels, more than"):
+        fast.line((0, 0, 0), (2**40, 3, 1))
+    with pytest.raises(ValueError, match="has 18446744073709551616 voxels"):
+        fast.line((-(2**63), 0), (2**63 - 1, 0))
+    with pytest.raises(ValueError, match="batch of 3 lines has"):
+        starts = np.zeros((3, 2), np.int64)
+        fast.lines(starts, np.array([[2**26, 0], [2**26, 0], [1, 1]]))
+
+
+BAD_BATCHES = [
+    (np.zeros(3, np.int64), np.zeros(3, np.int64), ValueError, r"starts must have shape \(m, D\)"),
+    (np.zeros((2, 3), np.int64), np.zeros((2, 3, 1), np.int64), ValueError,
+     r"ends must have shape \(m, D\)"),
+    (np.zeros((2, 0), np.int64), np.zeros((2, 0), np.int64), ValueError,
+     "starts must have at least one coordinate"),
+    (np.zeros((2, 3)), np.zeros((2, 3), np.int64), TypeError,
+     "starts must be an array of integers, got dtype float64"),
+    (np.zeros((2, 3), np.int64), np.zeros((2, 3), bool), TypeError,
+     "ends must be an array of integers, got dtype bool"),
+    (np.zeros((2, 3), np.int64), np.zeros((2, 3), complex), TypeError, "got dtype complex128"),
+    (np.array([["a", "b"]]), np.zeros((1, 2), np.int64), TypeError, "got dtype <U1"),
+    (np.zeros((2, 3), np.int64), np.zeros((3, 3), np.int64), ValueError,
+     r"starts and ends must have the same shape, got \(2, 3\) and \(3, 3\)"),
+    (np.zeros((2, 3), np.int64), np.zeros((2, 2), np.int64), ValueError, "same shape"),
+    (np.array([[0, 1.5]], dtype=object), np.zeros((1, 2), np.int64), TypeError,
+     r"starts\[0\]\[1\] must be an integer, got float 1.5"),
+    (np.zeros((1, 2), np.int64), np.array([[0, True]], dtype=object), TypeError,
+     r"ends\[0\]\[1\] must be an integer, got bool True"),
+    (np.zeros((1, 2), np.uint64), np.array([[0, 2**64 - 1]], dtype=np.uint64), OverflowError,
+     r"ends\[0\]\[0\] = 18446744073709551615 is outside the int64 range"),
+    ([[0, 0]], [[1, 1]], None, None),  # nested lists are fine
+]
+
+
+@pytest.mark.parametrize(("starts", "ends", "error", "message"), BAD_BATCHES)
+def test_lines_reject_bad_batches_naming_the_argument(fast, starts, ends, error, message):  # noqa: F811
+    if error is None:
+        voxels, offsets = fast.lines(starts, ends)
+        assert voxels.tolist() == [[0, 0], [1, 1]] and offsets.tolist() == [0, 2]
+        return
+    with pytest.raises(error, match=message):
+        fast.lines(starts, ends)
+
+
+def test_lines_reject_an_unknown_policy(fast):  # noqa: F811
+    with pytest.raises(ValueError, match="ties must be one of 'symmetric'"):
+        fast.lines(np.zeros((1, 3), np.int64), np.ones((1, 3), np.int64), ties="nearest")
+
+
+def test_the_cli_draws_the_fast_line(capsys):
+    assert main(["line", "--impl", "fast", "0", "0", "0", "27", "11", "4"]) == 0
+    rows = capsys.readouterr().out.split("\n")
+    want = spec.line((0, 0, 0), (27, 11, 4))
+    assert [tuple(map(int, r.split())) for r in rows if r] == want
+
+
+@pytest.mark.parametrize("impl", ["fast", "fast-pure"])
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["0", "0", "1.5", "2"], "coordinate 3 must be an integer, got '1.5'"),
+        (["0", "0", "1"], "even number of integers"),
+        (["0", "0", "3", "1", "--ties", "round"], "ties must be one of"),
+        (["0", "0", str(2**64), "1"], "outside the int64 range"),
+        (["0", "0", str(2**40), "1"], "voxels, more than voxline.fast.MAX_VOXELS"),
+    ],
+)
+def test_the_cli_reports_bad_input_to_fast_in_one_line(capsys, impl, args, message):
+    assert main(["line", "--impl", impl, *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def run_python(code: str, **env: str) -> subprocess.CompletedProcess[str]:
+    clean = {k: v for k, v in os.environ.items() if not k.startswith("VOXLINE_")}
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env={**clean, **env}, check=False, timeout=60)
+
+
+BLOCK_NATIVE = "import sys; sys.modules['voxline.fast._native'] = None; "
+
+
+def test_voxline_purepython_forces_the_pure_path():
+    done = run_python("import voxline.fast as f; print(f.NATIVE, f.line.__module__)",
+                      VOXLINE_PUREPYTHON="1")
+    assert done.stdout.split() == ["False", "voxline.fast.pure"], done.stderr
+
+
+def test_without_the_kernel_fast_falls_back_to_pure_unless_native_is_required():
+    done = run_python(BLOCK_NATIVE + "import voxline.fast as f; print(f.NATIVE, "
+                      "f.line((0, 0), (4, 2)).tolist())")
+    assert done.stdout.strip() == "False [[0, 0], [1, 0], [2, 1], [3, 2], [4, 2]]", done.stderr
+    done = run_python(BLOCK_NATIVE + "import voxline.fast", VOXLINE_REQUIRE_NATIVE="1")
+    assert done.returncode != 0
+    assert "VOXLINE_REQUIRE_NATIVE is set but the C kernel" in done.stderr
