@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.voxline-installed
 HYPOTHESIS_PROFILE ?= ci
 export HYPOTHESIS_PROFILE
 
-.PHONY: run test lint clean bench prove
+.PHONY: run test test-sanitize lint clean bench prove
 
 # Re-install when the packaging or the C sources change.
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
@@ -24,8 +24,25 @@ run: $(STAMP)
 	$(PY) -m voxline bench --x 100 --no-python
 
 test: $(STAMP)
-	$(PY) -m pytest -q
+	VOXLINE_REQUIRE_NATIVE=1 $(PY) -m pytest -q
 	$(VENV)/bin/ruff check .
+
+# The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
+# copy of the package built into build/sanitize (-fno-wrapv: signed overflow is
+# reported, not defined away), loaded ahead of the editable install
+# (--import-mode=append), running the native-path differential tests.
+SANITIZE_DIR   := build/sanitize
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -fno-wrapv -g
+test-sanitize: $(STAMP)
+	rm -rf $(SANITIZE_DIR)
+	CFLAGS="$(SANITIZE_FLAGS)" LDFLAGS="$(SANITIZE_FLAGS)" VOXLINE_REQUIRE_NATIVE=1 \
+	  $(PY) -m pip install --quiet --no-deps --no-build-isolation --target $(SANITIZE_DIR) .
+	PYTHONPATH=$(SANITIZE_DIR) VOXLINE_REQUIRE_NATIVE=1 VOXLINE_EXHAUSTIVE_R=24 \
+	  VOXLINE_EXPECT_NATIVE_FROM=$(abspath $(SANITIZE_DIR)) \
+	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
+	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  $(PY) -m pytest -q -p no:cacheprovider --import-mode=append -k native \
+	  tests/test_fast_native.py tests/test_fast_differential.py tests/test_fast_exhaustive.py
 
 # The paper's Table 2 on this machine up to x = 500 (several minutes). The set-up
 # installs the bench extra: matplotlib for --plot, scikit-image for the line_nd peer.

@@ -1,0 +1,124 @@
+"""``voxline check`` on the examples: one target of each kind, with the verdict each deserves.
+
+The C examples are compiled once per session with the system compiler.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from voxline import spec
+from voxline.cli import main
+
+EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+FLOAT = f"python:{EXAMPLES / 'float_line.py'}:line"
+
+
+@pytest.fixture(scope="session")
+def built(tmp_path_factory):
+    """{name: path} of the compiled C examples."""
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler on this machine")
+    out = tmp_path_factory.mktemp("examples")
+    flags = ["-O2", "-std=c99", "-Wall", "-Wextra", "-Werror"]
+    programs = {
+        "bresenham3d": [cc, *flags, "-o", str(out / "bresenham3d"),
+                        str(EXAMPLES / "bresenham3d.c")],
+        "libnearest.so": [cc, *flags, "-shared", "-fPIC", "-o", str(out / "libnearest.so"),
+                          str(EXAMPLES / "libnearest.c")],
+    }
+    for command in programs.values():
+        subprocess.run(command, check=True)
+    return {name: out / name for name in programs}
+
+
+def check(argv, tmp_path, capsys):
+    """Run ``voxline check`` in process: (exit status, printed text, JSON report)."""
+    report = tmp_path / "report.json"
+    status = main(["check", *argv, "--json", str(report)])
+    text = capsys.readouterr().out
+    return status, text, json.loads(report.read_text())
+
+
+def test_classic_bresenham_is_found_to_follow_the_start_policy(built, tmp_path, capsys):
+    status, text, report = check([f"cmd:{built['bresenham3d']}", "--examples", "40"],
+                                 tmp_path, capsys)
+    assert status == 0 and report["verdict"] == "conforms"
+    assert report["matching_policies"] == ["start"]
+    assert "CONFORMS to start" in text
+    assert report["nearest"]["holds"] is True
+    assert report["properties"]["26-connected"]["holds"] is True
+    assert report["cases"]["exhaustive"] > 15000 and report["cases"]["fuzz"] > 0
+    assert report["cases"]["declined"] > 0  # the vectors beyond int64
+
+
+def test_classic_bresenham_fails_symmetric_with_a_minimal_real_difference(
+        built, tmp_path, capsys):
+    status, text, report = check([f"cmd:{built['bresenham3d']}", "--ties", "symmetric",
+                                  "--mode", "fuzz", "--examples", "100"], tmp_path, capsys)
+    assert status == 1 and report["verdict"] == "nonconforming"
+    c = report["counterexample"]
+    p, q = tuple(c["p"]), tuple(c["q"])
+    assert max(abs(b - a) for a, b in zip(p, q, strict=True)) == 2  # ties need an even n >= 2
+    assert [list(v) for v in spec.line(p, q)] == c["expected"]
+    program = subprocess.run([str(built["bresenham3d"])], input=f"{' '.join(map(str, p + q))}\n",
+                             capture_output=True, text=True, check=True)
+    numbers = [int(t) for t in program.stdout.split()]
+    assert [numbers[i:i + 3] for i in range(0, len(numbers), 3)] == c["received"]
+    assert c["expected"][c["index"]] != c["received"][c["index"]]
+    assert "first differing index" in text
+
+
+def test_bresenham_drawn_from_the_lower_end_matches_no_policy_but_is_nearest(
+        built, tmp_path, capsys):
+    status, _, report = check([f"cmd:{built['bresenham3d']} --sorted", "--mode", "vectors"],
+                              tmp_path, capsys)
+    assert status == 1 and report["matching_policies"] == []
+    assert report["nearest"]["holds"] is True
+    assert report["properties"]["reversal-invariant"]["holds"] is True
+
+
+def test_c_shared_library_conforms_to_symmetric(built, tmp_path, capsys):
+    lib = f"lib:{built['libnearest.so']}:voxline_line"
+    status, text, report = check([lib, "--examples", "40", "--cube", "1"], tmp_path, capsys)
+    assert status == 0 and report["matching_policies"] == ["symmetric"]
+    assert "CONFORMS to symmetric" in text
+    assert report["cases"]["declined"] > 0  # BeyondInt64 vectors are never sent to the ABI
+    status, _, report = check([lib, "--ties", "floor", "--mode", "vectors"], tmp_path, capsys)
+    assert status == 1 and report["counterexample"]["ties"] == "floor"
+
+
+def test_float_line_breaks_past_2_to_the_53(tmp_path, capsys):
+    status, text, report = check([FLOAT, "--mode", "vectors"], tmp_path, capsys)
+    assert status == 1 and report["matching_policies"] == []
+    assert report["nearest"]["holds"] is False
+    assert "DOES NOT CONFORM to any tie policy" in text
+    worst = report["policies"]["even"]["counterexample"]
+    assert max(abs(c) for c in worst["p"] + worst["q"]) > 2**53
+
+
+def test_float_line_shrinks_to_a_minimal_large_coordinate_counterexample(tmp_path, capsys):
+    status, _, report = check([FLOAT, "--ties", "even", "--mode", "fuzz", "--examples", "200"],
+                              tmp_path, capsys)
+    assert status == 1
+    c = report["counterexample"]
+    assert max(abs(b - a) for a, b in zip(c["p"], c["q"], strict=True)) == 1
+    assert 2**53 <= max(abs(v) for v in c["p"] + c["q"]) <= 2**53 + 4
+
+
+def test_float_line_conforms_to_even_while_coordinates_stay_small(tmp_path, capsys):
+    status, _, report = check([FLOAT, "--ties", "even", "--mode", "fuzz", "--examples", "150",
+                               "--max-coord", "2**40"], tmp_path, capsys)
+    assert status == 0 and report["verdict"] == "conforms"
+
+
+def test_the_python_form_module_colon_function_works(capsys, tmp_path):
+    status, _, report = check(["python:voxline.reference:line", "--mode", "vectors"],
+                              tmp_path, capsys)
+    assert status == 0 and report["matching_policies"] == ["symmetric"]
