@@ -8,7 +8,6 @@ and axis-aligned lines are common) around bases that range from 0 to far past
 from __future__ import annotations
 
 from hypothesis import strategies as st
-
 from voxline.spec import TIES
 
 Point = tuple[int, ...]

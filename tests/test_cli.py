@@ -16,7 +16,8 @@ PAPER = ["0", "0", "0", "27", "11", "4"]
 
 def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "voxline", *args], capture_output=True, text=True, timeout=120
+        [sys.executable, "-m", "voxline", *args],
+        capture_output=True, text=True, timeout=120, check=False,
     )
 
 
