@@ -6,11 +6,12 @@ live in :mod:`.fast` and :mod:`.paper`; the others in one module each.
 
 from __future__ import annotations
 
-from . import fast, kaufman, local, paper, reversal, spans, symmetry
+from . import bitvec, fast, kaufman, local, paper, reversal, spans, symmetry
 from .lemma import Lemma
 
 LEMMAS: tuple[Lemma, ...] = (
     *symmetry.LEMMAS,
+    *bitvec.LEMMAS,
     *reversal.LEMMAS,
     *local.LEMMAS,
     *spans.LEMMAS,

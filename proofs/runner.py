@@ -72,7 +72,7 @@ def sha256(text: str) -> str:
 
 def _value(term: z3.ExprRef, model: z3.ModelRef) -> Any:
     value = model.eval(term, model_completion=True)
-    if z3.is_int_value(value):
+    if z3.is_int_value(value) or z3.is_bv_value(value):
         return value.as_long()
     if z3.is_true(value) or z3.is_false(value):
         return z3.is_true(value)
