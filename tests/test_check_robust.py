@@ -1,0 +1,181 @@
+"""Untrusted targets: crashes, hangs, garbage and short answers are reported, never fatal.
+
+Each bad target is a small program written into a temporary folder. Every
+test also checks that no child (nor grandchild) outlives the check.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from voxline.cli import main
+from voxline.conformance import process
+
+ANSWER_P = "print(' '.join(line.split()[:len(line.split()) // 2]), flush=True)"
+PROGRAMS = {
+    "crash": "import os, signal, sys\nsys.stdin.readline()\nos.kill(os.getpid(), signal.SIGSEGV)",
+    "exits": "import sys\nsys.stdin.readline()\nsys.stderr.write('bye\\n')\nsys.exit(3)",
+    "garbage": "import sys\nfor line in sys.stdin:\n    print('hello world', flush=True)",
+    "odd_count": "import sys\nfor line in sys.stdin:\n    print('1 2', flush=True)",
+    "short": f"import sys\nfor line in sys.stdin:\n    {ANSWER_P}",
+    "twice": f"import sys\nfor line in sys.stdin:\n    {ANSWER_P}\n    {ANSWER_P}",
+    "flood": "import sys\nsys.stdin.readline()\nwhile True:\n    sys.stdout.write('1 ' * 4096)",
+    "declines": "import sys\nfor line in sys.stdin:\n    print('overflow', flush=True)",
+}
+HANG = """
+import os, subprocess, sys, time
+folder = sys.argv[1]
+grandchild = subprocess.Popen(['sleep', '300'])
+with open(os.path.join(folder, f'pids-{os.getpid()}'), 'w') as f:
+    f.write(f'{os.getpid()} {grandchild.pid}')
+sys.stdin.readline()
+time.sleep(300)
+"""
+
+
+def alive(pid: int) -> bool:
+    """Whether ``pid`` is a running (not zombie) process."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError):
+        return False
+    return state not in ("Z", "X")
+
+
+def run_check(target: str, tmp_path: Path, capsys, *extra: str):
+    report = tmp_path / "report.json"
+    status = main(["check", target, "--mode", "vectors", "--timeout", "1",
+                   "--json", str(report), *extra])
+    assert not process._LIVE, "a child process was left running"
+    return status, capsys.readouterr().out, json.loads(report.read_text())
+
+
+def script(tmp_path: Path, name: str, body: str) -> str:
+    path = tmp_path / f"{name}.py"
+    path.write_text(textwrap.dedent(body))
+    return f"cmd:{sys.executable} {path}"
+
+
+@pytest.mark.parametrize(("name", "says"), [
+    ("crash", "was killed by signal SIGSEGV"),
+    ("exits", "exited with status 3"),
+    ("garbage", "printed garbage: token 1 is 'hello'"),
+    ("odd_count", "printed 2 integers, not a multiple of the dimension 3"),
+    ("twice", "printed output nobody asked for"),
+    ("flood", "without ending the line"),
+    ("declines", "declined ('overflow') a request inside the int64 range"),
+])
+def test_a_broken_program_is_an_error_with_its_request(name, says, tmp_path, capsys):
+    status, text, report = run_check(script(tmp_path, name, PROGRAMS[name]), tmp_path, capsys)
+    assert status == 2 and report["verdict"] == "error"
+    assert says in report["errors"][0]["message"]
+    assert "p" in report["errors"][0] and "q" in report["errors"][0]
+    assert "ERROR: the target failed" in text and says in text
+
+
+def test_the_stderr_of_a_crashed_program_is_quoted(tmp_path, capsys):
+    _, _, report = run_check(script(tmp_path, "exits", PROGRAMS["exits"]), tmp_path, capsys)
+    assert "stderr: bye" in report["errors"][0]["message"]
+
+
+def test_too_few_voxels_is_a_wrong_answer_not_an_error(tmp_path, capsys):
+    status, text, report = run_check(script(tmp_path, "short", PROGRAMS["short"]), tmp_path,
+                                     capsys)
+    assert status == 1 and report["verdict"] == "nonconforming" and not report["errors"]
+    assert report["nearest"]["holds"] is False
+    c = report["counterexample"]
+    assert len(c["received"]) == 1 < len(c["expected"])
+    assert "voxels received" in text
+
+
+def test_a_hanging_program_times_out_and_leaves_no_process(tmp_path, capsys):
+    target = script(tmp_path, "hang", HANG) + f" {tmp_path}"
+    start = time.monotonic()
+    status, _, report = run_check(target, tmp_path, capsys, "--timeout", "0.5")
+    assert time.monotonic() - start < 20
+    assert status == 2
+    assert all("did not answer within 0.5 s" in e["message"] for e in report["errors"])
+    assert len(report["errors"]) == 3  # restarted after each failure, then stopped
+    pids = [int(pid) for f in tmp_path.glob("pids-*") for pid in f.read_text().split()]
+    assert len(pids) == 6
+    deadline = time.monotonic() + 5
+    while any(alive(pid) for pid in pids) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not any(alive(pid) for pid in pids), "a child or grandchild survived"
+
+
+def test_a_missing_program_cannot_be_run(tmp_path, capsys):
+    status, _, report = run_check("cmd:/nonexistent/line-program", tmp_path, capsys)
+    assert status == 2 and "cannot start" in report["errors"][0]["message"]
+
+
+def test_python_targets_failures_are_reported(tmp_path, capsys):
+    module = tmp_path / "bad.py"
+    module.write_text(textwrap.dedent("""
+        def raises(p, q):
+            return 1 / 0
+        def noisy(p, q):
+            from voxline import spec
+            print("chatter on stdout")
+            return spec.line(p, q)
+        def flat(p, q):
+            return [1, 2, 3]
+    """))
+    status, _, report = run_check(f"python:{module}:raises", tmp_path, capsys)
+    assert status == 2 and "raised ZeroDivisionError" in report["errors"][0]["message"]
+    status, _, report = run_check(f"python:{module}:noisy", tmp_path, capsys)
+    assert status == 0 and report["matching_policies"] == ["symmetric"]
+    status, _, report = run_check(f"python:{module}:flat", tmp_path, capsys)
+    assert status == 2 and "voxel 0 is not a sequence of integers" in (
+        report["errors"][0]["message"])
+    status, _, report = run_check(f"python:{module}:missing", tmp_path, capsys)
+    assert status == 2 and "has no function 'missing'" in report["errors"][0]["message"]
+
+
+BAD_LIBS = """
+#include <stdint.h>
+#include <stddef.h>
+int64_t segfaults(const int64_t p[3], const int64_t q[3], int64_t *out, int64_t cap) {
+    (void)p; (void)q; (void)out; (void)cap;
+    return *(volatile int64_t *)NULL;
+}
+int64_t overruns(const int64_t p[3], const int64_t q[3], int64_t *out, int64_t cap) {
+    for (int64_t i = 0; i < 3 * (cap + 1); i++) out[i] = p[i % 3] + 0 * q[0];
+    return cap;
+}
+"""
+
+
+@pytest.fixture(scope="module")
+def bad_lib(tmp_path_factory):
+    cc = shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        pytest.skip("no C compiler on this machine")
+    folder = tmp_path_factory.mktemp("badlib")
+    (folder / "bad.c").write_text(BAD_LIBS)
+    subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(folder / "bad.so"),
+                    str(folder / "bad.c")], check=True)
+    return folder / "bad.so"
+
+
+def test_a_crashing_shared_library_does_not_crash_the_checker(bad_lib, tmp_path, capsys):
+    status, _, report = run_check(f"lib:{bad_lib}:segfaults", tmp_path, capsys)
+    assert status == 2 and "SIGSEGV" in report["errors"][0]["message"]
+
+
+def test_a_library_writing_past_its_capacity_is_caught(bad_lib, tmp_path, capsys):
+    status, _, report = run_check(f"lib:{bad_lib}:overruns", tmp_path, capsys)
+    assert status == 2 and "wrote past the capacity" in report["errors"][0]["message"]
+
+
+def test_a_missing_symbol_cannot_be_run(bad_lib, tmp_path, capsys):
+    status, _, report = run_check(f"lib:{bad_lib}:nosuch", tmp_path, capsys)
+    assert status == 2 and "cannot load nosuch" in report["errors"][0]["message"]
