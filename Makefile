@@ -30,7 +30,8 @@ test: $(STAMP)
 # The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
 # copy of the package built into build/sanitize (-fno-wrapv: signed overflow is
 # reported, not defined away), loaded ahead of the editable install
-# (--import-mode=append), running the native-path differential tests.
+# (--import-mode=append, and the pytest script, which does not put the working
+# directory first on sys.path), running the native-path differential tests.
 SANITIZE_DIR   := build/sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -fno-wrapv -g
 test-sanitize: $(STAMP)
@@ -41,7 +42,7 @@ test-sanitize: $(STAMP)
 	  VOXLINE_EXPECT_NATIVE_FROM=$(abspath $(SANITIZE_DIR)) \
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
 	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(PY) -m pytest -q -p no:cacheprovider --import-mode=append -k native \
+	  $(VENV)/bin/pytest -q -p no:cacheprovider --import-mode=append --capture=sys -k native \
 	  tests/test_fast_native.py tests/test_fast_differential.py tests/test_fast_exhaustive.py
 
 # The paper's Table 2 on this machine up to x = 500 (several minutes). The set-up

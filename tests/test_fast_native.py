@@ -167,3 +167,11 @@ def test_the_public_api_uses_the_kernel_when_required():
         assert fast.line.__module__ == "voxline.fast.native"
     elif os.environ.get("VOXLINE_PUREPYTHON") == "1":
         assert fast.NATIVE is False
+
+
+def test_the_kernel_under_test_is_the_expected_build(native):
+    """``make test-sanitize`` names its build: the sanitized module must be the one loaded."""
+    expected = os.environ.get("VOXLINE_EXPECT_NATIVE_FROM")
+    if not expected:
+        pytest.skip("VOXLINE_EXPECT_NATIVE_FROM is not set (only make test-sanitize sets it)")
+    assert os.path.realpath(native.__file__).startswith(os.path.realpath(expected) + os.sep)
