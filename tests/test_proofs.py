@@ -17,6 +17,8 @@ pytest.importorskip("z3", reason="the proofs need z3-solver (the proofs extra)")
 import z3  # noqa: E402
 from voxline.proofs import registry, runner  # noqa: E402
 
+from voxline import spec  # noqa: E402
+
 ARTIFACTS = Path(registry.__file__).parent / "artifacts"
 SMALL_BOUND = 12
 NAMES = [lemma.name for lemma in registry.LEMMAS]
@@ -88,11 +90,45 @@ def test_the_refuted_naive_span_statement_is_kept_with_its_counterexample():
     record = committed("spans-naive-symmetric")
     assert record["verdict"] == "sat" and "REFUTED" in record["statement"]
     cex = record["counterexample"]
-    from voxline import spec
-
     u, v = cex["u"], cex["v"]
     sign = -1 if cex["reflected"] else 1
     ys = [sign * spec.voxel((0, 0), (u, sign * v), i)[1] for i in range(u + 1)]
     run = [i for i, y in enumerate(ys) if y == cex["k"]]
     assert run == list(range(cex["c_k"], cex["c_(k+1)"]))
     assert len(run) not in (u // v, -(-u // v))
+
+
+def spec_runs(u: int, v: int, policy: str, reflected: bool, p_k: int) -> list[int]:
+    """The run lengths of the spec's line on one axis, read in the normalized frame."""
+    s = -1 if reflected else 1
+    ys = [s * (spec.voxel((0, p_k), (u, p_k + s * v), i, ties=policy)[1] - p_k)
+          for i in range(u + 1)]
+    changes = [i for i in range(1, u + 1) if ys[i] != ys[i - 1]]
+    bounds = [0, *changes, u + 1]
+    return [b - a for a, b in zip(bounds, bounds[1:], strict=False)]
+
+
+def test_the_issues_example_breaks_the_naive_span_statement():
+    assert spec_runs(6, 3, "symmetric", False, 0) == [2, 2, 1, 2]
+
+
+@pytest.mark.parametrize("policy", spec.TIES)
+def test_the_proved_span_statements_hold_on_spec_lines(policy):
+    """The statements of group 4, checked on the spec itself for every u <= 30."""
+    for u in range(1, 31):
+        for v in range(1, u + 1):
+            f, g = u // v, -(-u // v)
+            for reflected in (False, True):
+                for p_k in (0, 1):
+                    runs = spec_runs(u, v, policy, reflected, p_k)
+                    assert len(runs) == v + 1
+                    for end in (runs[0], runs[-1]):
+                        assert u <= 2 * v * end <= u + 2 * v
+                    others = [r for r in runs[1:-1] if r not in (f, g)]
+                    if policy in ("start", "end", "floor", "ceil"):
+                        assert others == []
+                    elif policy == "symmetric":
+                        assert len(others) <= 1 and set(others) <= {f - 1}
+                        assert not others or u % v == 0
+                    else:
+                        assert set(others) <= {f - 1, f + 1} and (not others or u % v == 0)
