@@ -153,13 +153,15 @@ def change_points(
     c = [0] * e
     half = e // 2
 
-    def up(y: int) -> bool:
-        return bool(tie_up(ties, y, e, reflected, start_parity))
+    def up(y: int, tie: bool) -> bool:
+        # the direction only matters at a tie; skip the policy elsewhere
+        return tie and bool(tie_up(ties, y, e, reflected, start_parity))
 
     def place(y: int, q_y: int, rem_y: int) -> None:
-        c[y] = change_point(q_y, rem_y, up(y))
+        tie = rem_y == 0
+        c[y] = change_point(q_y, rem_y, up(y, tie))
         if y < half:
-            c[e - 1 - y] = mirror(c[y], n, rem_y == 0, up(y), up(e - 1 - y))
+            c[e - 1 - y] = mirror(c[y], n, tie, up(y, tie), up(e - 1 - y, tie))
 
     q, rem = first_state(n, e)
     y = 0
