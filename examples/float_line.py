@@ -15,3 +15,18 @@ def line(p, q):
         return [tuple(p)]
     return [tuple(round(a + i * (b - a) / n) for a, b in zip(p, q, strict=True))
             for i in range(n + 1)]
+
+
+def serve() -> None:
+    """Speak voxline's line protocol on stdin/stdout (``voxline check cmd:'python3 ...'``)."""
+    import sys
+
+    for request in sys.stdin:
+        values = [int(t) for t in request.split()]
+        half = len(values) // 2
+        voxels = line(values[:half], values[half:])
+        print(" ".join(str(c) for v in voxels for c in v), flush=True)
+
+
+if __name__ == "__main__":
+    serve()

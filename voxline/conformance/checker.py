@@ -3,10 +3,10 @@
 A :class:`Check` asks the target for lines (each request once: answers are
 cached, so the modes and the policies share them), compares every answer with
 the spec's line under every policy in scope, and keeps for each policy the
-smallest counterexample seen, by ``(n, largest |coordinate|, ...)``. It also
-records what the answers show (nearest-voxel, endpoints, 26-connected,
-reversal-invariant, centrally symmetric) and every target failure with the
-request that caused it. It stops asking after :data:`MAX_ERRORS` failures.
+smallest counterexample seen (fewest bits in its largest coordinate, then
+fewest voxels). It also records what the answers show (nearest-voxel,
+endpoints, 26-connected, reversal-invariant, centrally symmetric) and every
+target failure with the request that caused it. It stops asking after :data:`MAX_ERRORS` failures.
 """
 
 from __future__ import annotations
@@ -64,9 +64,9 @@ class Mismatch:
 
 
 def _size(p: Point, q: Point) -> tuple[Any, ...]:
-    """Smaller is simpler: fewer voxels, then smaller coordinates."""
+    """Smaller is simpler: coordinates of fewer bits, then fewer voxels, then smaller values."""
     coords = [abs(c) for c in (*p, *q)]
-    return geometry.steps(p, q), max(coords), sum(coords), p, q
+    return max(coords).bit_length(), geometry.steps(p, q), max(coords), sum(coords), p, q
 
 
 @dataclass(frozen=True)
