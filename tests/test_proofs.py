@@ -74,6 +74,13 @@ def test_every_committed_record_says_what_a_citation_needs():
         assert record["world"], f"{name}: no world-coordinate argument"
 
 
+def test_every_committed_record_matches_the_record_schema():
+    jsonschema = pytest.importorskip("jsonschema")
+    schema = json.loads((ARTIFACTS.parent / "record.schema.json").read_text(encoding="utf-8"))
+    for name in NAMES:
+        jsonschema.validate(committed(name), schema)
+
+
 def test_each_of_the_six_groups_has_an_artifact():
     groups = {committed(n)["group"].split()[0] for n in NAMES}
     assert set(GROUPS) <= groups

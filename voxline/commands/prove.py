@@ -19,7 +19,7 @@ NAME = "prove"
 HELP = ("check the z3 proofs of the lemmas the implementations rely on; print lemma, "
         "bound, verdict, expected, seconds; write .smt2 and .json records")
 
-DEFAULT_OUT = "voxline-proofs"
+DEFAULT_OUT = "build/proofs"
 
 
 def register(parser: argparse.ArgumentParser) -> None:
