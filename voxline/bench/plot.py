@@ -1,7 +1,8 @@
 """The benchmark figure: ns per voxel against x, and speed-up over Kaufman beside the paper's.
 
-Left panel: the median ns/voxel of each kernel for every pyramid x measured,
-``floor`` drawn dashed (the cost of writing the voxels with no line logic).
+Left panel: the median ns/voxel of each kernel for every pyramid x measured
+(bars from the fastest to the slowest round), ``floor`` drawn dashed (the
+cost of writing the voxels with no line logic).
 Right panel: ``kaufman / spans`` and ``kaufman / spans2`` for each x, ours
 (filled) beside the paper's Table 2 (hollow), x = 100, 500, 1000.
 Needs matplotlib (the ``bench`` extra); drawn off-screen (Agg).
@@ -34,13 +35,17 @@ def plot(bench: BenchRun, path: Path) -> None:
     done = [r for r in bench.native if r.rows()]
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for kernel in KERNELS:
-        pts = [(r.work.x, r.rows()[kernel]["ns_per_voxel"]) for r in done
-               if kernel in r.rows()]
+        pts = [(r.work.x, r.rows()[kernel], r.work.voxels) for r in done if kernel in r.rows()]
         if pts:
-            xs, ys = zip(*pts, strict=True)
-            left.plot(xs, ys, marker="o", color=STYLE[kernel], label=kernel,
-                      linestyle="--" if kernel == "floor" else "-")
-    left.set(xlabel="x (pyramid size)", ylabel="ns per voxel (median)", ylim=(0, None),
+            xs = [x for x, _, _ in pts]
+            ys = [row["ns_per_voxel"] for _, row, _ in pts]
+            low = [y - row["min"] * 1e9 / v for y, (_, row, v) in zip(ys, pts, strict=True)]
+            high = [row["max"] * 1e9 / v - y for y, (_, row, v) in zip(ys, pts, strict=True)]
+            left.errorbar(xs, ys, yerr=[low, high], marker="o", color=STYLE[kernel],
+                          label=kernel, capsize=3,
+                          linestyle="--" if kernel == "floor" else "-")
+    left.set(xlabel="x (pyramid size)", ylabel="ns per voxel (median; bars: min..max)",
+             ylim=(0, None),
              title="C kernels, whole pyramid workload")
     left.legend()
     for kernel, offset in (("spans", -0.15), ("spans2", 0.15)):

@@ -105,13 +105,14 @@ def batch_table(batch: Batch, repeat: int) -> str:
     """``voxline.lines`` on a whole workload beside the native ``spans2`` kernel."""
     s = batch.rounds.summaries()
     lines = [f"voxline.lines over the whole pyramid x={batch.x} ({batch.lines:,} lines, "
-             f"{batch.voxels:,} voxels) in one call, beside native spans2 (checksum only), "
+             f"{batch.voxels:,} voxels) in one call, beside native spans2 (reused buffer, "
+             f"checksum only) and a fresh output array written with no line logic, "
              f"{_rounds(batch.rounds.complete_rounds, repeat)}",
              f"  {'path':<16}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"]
     for name, summ in s.items():
         lines.append(f"  {name:<16}{summ.median:>10.4f}{summ.low:>10.4f}{summ.high:>10.4f}"
                      f"{summ.median * 1e9 / batch.voxels:>10.3f}")
-    if len(s) == 2:
+    if {"voxline.lines", "native spans2"} <= set(s):
         ratio = s["voxline.lines"].median / s["native spans2"].median
         lines.append(f"  voxline.lines / native spans2 = {ratio:.2f}")
     return "\n".join(lines)

@@ -100,6 +100,16 @@ def _native_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: 
     emit("random", bench)
 
 
+def output_only(dim: int, voxels: int) -> Callable[[], int]:
+    """Allocate and write a fresh ``(dim, voxels)`` int32 array: what any batch API pays
+    to hand back its output (page faults and memory traffic), with no line logic."""
+    def run() -> int:
+        out = np.empty((dim, voxels), dtype=np.int32)
+        out.fill(1)
+        return int(out.shape[1])
+    return run
+
+
 def _batch_x(bench: BenchRun) -> int | None:
     xs = bench.settings.xs
     x = 100 if 100 in xs else min(xs)
@@ -118,9 +128,11 @@ def _batch_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: E
     runner = pyt.batch_runner(starts, ends, bench.settings.ties)
     if runner is None:
         return
-    bench.batch = Batch(x, work.lines, work.voxels, Rounds(("voxline.lines", "native spans2")))
+    names = ("voxline.lines", "native spans2", "output only")
+    bench.batch = Batch(x, work.lines, work.voxels, Rounds(names))
     candidates = {"voxline.lines": runner,
-                  "native spans2": nat.checksum_runner(mod, "spans2", work, bench.settings.ties)}
+                  "native spans2": nat.checksum_runner(mod, "spans2", work, bench.settings.ties),
+                  "output only": output_only(3, work.voxels)}
     interleaved(candidates, bench.settings.repeat, progress, f"voxline.lines x={x}",
                 bench.batch.rounds, bench.settings.min_seconds)
     emit("batch", bench)

@@ -50,7 +50,7 @@ def _python_targets(bench: BenchRun) -> list[dict[str, Any]]:
         out.append(_target("voxline.line vs skimage line_nd", ">= 100x faster per call",
                            None, None, "not measured (no C kernel or no scikit-image)"))
     batch = bench.batch.rounds.summaries() if bench.batch is not None else {}
-    if bench.batch is not None and len(batch) == 2:
+    if bench.batch is not None and {"voxline.lines", "native spans2"} <= set(batch):
         ratio = batch["voxline.lines"].median / batch["native spans2"].median
         out.append(_target("voxline.lines vs native spans2", "within 1.5x", ratio,
                            ratio <= 1.5, f"pyramid x={bench.batch.x}"))
