@@ -98,3 +98,24 @@ def test_only_voxline_testing_imports_hypothesis():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_the_documented_pytest_example_runs(monkeypatch):
+    text = (Path(__file__).resolve().parent.parent / "docs" / "conformance.md").read_text()
+    code = text.split("<!-- pytest-example -->\n```python\n")[1].split("```")[0]
+    mylib = type(sys)("mylib")
+    mylib.my_line = reference.line
+    monkeypatch.setitem(sys.modules, "mylib", mylib)
+    namespace: dict = {}
+    exec(compile(code, "docs/conformance.md", "exec"), namespace)
+    namespace["test_my_line_is_the_nearest_voxel_line"]()
+    namespace["test_my_line_on_32_bit_coordinates"]()
+
+
+def test_the_module_docstring_example_holds():
+    import doctest
+
+    import voxline.testing
+
+    result = doctest.testmod(voxline.testing)
+    assert result.attempted > 0 and result.failed == 0
