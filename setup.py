@@ -30,6 +30,12 @@ def _c_string(text: str) -> str:
 class OptionalBuildExt(build_ext):
     """``build_ext`` that records its flags, and warns instead of failing without a compiler."""
 
+    def finalize_options(self) -> None:
+        super().finalize_options()
+        # Always recompile: an object left in build/ by another configuration
+        # (make test-sanitize) must never be linked into a normal build.
+        self.force = True
+
     def run(self) -> None:
         try:
             super().run()
@@ -47,6 +53,9 @@ class OptionalBuildExt(build_ext):
             super().build_extension(ext)
         except Exception as exc:  # compiler missing or failing: the pure path remains
             self._give_up(exc)
+            stale = self.get_ext_fullpath(ext.name)  # left in build/ by an earlier build
+            if os.path.exists(stale):
+                os.remove(stale)
 
     @staticmethod
     def _give_up(exc: Exception) -> None:
