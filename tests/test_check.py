@@ -83,6 +83,10 @@ def test_check_own_prints_the_table_and_passes(capsys, tmp_path):
     for name in (*CONFORMING, "paper"):
         assert f"  {name} " in text
     reports = {r["target"]: r for r in json.loads(out.read_text())}
+    assert {"target", "verdict", "matching_policies", "nearest", "counterexample",
+            "cases"} <= set(reports["paper"])
+    assert reports["paper"]["counterexample"]["expected"] != (
+        reports["paper"]["counterexample"]["received"])
     assert reports["paper"]["verdict"] == "nonconforming"
     assert all(reports[n]["verdict"] == "conforms" for n in CONFORMING)
 

@@ -75,6 +75,13 @@ def test_classic_bresenham_fails_symmetric_with_a_minimal_real_difference(
     assert "first differing index" in text
 
 
+def test_the_protocol_works_in_two_dimensions(built, tmp_path, capsys):
+    status, _, report = check([f"cmd:{built['bresenham3d']}", "--dim", "2", "--mode",
+                               "exhaustive", "--cube", "3"], tmp_path, capsys)
+    assert status == 0 and report["matching_policies"] == ["start"]
+    assert report["dimension"] == 2 and report["cases"]["exhaustive"] == 49**2
+
+
 def test_bresenham_drawn_from_the_lower_end_matches_no_policy_but_is_nearest(
         built, tmp_path, capsys):
     status, _, report = check([f"cmd:{built['bresenham3d']} --sorted", "--mode", "vectors"],

@@ -294,10 +294,11 @@ class Check:
                 "fuzz skipped: it needs hypothesis (pip install 'voxline[test]')")
             return
         o = self.options
+        self._say(f"fuzz: up to {o.examples} segments for each of "
+                  f"{len(self.result.scope)} policies")
         for t in self.result.scope:
             if self._stopped:
                 break
-            self._say(f"fuzz: up to {o.examples} segments for ties={t}")
             testing.minimal_failure(
                 lambda s, t=t: self.evaluate(s[0], s[1], "fuzz").get(t) is False,
                 dim=o.dim, max_coord=o.max_coord, max_length=o.max_length,
