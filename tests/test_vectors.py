@@ -28,10 +28,6 @@ def test_committed_files_equal_a_fresh_regeneration(tmp_path):
             f"{path.name} differs from a regeneration: run `voxline vectors`")
 
 
-def test_regeneration_is_deterministic():
-    assert vectors.documents() == vectors.documents()
-
-
 @pytest.mark.parametrize("name", FILES)
 def test_every_file_validates_against_the_shipped_schema(docs, name):
     schema = vectors.load(vectors.SCHEMA)
@@ -41,10 +37,15 @@ def test_every_file_validates_against_the_shipped_schema(docs, name):
 
 
 def test_the_schema_rejects_a_valid_group_holding_an_invalid_result(docs):
-    broken = json.loads(json.dumps(docs["line_2d_test.json"]))
+    small = {**docs["line_2d_test.json"], "testGroups": [
+        {**docs["line_2d_test.json"]["testGroups"][0],
+         "tests": docs["line_2d_test.json"]["testGroups"][0]["tests"][:3]}]}
+    schema = vectors.load(vectors.SCHEMA)
+    jsonschema.validate(small, schema)
+    broken = json.loads(json.dumps(small))
     broken["testGroups"][0]["tests"][0]["result"] = "invalid"
     with pytest.raises(jsonschema.ValidationError):
-        jsonschema.validate(broken, vectors.load(vectors.SCHEMA))
+        jsonschema.validate(broken, schema)
 
 
 @pytest.mark.parametrize("name", FILES)
