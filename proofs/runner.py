@@ -58,6 +58,8 @@ def render(lemma: Lemma, bound: int | None, query: Query) -> str:
         f"; claim: {lemma.statement}",
         f"; formula: {lemma.formula}",
         f"; bound: {bound_text(bound)}",
+        f"; world coordinates: {lemma.world}",
+        f"; ties to: {lemma.ties_to}",
         f"; expected: {lemma.expected}"
         + (" (no counterexample: the claim holds)" if lemma.expected == "unsat"
            else " (a model is a counterexample: the claim is false)"),

@@ -2,6 +2,8 @@
 ; claim: Rokne's double step: from S(y), fast.spans.double_step returns states satisfying S(y+1) and S(y+2) (every policy: the state does not depend on it)
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q  =>  S(y+1), S(y+2) for double_step(q, rem, increments)
 ; bound: unbounded
+; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

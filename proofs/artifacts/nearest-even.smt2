@@ -2,6 +2,8 @@
 ; claim: even policy: Y(i) is within 1/2 of i*v/u
 ; formula: forall 0 <= i <= u: |2u*Y(i) - 2i*v| <= u
 ; bound: unbounded
+; world coordinates: The world coordinate is p_k + s*Y(i) and the exact one p_k + s*i*v/u, so their distance is |Y(i) - i*v/u| and a world step is |Y(i+1) - Y(i)|, on every axis: each voxel is within 1/2 of the exact point per coordinate and the line is 26-connected (the driving axis moves by exactly 1).
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

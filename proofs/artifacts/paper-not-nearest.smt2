@@ -2,6 +2,8 @@
 ; claim: REFUTED (kept as a record): the paper's printed Figure 1 draws the nearest-voxel line; its voxel m = u // v (still y = 0, the first span is S = 0^m 1) is within 1/2 of the exact point, on its own domain
 ; formula: exists u >= v >= 2, v >= t >= 1, gcd(u,v) = gcd(v,t) = 1: |0 - m*v/u| > 1/2, m = floor(u/v)
 ; bound: unbounded
+; world coordinates: The segment (0,0,0)-(u,v,t) is already in the normalized frame (driving axis x, u >= v >= t >= 0), so the model is a world counterexample as it stands.
+; ties to: model of reference.paper's prologue (span 1 = S); the tests run reference.paper.line and spec.line on the model
 ; expected: sat (a model is a counterexample: the claim is false)
 ; benchmark generated from python API
 (set-info :status unknown)

@@ -2,6 +2,8 @@
 ; claim: the start line from q to p is the end line from p to q reversed
 ; formula: forall u, v, i, reflected, p_odd: Y_end(i) + Y'_start(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
 ; bound: unbounded
+; world coordinates: Per axis the forward value is p_k + s*Y(i) and the reverse value at n-i is q_k - s*Y'(n-i) = p_k + s*(v - Y'(n-i)); equal iff Y(i) + Y'(n-i) == v. Every coordinate is rounded on its own with the same n, so the voxels are equal.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

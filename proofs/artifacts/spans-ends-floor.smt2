@@ -2,6 +2,8 @@
 ; claim: floor policy: the first and the last run have a length F with u <= 2v*F <= u + 2v
 ; formula: F in {c_1, u + 1 - c_v}: u/(2v) <= F <= u/(2v) + 1
 ; bound: unbounded
+; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

@@ -2,6 +2,8 @@
 ; claim: symmetric policy (corrected): every interior run has length floor(u/v) or ceil(u/v), except when v divides u a run of length u/v - 1 that holds a step i with |2i - u| <= 2
 ; formula: interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)} or (v | u and L = u/v - 1 and 2c_k <= u + 2 and 2(c_(k+1) - 1) >= u - 2)
 ; bound: unbounded
+; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

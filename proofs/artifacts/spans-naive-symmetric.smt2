@@ -2,6 +2,8 @@
 ; claim: REFUTED (kept as a record): symmetric policy: every interior run has length floor(u/v) or ceil(u/v)
 ; formula: exists u, v, k: not (interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)})
 ; bound: unbounded
+; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: sat (a model is a counterexample: the claim is false)
 ; benchmark generated from python API
 (set-info :status unknown)

@@ -2,6 +2,8 @@
 ; claim: symmetric policy: at most one interior run has length u/v - 1 (when v divides u)
 ; formula: v | u and runs k_a, k_b both of length u/v - 1 => k_a = k_b
 ; bound: unbounded
+; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

@@ -2,6 +2,8 @@
 ; claim: symmetric policy: Y(i) + Y(u-i) == v for 2i != u, every u <= N, decided in unsigned bit-vectors wide enough not to overflow (a second decision procedure)
 ; formula: forall 1 <= u <= N, 0 <= v <= u, 0 <= i <= u, 2i != u: Y(i) + Y(u-i) = v
 ; bound: u <= 31
+; world coordinates: as for the lemma symmetry
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

@@ -2,6 +2,8 @@
 ; claim: symmetric policy: at 2i == u, Y(i) is floor(v/2) on an unreflected axis and ceil(v/2) on a reflected one (the world's lower integer)
 ; formula: forall u = 2i >= 1, 0 <= v <= u: Y(i) = (reflected ? ceil(v/2) : floor(v/2))
 ; bound: unbounded
+; world coordinates: Reflected means s = -1: world value p - Y, so ceil(v/2) in the frame is the lower world integer, as the spec's rule for 2i == n demands.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)

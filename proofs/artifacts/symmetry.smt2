@@ -2,6 +2,8 @@
 ; claim: symmetric policy: Y(i) + Y(u-i) == v for every 0 <= i <= u with 2i != u
 ; formula: forall u >= 1, 0 <= v <= u, 0 <= i <= u, 2i != u: Y(i) + Y(u-i) = v
 ; bound: unbounded
+; world coordinates: World voxel i is p + s*Y(i) per coordinate, s = sign(q - p); Y(i) + Y(n-i) == v gives V_k(i) + V_k(n-i) == p_k + q_k, i.e. V(n-i) = p + q - V(i) on every axis (v = 0 and v = n included), which is the central symmetry of the whole line.
+; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
 ; expected: unsat (no counterexample: the claim holds)
 ; benchmark generated from python API
 (set-info :status unknown)
