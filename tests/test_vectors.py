@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+from importlib import resources
 
 import jsonschema
 import pytest
 
 from voxline import reference, spec
+from voxline.cli import main
 from voxline.conformance import geometry, vectors
 from voxline.conformance.flags import NOTES, segment_flags
 
@@ -19,11 +21,15 @@ def docs():
     return {name: vectors.load(name) for name in FILES}
 
 
-def test_committed_files_equal_a_fresh_regeneration(tmp_path):
-    for path in vectors.generate(tmp_path):
+def test_committed_files_equal_a_fresh_regeneration(tmp_path, capsys):
+    assert main(["vectors", "--out", str(tmp_path)]) == 0
+    written = sorted(tmp_path.iterdir())
+    assert [p.name for p in written] == sorted(FILES)
+    assert capsys.readouterr().out.split() == [str(tmp_path / n) for n in FILES]
+    for path in written:
         shipped = vectors.load(path.name)
         assert path.read_text(encoding="utf-8") == vectors.dumps(shipped), path.name
-        committed = (vectors.resources.files("voxline.spec") / "vectors" / path.name)
+        committed = resources.files("voxline.spec") / "vectors" / path.name
         assert committed.read_text(encoding="utf-8") == path.read_text(encoding="utf-8"), (
             f"{path.name} differs from a regeneration: run `voxline vectors`")
 

@@ -24,6 +24,8 @@ from hypothesis import HealthCheck, Phase, find, settings
 from hypothesis import strategies as st
 from hypothesis.errors import NoSuchExample
 
+__all__ = ["assert_conforms", "minimal_failure", "points", "segments"]
+
 Point = tuple[int, ...]
 
 #: the integer sizes where line code tends to break

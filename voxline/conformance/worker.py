@@ -45,6 +45,7 @@ def _load_function(spec: str) -> Callable[..., Any]:
     if not where or not name:
         raise TargetFault(f"expected MODULE:FUNCTION or FILE.py:FUNCTION, got {spec!r}")
     if where.endswith(".py"):
+        sys.path.insert(0, str(Path(where).resolve().parent))  # so its own imports work
         module_spec = importlib.util.spec_from_file_location(Path(where).stem, where)
         if module_spec is None or module_spec.loader is None:
             raise TargetFault(f"cannot load {where}")
