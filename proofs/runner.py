@@ -29,7 +29,11 @@ SCHEMA = "voxline-proof-record/1"
 
 @contextmanager
 def fresh_context() -> Iterator[None]:
-    """Make z3's default context a new one for the duration (terms built inside use it)."""
+    """Make z3's default context a new one for the duration (terms built inside use it).
+
+    z3's Python API keeps its default context in ``z3.z3._main_ctx``; swapping
+    it is the one use of a private name here (z3 is pinned in the proofs extra).
+    """
     saved = z3.z3._main_ctx
     z3.z3._main_ctx = z3.Context()
     try:
