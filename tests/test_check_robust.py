@@ -7,7 +7,9 @@ test also checks that no child (nor grandchild) outlives the check.
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
 import textwrap
@@ -179,3 +181,54 @@ def test_a_library_writing_past_its_capacity_is_caught(bad_lib, tmp_path, capsys
 def test_a_missing_symbol_cannot_be_run(bad_lib, tmp_path, capsys):
     status, _, report = run_check(f"lib:{bad_lib}:nosuch", tmp_path, capsys)
     assert status == 2 and "cannot load nosuch" in report["errors"][0]["message"]
+
+
+def _checker_with_a_hanging_target(tmp_path: Path) -> tuple[subprocess.Popen, list[int]]:
+    target = script(tmp_path, "hang", HANG) + f" {tmp_path}"
+    checker = subprocess.Popen([sys.executable, "-m", "voxline", "check", target,
+                                "--mode", "vectors", "--timeout", "60"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 30
+    while not list(tmp_path.glob("pids-*")) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.2)  # let the file be written completely
+    files = list(tmp_path.glob("pids-*"))
+    assert files, "the hanging target never started"
+    return checker, [int(pid) for pid in files[0].read_text().split()]
+
+
+def _all_dead(pids: list[int]) -> bool:
+    deadline = time.monotonic() + 10
+    while any(alive(pid) for pid in pids) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return not any(alive(pid) for pid in pids)
+
+
+def _cleanup(checker: subprocess.Popen, pids: list[int]) -> None:
+    """Kill what a failed test may have left (the test started these processes)."""
+    checker.kill()
+    checker.wait(timeout=30)
+    for pid in pids:
+        if alive(pid):
+            os.kill(pid, signal.SIGKILL)
+
+
+def test_a_terminated_checker_kills_its_target_and_the_targets_children(tmp_path):
+    checker, pids = _checker_with_a_hanging_target(tmp_path)
+    try:
+        checker.terminate()
+        assert checker.wait(timeout=30) == 128 + signal.SIGTERM
+        assert _all_dead(pids)
+    finally:
+        _cleanup(checker, pids)
+
+
+def test_a_killed_checker_takes_its_target_with_it(tmp_path):
+    checker, pids = _checker_with_a_hanging_target(tmp_path)
+    try:
+        checker.kill()
+        checker.wait(timeout=30)
+        assert _all_dead(pids[:1])  # the kernel's parent-death signal (Linux); its own
+        # children are beyond reach once the checker is gone: cleaned up below
+    finally:
+        _cleanup(checker, pids)

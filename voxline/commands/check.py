@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import signal
 import sys
 from pathlib import Path
 from typing import Any
@@ -142,7 +143,15 @@ def run_own(args: argparse.Namespace) -> int:
     return 1 if broken else 0
 
 
+def _exit_on_sigterm(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)  # unwinds, so the targets' processes are killed
+
+
 def run(args: argparse.Namespace) -> int:
     if args.own == (args.target is not None):
         raise UsageError("give exactly one of TARGET or --own")
-    return run_own(args) if args.own else run_one(args)
+    previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)
+    try:
+        return run_own(args) if args.own else run_one(args)
+    finally:
+        signal.signal(signal.SIGTERM, previous)

@@ -4,7 +4,8 @@ The child runs in its own session (``start_new_session=True``), so killing its
 process group also kills anything it started. Reads and writes are
 non-blocking and wait with :mod:`selectors` until a deadline, so a child that
 hangs, stops reading, or floods its output cannot hang the checker. Every live
-child is killed at interpreter exit (:mod:`atexit`) if it was not closed before.
+child is killed at interpreter exit (:mod:`atexit`) if it was not closed before,
+and on Linux the kernel kills it if the checker dies without exiting.
 """
 
 from __future__ import annotations
@@ -14,9 +15,11 @@ import os
 import selectors
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Sequence
+from typing import Any
 
 _LIVE: set[Child] = set()
 
@@ -31,6 +34,25 @@ def _kill_all() -> None:
 
 
 atexit.register(_kill_all)
+
+
+def _parent_death_signal() -> Any:
+    """On Linux, a function for the child to call before exec: SIGKILL it when we die.
+
+    This covers the one case ``atexit`` cannot: the checker itself killed by a
+    signal it cannot catch. ``prctl`` is looked up here, in the parent, so the
+    child runs no import between fork and exec. None elsewhere.
+    """
+    if not sys.platform.startswith("linux"):
+        return None
+    import ctypes
+
+    prctl = ctypes.CDLL(None, use_errno=True).prctl
+    pr_set_pdeathsig = 1
+    return lambda: prctl(pr_set_pdeathsig, signal.SIGKILL, 0, 0, 0)
+
+
+_PREEXEC = _parent_death_signal()
 
 
 def describe_exit(status: int) -> str:
@@ -54,6 +76,7 @@ class Child:
             self._proc = subprocess.Popen(
                 self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                 stderr=self._stderr, start_new_session=True, bufsize=0, env=env,
+                preexec_fn=_PREEXEC,  # noqa: PLW1509 - one C call; the checker runs no threads
             )
         except OSError as exc:
             self._stderr.close()
