@@ -15,6 +15,7 @@ import json
 import re
 import signal
 import sys
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -150,6 +151,8 @@ def _exit_on_sigterm(signum: int, frame: object) -> None:
 def run(args: argparse.Namespace) -> int:
     if args.own == (args.target is not None):
         raise UsageError("give exactly one of TARGET or --own")
+    if threading.current_thread() is not threading.main_thread():  # no signals there
+        return run_own(args) if args.own else run_one(args)
     previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)
     try:
         return run_own(args) if args.own else run_one(args)
