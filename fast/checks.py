@@ -82,7 +82,11 @@ def _object_points(array: np.ndarray, name: str) -> np.ndarray:
 
 def as_point_array(value: object, name: str) -> np.ndarray:
     """``starts`` or ``ends`` as a C-contiguous int64 array of shape ``(m, D)``."""
-    array = np.asarray(value)
+    try:
+        array = np.asarray(value)
+    except ValueError as exc:  # ragged nested sequences
+        raise ValueError(f"{name} must have shape (m, D) (m points of D coordinates): "
+                         f"{exc}") from None
     if array.ndim != 2:
         raise ValueError(f"{name} must have shape (m, D) (m points of D coordinates), "
                          f"got shape {array.shape}")

@@ -91,6 +91,7 @@ BAD_BATCHES = [
      r"ends\[0\]\[1\] must be an integer, got bool True"),
     (np.zeros((1, 2), np.uint64), np.array([[0, 2**64 - 1]], dtype=np.uint64), OverflowError,
      r"ends\[0\]\[0\] = 18446744073709551615 is outside the int64 range"),
+    ([[0, 0], [1]], [[1, 1], [2, 2]], ValueError, r"starts must have shape \(m, D\)"),
     ([[0, 0]], [[1, 1]], None, None),  # nested lists are fine
 ]
 
