@@ -8,8 +8,10 @@ is ``None``, not a placeholder.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import platform
+import subprocess
 import sys
 from pathlib import Path
 from typing import Any
@@ -50,6 +52,25 @@ def build_info() -> dict[str, Any]:
     return dict(_native.build_info())
 
 
+def source() -> dict[str, Any]:
+    """Which code was measured: the git commit of the checkout (if any) and the
+    SHA-256 of the kernel source ``fast/_native.c`` beside the imported package."""
+    try:
+        import voxline.fast as fast_pkg
+    except ImportError:
+        return {"git_commit": None, "native_c_sha256": None}
+    folder = Path(fast_pkg.__file__).parent
+    c_file = folder / "_native.c"
+    digest = hashlib.sha256(c_file.read_bytes()).hexdigest() if c_file.exists() else None
+    try:
+        done = subprocess.run(["git", "-C", str(folder), "rev-parse", "HEAD"],
+                              capture_output=True, text=True, check=False, timeout=10)
+        commit = done.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        commit = None
+    return {"git_commit": commit, "native_c_sha256": digest}
+
+
 def machine() -> dict[str, Any]:
     """The record stored in every JSON result under ``machine``."""
     return {
@@ -64,6 +85,7 @@ def machine() -> dict[str, Any]:
         "numpy": np.__version__,
         "load_average_at_start": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "native": build_info(),
+        "source": source(),
     }
 
 
