@@ -119,3 +119,23 @@ def test_the_module_docstring_example_holds():
 
     result = doctest.testmod(voxline.testing)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_a_function_returning_floats_is_refused_even_when_they_are_integral():
+    with pytest.raises(AssertionError, match="voxel 0 is not a sequence of integers"):
+        assert_conforms(lambda p, q: [[float(c) for c in v] for v in spec.line(p, q)],
+                        examples=5)
+
+
+def test_numpy_arrays_are_accepted():
+    np = pytest.importorskip("numpy")
+    assert_conforms(lambda p, q: np.array(reference.line(p, q), dtype=object), examples=20)
+
+
+def test_a_generator_failing_midway_is_reported_not_raised():
+    def half_a_line(p, q):
+        yield tuple(p)
+        raise RuntimeError("lost my place")
+
+    with pytest.raises(AssertionError, match="raised RuntimeError: lost my place"):
+        assert_conforms(half_a_line, examples=5)

@@ -12,6 +12,7 @@ with the request that caused it, never the checker's own crash.
 
 from __future__ import annotations
 
+import operator
 import shlex
 import sys
 from collections.abc import Callable, Sequence
@@ -76,15 +77,36 @@ class FunctionTarget(Target):
     def line(self, p: Point, q: Point, ties: str) -> Answer:
         try:
             result = self._func(p, q, ties) if self.policy_aware else self._func(p, q)
-            if self._normalized:
-                return result  # type: ignore[no-any-return]
-            if hasattr(result, "tolist"):
-                result = result.tolist()
-            return [tuple(int(c) for c in v) for v in result]
+            return result if self._normalized else as_voxels(result)  # type: ignore[no-any-return]
+        except TargetError:
+            raise
         except OverflowError:
             return DECLINED
         except Exception as exc:  # the implementation's failure, reported with the request
             raise TargetError(f"raised {type(exc).__name__}: {exc}") from None
+
+
+def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
+    """A returned line as a list of integer tuples (NumPy arrays included).
+
+    Floats are refused, even integral ones: a line of floats is not a line of
+    voxels. At most ``limit`` voxels are read (an endless generator is an error).
+    """
+    if hasattr(result, "tolist"):
+        result = result.tolist()
+    try:
+        items = iter(result)
+    except TypeError:
+        raise TargetError(f"returned {type(result).__name__}, not an iterable of voxels") from None
+    voxels: list[Point] = []
+    for i, voxel in enumerate(items):
+        if limit is not None and i >= limit:
+            raise TargetError(f"returned more than {limit} voxels")
+        try:
+            voxels.append(tuple(operator.index(c) for c in voxel))
+        except TypeError:
+            raise TargetError(f"voxel {i} is not a sequence of integers: {voxel!r:.60}") from None
+    return voxels
 
 
 class ChildTarget(Target):

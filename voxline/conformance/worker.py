@@ -14,7 +14,6 @@ from __future__ import annotations
 import ctypes
 import importlib
 import importlib.util
-import operator
 import os
 import sys
 from collections.abc import Callable
@@ -23,6 +22,7 @@ from typing import Any, BinaryIO
 
 from voxline.conformance.flags import in_int64
 from voxline.conformance.protocol import answer_line
+from voxline.conformance.targets import TargetError, as_voxels
 
 Point = tuple[int, ...]
 Answer = Callable[[Point, Point], bytes]
@@ -59,23 +59,6 @@ def _load_function(spec: str) -> Callable[..., Any]:
     return func  # type: ignore[no-any-return]
 
 
-def _as_voxels(result: Any, dim: int, limit: int) -> list[Point]:
-    if hasattr(result, "tolist"):
-        result = result.tolist()
-    voxels: list[Point] = []
-    for i, voxel in enumerate(result):
-        if len(voxels) >= limit:
-            raise TargetFault(f"returned more than {limit} voxels")
-        try:
-            coords = tuple(operator.index(c) for c in voxel)
-        except TypeError:
-            raise TargetFault(f"voxel {i} is not a sequence of integers: {voxel!r:.60}") from None
-        if len(coords) != dim:
-            raise TargetFault(f"voxel {i} has {len(coords)} coordinates, expected {dim}")
-        voxels.append(coords)
-    return voxels
-
-
 def python_answerer(spec: str) -> Answer:
     """Answers from the Python function named by ``spec``: ``f(p, q)`` -> voxels."""
     func = _load_function(spec)
@@ -83,13 +66,17 @@ def python_answerer(spec: str) -> Answer:
     def answer(p: Point, q: Point) -> bytes:
         try:
             result = func(p, q)
-            return answer_line(_as_voxels(result, len(p), _steps(p, q) + 1 + SLACK))
+            voxels = as_voxels(result, _steps(p, q) + 1 + SLACK)
         except OverflowError:
             return b"overflow\n"
-        except TargetFault:
-            raise
+        except TargetError as exc:
+            raise TargetFault(str(exc)) from None
         except Exception as exc:  # the target's own failure, reported, not ours
             raise TargetFault(f"raised {type(exc).__name__}: {exc}") from None
+        for i, voxel in enumerate(voxels):
+            if len(voxel) != len(p):
+                raise TargetFault(f"voxel {i} has {len(voxel)} coordinates, expected {len(p)}")
+        return answer_line(voxels)
 
     return answer
 
