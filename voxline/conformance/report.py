@@ -82,7 +82,7 @@ def _property_text(prop: Property) -> str:
 def _cases_text(r: Result) -> str:
     parts = [f"{mode} {r.cases[mode]}" for mode in MODES if mode in r.options.modes]
     return (f"{sum(r.cases.values())} segments ({', '.join(parts)}); "
-            f"{r.declined} declined; {r.seconds:.1f} s")
+            f"{r.declined} requests declined (outside int64); {r.seconds:.1f} s")
 
 
 def verdict_text(r: Result) -> str:
