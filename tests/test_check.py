@@ -77,8 +77,9 @@ def test_the_papers_printed_algorithm_is_nonconforming_and_not_nearest():
 def test_check_own_prints_the_table_and_passes(capsys, tmp_path):
     out = tmp_path / "own.json"
     status = main(["check", "--own", "--examples", "10", "--mode", "vectors",
-                   "--json", str(out)])
-    text = capsys.readouterr().out
+                   "--json", str(out), "--quiet"])
+    text, progress = capsys.readouterr()
+    assert progress == ""
     assert status == 0
     for name in (*CONFORMING, "paper"):
         assert f"  {name} " in text

@@ -56,6 +56,8 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "(default R = 2 in 3D, 4 in 2D; with --own 1 and 2)")
     parser.add_argument("--json", type=Path, default=None, metavar="FILE",
                         help="also write the report as JSON to FILE")
+    parser.add_argument("--quiet", action="store_true",
+                        help="no progress lines on stderr")
 
 
 def _integer(text: str, option: str, low: int) -> int:
@@ -96,7 +98,7 @@ def options_from(args: argparse.Namespace) -> Any:
         timeout=_seconds(args.timeout),
         cube=_integer(args.cube, "--cube", 0) if args.cube is not None else (
             OWN_CUBE[int(args.dim)] if args.own else None),
-        progress=True,
+        progress=not args.quiet,
     )
 
 
