@@ -124,5 +124,5 @@ def targets_table(items: list[dict[str, Any]]) -> str:
     for t in items:
         verdict = {True: "met", False: "MISSED", None: "not measured"}[t["met"]]
         lines.append(f"  {t['name']:<34}{t['target']:<34}"
-                     f"{_fmt(t['measured'], '.2f'):>8}  {verdict:<13}{t['where']}")
+                     f"{_fmt(t['measured'], '.3f'):>8}  {verdict:<13}{t['where']}")
     return "\n".join(lines)

@@ -38,6 +38,10 @@ def _native_targets(bench: BenchRun) -> list[dict[str, Any]]:
 
 
 def _python_targets(bench: BenchRun) -> list[dict[str, Any]]:
+    if not bench.settings.python:
+        return [_target(n, w, None, None, "not measured (--no-python)")
+                for n, w in (("voxline.line vs skimage line_nd", ">= 100x faster per call"),
+                             ("voxline.lines vs native spans2", "within 1.5x"))]
     out = []
     py = bench.python
     single = py.single.summaries() if py is not None else {}
