@@ -44,6 +44,8 @@ class Path:
     note: str
     line: Callable[[tuple[int, ...], tuple[int, ...]], Any] | None = None
     lines: Callable[[np.ndarray, np.ndarray], tuple[Any, Any]] | None = None
+    #: ``line`` returns one array per axis (skimage's convention), not ``(n + 1, D)``
+    per_axis: bool = False
 
 
 def _optional(module: str) -> Any:
@@ -85,17 +87,18 @@ def paths(ties: str) -> tuple[list[Path], list[str]]:
     draw = _optional("skimage.draw")
     if draw is not None:
         found.append(Path("skimage line_nd", "float linspace + rounding; not exact",
-                          line=lambda p, q: draw.line_nd(p, q, endpoint=True)))
+                          line=lambda p, q: draw.line_nd(p, q, endpoint=True),
+                          per_axis=True))
     else:
         skipped.append("skimage line_nd: scikit-image is not installed "
                        "(pip install 'voxline[bench]')")
     return found, skipped
 
 
-def _as_lists(result: Any, line_shape: bool) -> Line:
-    """A path's result as a list of voxel tuples (skimage returns one array per axis)."""
+def _as_lists(result: Any, per_axis: bool) -> Line:
+    """A path's result as a list of voxel tuples."""
     arr = np.asarray(result)
-    if not line_shape:  # skimage: a tuple of D coordinate arrays
+    if per_axis:
         arr = arr.T
     return [tuple(int(c) for c in v) for v in arr.tolist()]
 
@@ -114,7 +117,7 @@ def mismatches(path: Path, starts: np.ndarray, ends: np.ndarray,
         got = _split(path.lines(starts, ends))
     else:
         assert path.line is not None
-        got = [_as_lists(path.line(p, q), path.name != "skimage line_nd") for p, q in pts]
+        got = [_as_lists(path.line(p, q), path.per_axis) for p, q in pts]
     return sum(g != w for g, w in zip(got, expected, strict=True))
 
 
