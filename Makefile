@@ -37,7 +37,7 @@ SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-om
 test-sanitize: $(STAMP)
 	rm -rf $(SANITIZE_DIR)
 	CFLAGS="$(SANITIZE_FLAGS)" LDFLAGS="$(SANITIZE_FLAGS)" VOXLINE_REQUIRE_NATIVE=1 \
-	  $(PY) -m pip install --quiet --no-deps --no-build-isolation --target $(SANITIZE_DIR) .
+	  $(PY) -m pip install --quiet --no-deps --target $(SANITIZE_DIR) .
 	PYTHONPATH=$(SANITIZE_DIR) VOXLINE_REQUIRE_NATIVE=1 VOXLINE_EXHAUSTIVE_R=24 \
 	  VOXLINE_EXPECT_NATIVE_FROM=$(abspath $(SANITIZE_DIR)) \
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
