@@ -17,9 +17,12 @@ $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
 	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench,proofs]"
 	touch $(STAMP)
 
+# The main job: the definition on the paper's line, the paper's Table 1 as printed,
+# the conformance of every implementation, the proof verdicts, then Table 2 (x = 100).
 run: $(STAMP)
 	$(PY) -m voxline demo
 	$(PY) -m voxline trace 0 0 0 27 11 4 --paper --table
+	$(PY) -m voxline check --own --quiet
 	$(PY) -m voxline prove --quick --out build/proofs
 	$(PY) -m voxline bench --x 100 --no-python
 
