@@ -2,12 +2,14 @@
 
 Wall-clock time on a shared two-core machine is noisy; the number of
 instructions a kernel executes is not. For each kernel, a fresh Python process
-builds the pyramid workload and calls the kernel on it ``1`` and then ``2``
-times, each under callgrind (``PYTHONHASHSEED=0``); the difference of the two
-totals is the instructions of exactly one pass over the workload, with Python's
-start-up, the imports and the workload construction cancelled out. Counts are
-of instructions executed (``Ir``), not cycles: they ignore cache misses and
-instruction-level parallelism, so they bound rather than predict time ratios.
+builds the pyramid workload and makes one ``workload`` call on it under
+callgrind with ``--toggle-collect='*workload*'``: only instructions executed
+inside the C module's ``workload`` functions (and what they call: the kernel,
+the range checks, the checksum) are counted, so Python's start-up, the imports
+and the workload construction are left out, and two runs give the same count.
+Counts are of instructions executed (``Ir``), not cycles: they ignore cache
+misses and instruction-level parallelism, so they explain time ratios rather
+than predict them.
 """
 
 from __future__ import annotations
@@ -24,15 +26,16 @@ from voxline.bench.native import KERNELS
 from voxline.bench.timing import Progress
 from voxline.bench.workloads import pyramid_voxels
 
+#: C functions whose instructions are counted (glob, callgrind's --toggle-collect).
+COLLECT = "*workload*"
+
 SCRIPT = """\
 import sys
 from voxline.bench.workloads import pyramid_chunks
 from voxline.fast import _native
-x, kernel, calls, ties = int(sys.argv[1]), sys.argv[2], int(sys.argv[3]), sys.argv[4]
-parts = [(c.starts, c.ends) for c in pyramid_chunks(x, 1 << 24)]
-for _ in range(calls):
-    for starts, ends in parts:
-        _native.workload(kernel, starts, ends, ties)
+x, kernel, ties = int(sys.argv[1]), sys.argv[2], sys.argv[3]
+for chunk in pyramid_chunks(x, 1 << 24):
+    _native.workload(kernel, chunk.starts, chunk.ends, ties)
 """
 
 
@@ -47,21 +50,27 @@ def _total(out_file: Path) -> int:
     raise CallgrindUnavailable(f"no instruction total in {out_file}")
 
 
-def count(x: int, kernel: str, calls: int, ties: str) -> int:
-    """Instructions executed by a process doing ``calls`` passes of ``kernel`` over x."""
+def count(x: int, kernel: str, ties: str) -> int:
+    """Instructions executed inside ``workload`` for one pass of ``kernel`` over x."""
     valgrind = shutil.which("valgrind")
     if valgrind is None:
         raise CallgrindUnavailable("--callgrind needs valgrind on PATH")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "callgrind.out"
-        cmd = [valgrind, "--tool=callgrind", f"--callgrind-out-file={out}",
-               sys.executable, "-c", SCRIPT, str(x), kernel, str(calls), ties]
+        cmd = [valgrind, "--tool=callgrind", f"--toggle-collect={COLLECT}",
+               f"--callgrind-out-file={out}",
+               sys.executable, "-c", SCRIPT, str(x), kernel, ties]
         env = {**os.environ, "PYTHONHASHSEED": "0"}
         done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
         if done.returncode != 0:
             tail = done.stderr.strip().splitlines()[-3:]
             raise CallgrindUnavailable(f"callgrind failed for {kernel}: {' / '.join(tail)}")
-        return _total(out)
+        total = _total(out)
+    if total == 0:
+        raise CallgrindUnavailable(
+            f"callgrind counted no instructions in a C function matching {COLLECT!r}: "
+            "has voxline.fast._native renamed its workload function?")
+    return total
 
 
 def per_kernel(x: int, ties: str, progress: Progress) -> dict[str, Any]:
@@ -70,14 +79,14 @@ def per_kernel(x: int, ties: str, progress: Progress) -> dict[str, Any]:
     counts = {}
     for kernel in KERNELS:
         progress.note(f"callgrind x={x}: {kernel}")
-        one, two = count(x, kernel, 1, ties), count(x, kernel, 2, ties)
-        counts[kernel] = {"one_call_process": one, "two_call_process": two,
-                          "instructions": two - one, "per_voxel": (two - one) / voxels}
+        total = count(x, kernel, ties)
+        counts[kernel] = {"instructions": total, "per_voxel": total / voxels}
     base, floor = counts["kaufman"]["instructions"], counts["floor"]["instructions"]
     for row in counts.values():
         row["kaufman_over_this"] = base / row["instructions"]
         row["this_over_floor"] = row["instructions"] / floor
-    return {"x": x, "voxels": voxels, "ties": ties, "tool": "valgrind --tool=callgrind (Ir)",
+    return {"x": x, "voxels": voxels, "ties": ties,
+            "tool": f"valgrind --tool=callgrind --toggle-collect={COLLECT} (Ir)",
             "kernels": counts}
 
 

@@ -52,7 +52,7 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "(needs matplotlib: pip install 'voxline[bench]')")
     parser.add_argument("--callgrind", type=int, metavar="X", dest="callgrind_x",
                         help="also count instructions per kernel at pyramid X with valgrind "
-                        "--tool=callgrind (slow: about a minute at X=100)")
+                        "--tool=callgrind (about half a minute at X=100)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
