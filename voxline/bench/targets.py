@@ -51,8 +51,10 @@ def _python_targets(bench: BenchRun) -> list[dict[str, Any]]:
         out.append(_target("voxline.line vs skimage line_nd", ">= 100x faster per call",
                            ratio, ratio >= 100, "one 100-voxel 3D line"))
     else:
+        why = ("the Python table did not finish" if py is None or bench.interrupted
+               else "no C kernel or no scikit-image")
         out.append(_target("voxline.line vs skimage line_nd", ">= 100x faster per call",
-                           None, None, "not measured (no C kernel or no scikit-image)"))
+                           None, None, f"not measured ({why})"))
     batch = bench.batch.rounds.summaries() if bench.batch is not None else {}
     if bench.batch is not None and {"voxline.lines", "native spans2"} <= set(batch):
         ratio = batch["voxline.lines"].median / batch["native spans2"].median
