@@ -259,3 +259,30 @@ def test_timed_kernels_compute_the_spec_lines_by_their_checksum(require_native) 
                 documented_checksum(spec_lines), kernel
         assert mod.workload("floor", starts, ends, "symmetric") == \
             documented_checksum(floor_lines)
+
+
+def test_targets_are_read_at_x500_or_else_at_the_largest_x(monkeypatch) -> None:
+    from voxline.bench import suite, targets
+
+    monkeypatch.setattr(native, "load_native", fake_native)
+    settings = suite.Settings(xs=(6, 9), repeat=1, min_seconds=0, random_lines=50,
+                              max_len=5, python=False)
+    bench = suite.run(settings, timing.Progress(enabled=False), lambda *_: None)
+    found = {t["name"]: t for t in targets.targets(bench)}
+    row = bench.native[-1].rows()["spans2"]
+    assert found["spans2 vs kaufman"]["where"] == "pyramid x=9"
+    assert found["spans2 vs kaufman"]["measured"] == row["speedup_vs_kaufman"]
+    assert found["spans2 vs floor"]["met"] == (row["cost_vs_floor"] <= 2)
+    assert found["voxline.lines vs native spans2"]["met"] is None
+
+
+def test_callgrind_totals_are_read_and_a_missing_valgrind_is_named(tmp_path,
+                                                                   monkeypatch) -> None:
+    from voxline.bench import instructions
+
+    out = tmp_path / "callgrind.out"
+    out.write_text("version: 1\ncmd: python\nevents: Ir\nsummary: 123456\n")
+    assert instructions._total(out) == 123456
+    monkeypatch.setattr(instructions.shutil, "which", lambda _: None)
+    with pytest.raises(instructions.CallgrindUnavailable, match="needs valgrind"):
+        instructions.count(6, "spans2", "symmetric")
