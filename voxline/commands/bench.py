@@ -29,18 +29,18 @@ HELP = ("time the C kernels on the paper's pyramid workload (Table 2, side by si
 def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--x", type=int, nargs="+", default=[100, 200], metavar="X",
                         help="pyramid sizes (default: 100 200; the paper's: 100 500 1000)")
-    parser.add_argument("--repeat", type=int, default=5,
+    parser.add_argument("--repeat", type=int, default=5, metavar="N",
                         help="interleaved rounds per table (default 5, at least 1)")
     parser.add_argument("--min-time", type=float, default=2.0, dest="min_seconds",
                         metavar="SECONDS", help="native tables: add rounds (up to 100) until "
                         "the table has run this long (default 2.0)")
     parser.add_argument("--ties", default="symmetric", metavar="POLICY",
                         help=f"tie policy, one of: {', '.join(TIES)} (default: symmetric)")
-    parser.add_argument("--len", type=int, default=100, dest="max_len",
+    parser.add_argument("--len", type=int, default=100, dest="max_len", metavar="N",
                         help="random-lines workload: longest line, n (default 100)")
-    parser.add_argument("--lines", type=int, default=100_000, dest="random_lines",
+    parser.add_argument("--lines", type=int, default=100_000, dest="random_lines", metavar="M",
                         help="random-lines workload: number of lines (default 100000)")
-    parser.add_argument("--sample", type=int, default=200,
+    parser.add_argument("--sample", type=int, default=200, metavar="M",
                         help="Python table: seeded pyramid lines timed per path (default 200)")
     parser.add_argument("--seed", type=int, default=2026, help="random seed (default 2026)")
     parser.add_argument("--no-python", action="store_true",
