@@ -470,15 +470,29 @@ static PyObject *py_fill_many(PyObject *self, PyObject *args)
     return result;
 }
 
-/* sum over rows k and voxels i of (v mod 2**32) * (8i + 2k + 1), modulo 2**64 */
+/*
+ * The checksum of one line (the formula is in _native.pyi): per row k a 32-bit
+ * wrapping sum of v[i] xor (i * 0x9E3779B1), mixed as sum_k (2k + 1) * S_k
+ * modulo 2**64. Changing any one voxel changes its row's sum (xor with a fixed
+ * mask is a bijection); the mask makes the sum depend on where each value sits.
+ * The row loop is one load, one xor and two adds per voxel, which the compiler
+ * vectorizes at baseline SSE2, so the checksum costs little next to the kernels.
+ */
+#define CHECKSUM_MASK 0x9E3779B1u
+
+static uint32_t row_sum(const int32_t *row, uint32_t len)
+{
+    uint32_t s = 0, mask = 0; /* mask == i * CHECKSUM_MASK (mod 2**32) */
+    for (uint32_t i = 0; i < len; i++, mask += CHECKSUM_MASK)
+        s += (uint32_t)row[i] ^ mask;
+    return s;
+}
+
 static uint64_t checksum(const int32_t *out, int64_t stride, int dim, int64_t len)
 {
     uint64_t h = 0;
-    for (int k = 0; k < dim; k++) {
-        const int32_t *row = out + k * stride;
-        for (int64_t i = 0; i < len; i++)
-            h += (uint64_t)(uint32_t)row[i] * (uint64_t)(8 * i + 2 * k + 1);
-    }
+    for (int k = 0; k < dim; k++)
+        h += (uint64_t)(2 * k + 1) * row_sum(out + k * stride, (uint32_t)len);
     return h;
 }
 

@@ -5,7 +5,9 @@ holding coordinate ``k`` (D = 2 or 3). Coordinates must lie in int32; other
 input raises ``ValueError``.
 
 Checksum of :func:`workload`: line ``j`` (0-based) contributes
-``(2j + 1) * sum_{k, i} (v[k, i] mod 2**32) * (8i + 2k + 1)``, all modulo 2**64.
+``(2j + 1) * sum_k (2k + 1) * S_k`` modulo 2**64, where row ``k``'s sum is
+``S_k = sum_i (v[k, i] mod 2**32) xor (i * 0x9E3779B1 mod 2**32)`` modulo 2**32
+(``xor`` is bitwise). Changing any single voxel changes its ``S_k``.
 """
 
 from typing import Any

@@ -237,9 +237,10 @@ def documented_checksum(lines: list[np.ndarray]) -> int:
     """``workload``'s checksum as ``_native.pyi`` states it, over lines of shape (n+1, D)."""
     total = 0
     for j, voxels in enumerate(lines):
-        inner = sum((int(v) % 2**32) * (8 * i + 2 * k + 1)
-                    for i, voxel in enumerate(voxels.tolist()) for k, v in enumerate(voxel))
-        total += (2 * j + 1) * inner
+        rows = voxels.T.tolist()
+        sums = [sum((v % 2**32) ^ (i * 0x9E3779B1 % 2**32) for i, v in enumerate(row)) % 2**32
+                for row in rows]
+        total += (2 * j + 1) * sum((2 * k + 1) * s for k, s in enumerate(sums))
     return total % 2**64
 
 

@@ -83,9 +83,9 @@ def reference_checksum(voxels: np.ndarray, offsets: np.ndarray) -> int:
     total = 0
     for j in range(len(offsets) - 1):
         block = voxels[offsets[j]:offsets[j + 1]].astype(np.int64) % 2**32  # (n + 1, D)
-        i = np.arange(len(block), dtype=np.uint64)[:, None]
-        k = np.arange(block.shape[1], dtype=np.uint64)[None, :]
-        h = int((block.astype(np.uint64) * (8 * i + 2 * k + 1)).sum(dtype=np.uint64))
+        mask = (np.arange(len(block), dtype=np.uint64) * 0x9E3779B1) % 2**32
+        sums = (block.astype(np.uint64) ^ mask[:, None]).sum(axis=0, dtype=np.uint64) % 2**32
+        h = sum((2 * k + 1) * int(s) for k, s in enumerate(sums))
         total = (total + (2 * j + 1) * h) % 2**64
     return total
 
