@@ -26,9 +26,12 @@ run: $(STAMP)
 	$(PY) -m voxline prove --quick --out build/proofs
 	$(PY) -m voxline bench --x 100 --no-python
 
+# The whole suite: every test (pure and native paths; fails if the C kernel did
+# not build), ruff, then the native tests again under the sanitizers.
 test: $(STAMP)
 	VOXLINE_REQUIRE_NATIVE=1 $(PY) -m pytest -q
 	$(VENV)/bin/ruff check .
+	$(MAKE) --no-print-directory test-sanitize
 
 # The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
 # copy of the package built into build/sanitize (-fno-wrapv: signed overflow is
