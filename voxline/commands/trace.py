@@ -13,6 +13,7 @@ from fractions import Fraction
 
 from voxline import spec
 from voxline.commands import UsageError
+from voxline.commands.line import parse_coordinates
 from voxline.spec import TIES
 from voxline.trace import AXIS_NAMES, Trace, spec_trace
 
@@ -49,13 +50,8 @@ def parse_six(tokens: list[str]) -> tuple[tuple[int, ...], tuple[int, ...]]:
     """``p`` and ``q`` from exactly six integer tokens; ``UsageError`` otherwise."""
     if len(tokens) != 6:
         raise UsageError(f"expected six integers (x0 y0 z0 x1 y1 z1), got {len(tokens)}")
-    values = []
-    for k, token in enumerate(tokens):
-        try:
-            values.append(int(token, 10))
-        except ValueError:
-            raise UsageError(f"coordinate {k + 1} must be an integer, got {token!r}") from None
-    return tuple(values[:3]), tuple(values[3:])
+    p, q = parse_coordinates(tokens)
+    return tuple(p), tuple(q)
 
 
 def header(trace: Trace) -> list[str]:
