@@ -50,11 +50,19 @@ static void fill_run(int32_t *row, int64_t lo, int64_t hi, int64_t value)
         row[j] = (int32_t)value;
 }
 
-/* A driving axis (e == n): a, a + s, ..., a + s*n. */
+/*
+ * A driving axis (e == n): a, a + s, ..., a + s*n, all in int32 (a and a + s*n
+ * are). An int32 induction variable, so the loop vectorizes at SSE2; each
+ * value is formed before it is stored and none lies outside [a, a + s*n].
+ */
 static void fill_iota(int32_t *row, int64_t n, int64_t a, int64_t s)
 {
-    for (int64_t j = 0; j <= n; j++)
-        row[j] = (int32_t)(a + s * j);
+    int32_t v = (int32_t)a, step = (int32_t)s;
+    row[0] = v;
+    for (int64_t j = 1; j <= n; j++) {
+        v += step;
+        row[j] = v;
+    }
 }
 
 /* ------------------------------------------------------------ kaufman */
