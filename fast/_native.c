@@ -51,6 +51,48 @@ static void fill_run(int32_t *row, int64_t lo, int64_t hi, int64_t value)
 }
 
 /*
+ * Span writes with fixed-width stores. A span of the computed half is written
+ * forward from its start in blocks of RUN_BLOCK values, a mirrored span
+ * backward from its end. A block may run past the span into columns that are
+ * not written yet (between the two halves), never past `limit`: forward, the
+ * first column of the mirrored half already written; backward, the end of the
+ * computed half. Those spill columns are overwritten by the spans that own
+ * them, which are placed later (the two halves grow toward each other). Within
+ * a block of the meeting point, and for a span's last values, exact stores.
+ */
+enum { RUN_BLOCK = 8 };
+
+static inline void store_block(int32_t *dst, int32_t value)
+{
+    int32_t splat[RUN_BLOCK];
+    for (int i = 0; i < RUN_BLOCK; i++)
+        splat[i] = value;
+    memcpy(dst, splat, sizeof splat);
+}
+
+/* row[lo..hi) = value, writing nothing at or beyond `limit` (hi <= limit). */
+static inline void run_forward(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
+                               int32_t value)
+{
+    int64_t j = lo;
+    for (; j < hi && j + RUN_BLOCK <= limit; j += RUN_BLOCK)
+        store_block(row + j, value);
+    for (; j < hi; j++)
+        row[j] = value;
+}
+
+/* row[lo..hi) = value, writing nothing below `limit` (limit <= lo). */
+static inline void run_backward(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
+                                int32_t value)
+{
+    int64_t j = hi;
+    for (; j > lo && j - RUN_BLOCK >= limit; j -= RUN_BLOCK)
+        store_block(row + j - RUN_BLOCK, value);
+    for (; j > lo; j--)
+        row[j - 1] = value;
+}
+
+/*
  * A driving axis (e == n): a, a + s, ..., a + s*n, all in int32 (a and a + s*n
  * are). An int32 induction variable, so the loop vectorizes at SSE2; each
  * value is formed before it is stored and none lies outside [a, a + s*n].
@@ -176,8 +218,30 @@ static inline void place(axis_t *ax, int64_t y, int64_t q, int64_t rem)
         c = up ? q : q + 1;
         m = ax->n + 1 - c + 1 - up - up_there;
     }
-    fill_run(ax->row, ax->lo, c, ax->a0 + ax->s * y);
-    fill_run(ax->row, m, ax->hi, ax->a0 + ax->s * (ax->e - y));
+    /* forward first: its spill may reach [m, hi), which the mirrored run then rewrites */
+    run_forward(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * y));
+    run_backward(ax->row, m, ax->hi, c, (int32_t)(ax->a0 + ax->s * (ax->e - y)));
+    ax->lo = c;
+    ax->hi = m;
+}
+
+/*
+ * place() for an axis whose spans all have at most RUN_BLOCK voxels, while
+ * hi - lo >= 2 * RUN_BLOCK: then c <= lo + RUN_BLOCK <= hi - RUN_BLOCK, so one
+ * block forward from lo and one block backward from hi cover both spans and
+ * stay inside the unwritten columns [lo, hi) (the caller checks the bound).
+ */
+static inline void place_short(axis_t *ax, int64_t y, int64_t q, int64_t rem)
+{
+    int64_t c = q + 1, m = ax->n - q;
+    if (rem == 0) {
+        int up = tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
+        int up_there = tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
+        c = up ? q : q + 1;
+        m = ax->n + 1 - c + 1 - up - up_there;
+    }
+    store_block(ax->row + ax->lo, (int32_t)(ax->a0 + ax->s * y));
+    store_block(ax->row + ax->hi - RUN_BLOCK, (int32_t)(ax->a0 + ax->s * (ax->e - y)));
     ax->lo = c;
     ax->hi = m;
 }
@@ -187,14 +251,14 @@ static void place_middle(axis_t *ax, int64_t q, int64_t rem)
 {
     int64_t half = ax->e / 2;
     if (ax->e % 2 == 0) {
-        fill_run(ax->row, ax->lo, ax->hi, ax->a0 + ax->s * half);
+        run_forward(ax->row, ax->lo, ax->hi, ax->hi, (int32_t)(ax->a0 + ax->s * half));
         return;
     }
     /* odd e: increment `half` crosses at x = n/2, its own mirror; computed directly */
     int up = tie_up_span(ax->policy, half, ax->e, ax->reflected, ax->parity);
     int64_t c = (rem == 0 && up) ? q : q + 1;
-    fill_run(ax->row, ax->lo, c, ax->a0 + ax->s * half);
-    fill_run(ax->row, c, ax->hi, ax->a0 + ax->s * (half + 1));
+    run_forward(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * half));
+    run_backward(ax->row, c, ax->hi, c, (int32_t)(ax->a0 + ax->s * (half + 1)));
 }
 
 /* One row by the span DDA; `dbl` selects Rokne's double step. */
@@ -213,6 +277,41 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
     /* invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2 */
     int64_t two_e = 2 * e, a = n / e, b = 2 * (n % e), a2 = (2 * n) / e, b2 = (4 * n) % two_e;
     int64_t q = n / two_e, rem = n % two_e, y = 0, half = e / 2;
+    /*
+     * Every span has at most a + 1 voxels, whatever the policy: voxel j has the
+     * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
+     * holds at most floor(n / e) + 1 integers j.
+     */
+    int short_spans = a + 1 <= RUN_BLOCK;
+    if (dbl && short_spans) {
+        for (; y + 1 < half && ax.hi - ax.lo >= 4 * RUN_BLOCK; y += 2) {
+            int64_t r1 = rem + b, q1 = q + a; /* as in the loop below */
+            int64_t r2 = rem + b2, q2 = q + a2;
+            if (r1 >= two_e) {
+                r1 -= two_e;
+                q1++;
+            }
+            if (r2 >= two_e) {
+                r2 -= two_e;
+                q2++;
+            }
+            place_short(&ax, y, q, rem);
+            place_short(&ax, y + 1, q1, r1);
+            q = q2;
+            rem = r2;
+        }
+    }
+    if (short_spans) { /* spans: all of the fast part; spans2: the last pairs */
+        for (; y < half && ax.hi - ax.lo >= 2 * RUN_BLOCK; y++) {
+            place_short(&ax, y, q, rem);
+            rem += b; /* as in the loop below */
+            q += a;
+            if (rem >= two_e) {
+                rem -= two_e;
+                q++;
+            }
+        }
+    }
     if (dbl) {
         for (; y + 1 < half; y += 2) {
             int64_t r1 = rem + b, q1 = q + a; /* state y + 1, off the carried path */
