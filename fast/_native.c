@@ -505,6 +505,107 @@ static PyObject *py_fill(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
+/*
+ * One endpoint for line(): a tuple or list (exact types) of `dim` Python ints
+ * (exact int: no bool, no subclass) that fit int32. Returns 1 and fills `v`,
+ * 0 when the fast path does not apply (nothing raised), -1 on an error.
+ */
+static int fast_point(PyObject *obj, int64_t *v, Py_ssize_t *dim)
+{
+    PyObject **items;
+    Py_ssize_t size;
+    if (PyTuple_CheckExact(obj)) {
+        items = &PyTuple_GET_ITEM(obj, 0);
+        size = PyTuple_GET_SIZE(obj);
+    } else if (PyList_CheckExact(obj)) {
+        items = PySequence_Fast_ITEMS(obj);
+        size = PyList_GET_SIZE(obj);
+    } else {
+        return 0;
+    }
+    if (size < 2 || size > 3 || (*dim >= 0 && size != *dim))
+        return 0;
+    *dim = size;
+    for (Py_ssize_t k = 0; k < size; k++) {
+        int overflow = 0;
+        if (!PyLong_CheckExact(items[k]))
+            return 0;
+        long long c = PyLong_AsLongLongAndOverflow(items[k], &overflow);
+        if (c == -1 && PyErr_Occurred())
+            return -1;
+        if (overflow || c < INT32_MIN || c > INT32_MAX)
+            return 0;
+        v[k] = c;
+    }
+    return 1;
+}
+
+/*
+ * line(kernel, p, q, ties, empty, int32, max_voxels): the fast path of
+ * voxline.fast.native.line. When p and q are tuples or lists of 2 or 3 exact
+ * ints in int32, ties names a policy and the line has at most max_voxels
+ * voxels, returns the (D, n + 1) int32 block, allocated by empty(shape,
+ * int32) (numpy.empty and numpy's int32 dtype), written by the kernel. Returns None otherwise, with
+ * nothing raised: the caller then validates the slow way, with the spec's
+ * errors. Same voxels as fill() into a block of that shape.
+ */
+static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    int64_t p[3], q[3];
+    Py_ssize_t dim = -1;
+    (void)self;
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError,
+                        "line(kernel, p, q, ties, empty, int32, max_voxels) takes 7 arguments");
+        return NULL;
+    }
+    int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    if (kernel < 0)
+        return NULL;
+    int fp = fast_point(args[1], p, &dim);
+    int fq = fp == 1 ? fast_point(args[2], q, &dim) : fp;
+    if (fq <= 0)
+        return fq < 0 ? NULL : Py_NewRef(Py_None);
+    int policy = -1;
+    if (PyUnicode_CheckExact(args[3]))
+        for (int i = 0; i < NPOLICIES && policy < 0; i++)
+            if (PyUnicode_CompareWithASCIIString(args[3], POLICY_NAMES[i]) == 0)
+                policy = i;
+    long long limit = PyLong_AsLongLong(args[6]);
+    if (limit == -1 && PyErr_Occurred())
+        return NULL;
+    int64_t n = chebyshev(p, q, (int)dim);
+    if (policy < 0 || n + 1 > limit)
+        return Py_NewRef(Py_None);
+    PyObject *shape = Py_BuildValue("(nL)", dim, (long long)(n + 1));
+    if (shape == NULL)
+        return NULL;
+    PyObject *out = PyObject_CallFunctionObjArgs(args[4], shape, args[5], NULL);
+    Py_DECREF(shape);
+    if (out == NULL)
+        return NULL;
+    Py_buffer view;
+    if (get_ints(out, &view, 4, 1, "empty(...)") < 0) {
+        Py_DECREF(out);
+        return NULL;
+    }
+    if (view.len != (Py_ssize_t)(4 * dim * (n + 1))) {
+        PyErr_SetString(PyExc_ValueError, "empty(shape, int32) returned a wrong size");
+        PyBuffer_Release(&view);
+        Py_DECREF(out);
+        return NULL;
+    }
+    if (n < 4096) { /* a short line: releasing the GIL would cost more than the kernel */
+        KERNELS[kernel](p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+    } else {
+        Py_BEGIN_ALLOW_THREADS
+        KERNELS[kernel](p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+        Py_END_ALLOW_THREADS
+    }
+    PyBuffer_Release(&view);
+    return out;
+}
+
 /* Check offsets against the lines' lengths; return the total, or -1 with an error set. */
 static int64_t check_offsets(const int64_t *st, const int64_t *en, Py_ssize_t m, int dim,
                              const int64_t *offsets)
@@ -672,6 +773,9 @@ static PyObject *py_build_info(PyObject *self, PyObject *unused)
 static PyMethodDef methods[] = {
     {"fill", py_fill, METH_VARARGS,
      "fill(kernel, p, q, ties, out): one line into out, a (D, n + 1) int32 buffer."},
+    {"line", (PyCFunction)(void (*)(void))py_line, METH_FASTCALL,
+     "line(kernel, p, q, ties, empty, int32, max_voxels) -> block or None: one line allocated by "
+     "empty() when p, q are tuples or lists of 2 or 3 ints in int32 (else None)."},
     {"fill_many", py_fill_many, METH_VARARGS,
      "fill_many(kernel, starts, ends, offsets, ties, out): many lines into a (D, total) "
      "int32 buffer, line j in columns offsets[j]..offsets[j+1]; GIL released."},

@@ -20,6 +20,19 @@ TIES: tuple[str, ...]
 def fill(kernel: str, p: tuple[int, ...], q: tuple[int, ...], ties: str, out: Any) -> None:
     """Write the line from ``p`` to ``q`` into ``out``, a writable ``(D, n + 1)`` int32 buffer."""
 
+def line(
+    kernel: str, p: Any, q: Any, ties: Any, empty: Any, int32: Any, max_voxels: int
+) -> Any:
+    """The fast path of ``voxline.fast.line``: the ``(D, n + 1)`` block, or ``None``.
+
+    When ``p`` and ``q`` are tuples or lists of 2 or 3 Python ints (exact
+    ``int``, no ``bool``) in int32, ``ties`` is a policy name and the line has
+    at most ``max_voxels`` voxels: allocates ``empty((D, n + 1), int32)``
+    (``numpy.empty``, ``numpy.dtype("int32")``) and writes the line into it.
+    Otherwise returns ``None`` and raises nothing, so the caller validates the
+    input the spec's way and raises the spec's errors.
+    """
+
 def fill_many(
     kernel: str, starts: Any, ends: Any, offsets: Any, ties: str, out: Any
 ) -> None:

@@ -31,6 +31,16 @@ def block(p: Point, q: Point, n: int, ties: str) -> np.ndarray:
     return out
 
 
+def _validated_block(p: PointLike, q: PointLike, ties: object) -> np.ndarray:
+    """The block of any call, after the spec's validation (errors as the spec's)."""
+    p_, q_, policy, n = checks.line_args(p, q, ties)
+    return block(p_, q_, n, policy)
+
+
+#: Arguments of the fast path ``_native.line``: the allocator and the dtype of the block.
+_EMPTY, _INT32 = np.empty, np.dtype(np.int32)
+
+
 def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
     """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
 
@@ -40,14 +50,18 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
-    p_, q_, policy, n = checks.line_args(p, q, ties)
-    return block(p_, q_, n, policy).T
+    # Fast path: _native.line takes the common call (tuples or lists of 2 or 3
+    # Python ints in int32, a valid policy, at most MAX_VOXELS voxels) with no
+    # Python work around the kernel; it returns None for anything else, which
+    # is then validated the spec's way: same result, same errors.
+    out = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VOXELS)
+    return (_validated_block(p, q, ties) if out is None else out).T
 
 
 def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> tuple[np.ndarray, ...]:
     """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``."""
-    p_, q_, policy, n = checks.line_args(p, q, ties)
-    return tuple(block(p_, q_, n, policy))
+    out = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VOXELS)  # as in line()
+    return tuple(_validated_block(p, q, ties) if out is None else out)
 
 
 def lines(

@@ -71,6 +71,49 @@ def test_every_line_kernel_equals_spec_on_long_lines(native, kernel, ties):
         assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
 
 
+def fast_line(native, p, q, ties="symmetric", max_voxels=2**27, kernel="spans2"):
+    """``_native.line``, the fast path of ``voxline.fast.native.line``."""
+    return native.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_voxels)
+
+
+@pytest.mark.parametrize("kernel", LINE_KERNELS)
+@given(int32_segments(), st.sampled_from(TIES), st.booleans())
+def test_the_fast_line_entry_allocates_the_spec_line(native, kernel, segment, ties, as_list):
+    p, q = segment
+    if as_list:
+        p, q = list(p), list(q)
+    out = fast_line(native, p, q, ties, kernel=kernel)
+    n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+    assert out.dtype == np.int32 and out.shape == (len(p), n + 1)
+    assert [tuple(v) for v in out.T.tolist()] == spec.line(p, q, ties=ties)
+
+
+@pytest.mark.parametrize(
+    ("p", "q", "ties"),
+    [
+        ((0, True), (5, 1), "symmetric"),  # bool is not an exact int
+        ((0, np.int64(1)), (5, 1), "symmetric"),  # NumPy scalars: validated the slow way
+        ((0, 1.0), (5, 1), "symmetric"),
+        (np.array([0, 1]), (5, 1), "symmetric"),
+        ((0,), (5,), "symmetric"),  # D = 1 and D = 4: the pure path
+        ((0, 0, 0, 0), (5, 1, 2, 3), "symmetric"),
+        ((0, 0), (5, 1, 2), "symmetric"),  # mismatched dimensions
+        ((0, 2**31), (5, 1), "symmetric"),  # outside int32
+        ((0, 0), (-(2**31) - 1, 1), "symmetric"),
+        ((0, 0), (5, 1), "round"),  # unknown policy
+        ((0, 0), (5, 1), None),
+        ((0, 0), (6, 1), "symmetric"),  # 7 voxels, more than max_voxels = 6
+    ],
+)
+def test_the_fast_line_entry_declines_what_it_does_not_take(native, p, q, ties):
+    assert fast_line(native, p, q, ties, max_voxels=6) is None
+
+
+def test_the_fast_line_entry_takes_the_longest_allowed_line(native):
+    assert fast_line(native, (0, 0), (5, 1), max_voxels=6).tolist() == [[0, 1, 2, 3, 4, 5],
+                                                                        [0, 0, 0, 1, 1, 1]]
+
+
 def test_the_floor_kernel_writes_an_iota_and_constants(native):
     n = 9
     out = np.zeros((3, n + 1), dtype=np.int32)
