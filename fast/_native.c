@@ -691,6 +691,8 @@ static PyObject *py_fill_many(PyObject *self, PyObject *args)
 static uint32_t row_sum(const int32_t *row, uint32_t len)
 {
     uint32_t s = 0, mask = 0; /* mask == i * CHECKSUM_MASK (mod 2**32) */
+    /* unrolled (GCC and clang; other compilers ignore it): rows are 10-1000 voxels */
+#pragma GCC unroll 4
     for (uint32_t i = 0; i < len; i++, mask += CHECKSUM_MASK)
         s += (uint32_t)row[i] ^ mask;
     return s;
