@@ -390,6 +390,17 @@ static int64_t chebyshev(const int64_t *p, const int64_t *q, int dim)
     return n;
 }
 
+/* n = max |q_k - p_k| of a line already checked by chebyshev(). */
+static inline int64_t length(const int64_t *p, const int64_t *q, int dim)
+{
+    int64_t n = 0;
+    for (int k = 0; k < dim; k++) {
+        int64_t d = q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k];
+        n = d > n ? d : n;
+    }
+    return n;
+}
+
 static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor'";
 static const char POLICY_LIST[] = "'symmetric', 'start', 'end', 'floor', 'ceil', 'even'";
 
@@ -729,7 +740,7 @@ static PyObject *workload_checked(int kernel, int policy, Py_buffer *s, Py_buffe
     Py_BEGIN_ALLOW_THREADS
     for (Py_ssize_t j = 0; j < m; j++) {
         const int64_t *p = st + j * dim, *q = en + j * dim;
-        int64_t n = chebyshev(p, q, dim);
+        int64_t n = length(p, q, dim); /* in range: checked above */
         KERNELS[kernel](p, q, dim, n, policy, buf, n + 1);
         total += (2 * (uint64_t)j + 1) * checksum(buf, n + 1, dim, n + 1);
     }
