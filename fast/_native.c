@@ -64,10 +64,8 @@ enum { RUN_BLOCK = 8 };
 
 static inline void store_block(int32_t *dst, int32_t value)
 {
-    int32_t splat[RUN_BLOCK];
-    for (int i = 0; i < RUN_BLOCK; i++)
-        splat[i] = value;
-    memcpy(dst, splat, sizeof splat);
+    for (int i = 0; i < RUN_BLOCK; i++) /* two 16-byte stores of a splat at SSE2 */
+        dst[i] = value;
 }
 
 /* row[lo..hi) = value, writing nothing at or beyond `limit` (hi <= limit). */
@@ -225,29 +223,89 @@ static inline void place(axis_t *ax, int64_t y, int64_t q, int64_t rem)
     ax->hi = m;
 }
 
-/*
- * place() for an axis whose spans all have at most RUN_BLOCK voxels, while
- * hi - lo >= 2 * RUN_BLOCK: then c <= lo + RUN_BLOCK <= hi - RUN_BLOCK, so one
- * block forward from lo and one block backward from hi cover both spans and
- * stay inside the unwritten columns [lo, hi) (the caller checks the bound).
- */
-static inline void place_short(axis_t *ax, int64_t y, int64_t q, int64_t rem)
+/* At a tie (rem == 0) at y: c = q + 1 - up, m = n - q + 1 - up_there (as in place()). */
+static inline void tie_fix(const axis_t *ax, int64_t y, int64_t *c, int64_t *m)
 {
-    int64_t c = q + 1, m = ax->n - q;
-    if (rem == 0) {
-        int up = tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
-        int up_there = tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
-        c = up ? q : q + 1;
-        m = ax->n + 1 - c + 1 - up - up_there;
+    *c -= tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
+    *m += 1 - tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
+}
+
+/* The DDA state of one axis: invariant S at y, and the constants of one and two spans. */
+typedef struct {
+    int64_t y, q, rem, half;
+    int64_t two_e, a, b, a2, b2;
+} dda_span_t;
+
+/*
+ * The fast part of an axis whose spans all have at most RUN_BLOCK voxels:
+ * each span (front and mirror) is one block store, placed while
+ * hi - lo >= 2 * RUN_BLOCK * (spans per step). Then every c <= lo + RUN_BLOCK
+ * and m >= hi - RUN_BLOCK, so the blocks stay inside the unwritten columns
+ * (same argument as run_forward / run_backward). Locals only in the loop;
+ * values carried as int32 (they stay between p_k and q_k). `dbl`: two spans
+ * per step from one state (Rokne), the second's change point from the same
+ * (q, rem), off the loop-carried path.
+ */
+static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
+{
+    int32_t *row = ax->row;
+    int64_t n = ax->n, lo = ax->lo, hi = ax->hi, y = d->y, q = d->q, rem = d->rem;
+    int32_t s = (int32_t)ax->s, vf = (int32_t)(ax->a0 + ax->s * y),
+            vb = (int32_t)(ax->a0 + ax->s * (ax->e - y));
+    if (dbl) {
+        for (; y + 1 < d->half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
+            int64_t r1 = rem + d->b, q1 = q + d->a, r2 = rem + d->b2, q2 = q + d->a2;
+            if (r1 >= d->two_e) {
+                r1 -= d->two_e;
+                q1++;
+            }
+            if (r2 >= d->two_e) {
+                r2 -= d->two_e;
+                q2++;
+            }
+            int64_t c0 = q + 1, m0 = n - q, c1 = q1 + 1, m1 = n - q1;
+            if (rem == 0)
+                tie_fix(ax, y, &c0, &m0);
+            if (r1 == 0)
+                tie_fix(ax, y + 1, &c1, &m1);
+            store_block(row + lo, vf);
+            store_block(row + hi - RUN_BLOCK, vb);
+            store_block(row + c0, vf + s);
+            store_block(row + m0 - RUN_BLOCK, vb - s);
+            lo = c1;
+            hi = m1;
+            q = q2;
+            rem = r2;
+            vf += 2 * s;
+            vb -= 2 * s;
+        }
     }
-    store_block(ax->row + ax->lo, (int32_t)(ax->a0 + ax->s * y));
-    store_block(ax->row + ax->hi - RUN_BLOCK, (int32_t)(ax->a0 + ax->s * (ax->e - y)));
-    ax->lo = c;
-    ax->hi = m;
+    for (; y < d->half && hi - lo >= 2 * RUN_BLOCK; y++) {
+        int64_t c = q + 1, m = n - q;
+        if (rem == 0)
+            tie_fix(ax, y, &c, &m);
+        store_block(row + lo, vf);
+        store_block(row + hi - RUN_BLOCK, vb);
+        lo = c;
+        hi = m;
+        rem += d->b; /* span_step */
+        q += d->a;
+        if (rem >= d->two_e) {
+            rem -= d->two_e;
+            q++;
+        }
+        vf += s;
+        vb -= s;
+    }
+    ax->lo = lo;
+    ax->hi = hi;
+    d->y = y;
+    d->q = q;
+    d->rem = rem;
 }
 
 /* The middle, between the computed half and the mirrored half. */
-static void place_middle(axis_t *ax, int64_t q, int64_t rem)
+static inline void place_middle(axis_t *ax, int64_t q, int64_t rem)
 {
     int64_t half = ax->e / 2;
     if (ax->e % 2 == 0) {
@@ -280,37 +338,14 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
     /*
      * Every span has at most a + 1 voxels, whatever the policy: voxel j has the
      * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
-     * holds at most floor(n / e) + 1 integers j.
+     * holds at most floor(n / e) + 1 integers j. Those fit one block.
      */
-    int short_spans = a + 1 <= RUN_BLOCK;
-    if (dbl && short_spans) {
-        for (; y + 1 < half && ax.hi - ax.lo >= 4 * RUN_BLOCK; y += 2) {
-            int64_t r1 = rem + b, q1 = q + a; /* as in the loop below */
-            int64_t r2 = rem + b2, q2 = q + a2;
-            if (r1 >= two_e) {
-                r1 -= two_e;
-                q1++;
-            }
-            if (r2 >= two_e) {
-                r2 -= two_e;
-                q2++;
-            }
-            place_short(&ax, y, q, rem);
-            place_short(&ax, y + 1, q1, r1);
-            q = q2;
-            rem = r2;
-        }
-    }
-    if (short_spans) { /* spans: all of the fast part; spans2: the last pairs */
-        for (; y < half && ax.hi - ax.lo >= 2 * RUN_BLOCK; y++) {
-            place_short(&ax, y, q, rem);
-            rem += b; /* as in the loop below */
-            q += a;
-            if (rem >= two_e) {
-                rem -= two_e;
-                q++;
-            }
-        }
+    if (a + 1 <= RUN_BLOCK) {
+        dda_span_t d = {y, q, rem, half, two_e, a, b, a2, b2};
+        place_short_spans(&ax, &d, dbl);
+        y = d.y;
+        q = d.q;
+        rem = d.rem;
     }
     if (dbl) {
         for (; y + 1 < half; y += 2) {
