@@ -332,9 +332,14 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
         return;
     }
     axis_t ax = {row, n, e, a0, s, a0 & 1, policy, b0 < a0, 0, n + 1};
-    /* invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2 */
-    int64_t two_e = 2 * e, a = n / e, b = 2 * (n % e), a2 = (2 * n) / e, b2 = (4 * n) % two_e;
-    int64_t q = n / two_e, rem = n % two_e, y = 0, half = e / 2;
+    /*
+     * invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2. One division:
+     * with n = a*e + r, 2n/e = 2a + [2r >= e], 4n mod 2e = 4r - 2e*[2r >= e],
+     * n / 2e = a / 2 and n mod 2e = (a mod 2)*e + r.
+     */
+    int64_t two_e = 2 * e, a = n / e, r = n % e, b = 2 * r, carry2 = b >= e;
+    int64_t a2 = 2 * a + carry2, b2 = 2 * b - (carry2 ? two_e : 0);
+    int64_t q = a / 2, rem = (a & 1) * e + r, y = 0, half = e / 2;
     /*
      * Every span has at most a + 1 voxels, whatever the policy: voxel j has the
      * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
