@@ -120,10 +120,18 @@ def arrays_fit_int32(*arrays: np.ndarray) -> bool:
                for a in arrays)
 
 
+def _row_max(d: np.ndarray) -> np.ndarray:
+    """``d.max(axis=1)`` for a few columns, column by column (several times faster)."""
+    n = d[:, 0].copy()
+    for k in range(1, d.shape[1]):
+        np.maximum(n, d[:, k], out=n)
+    return n
+
+
 def batch_lengths(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
     """``n + 1`` for every line as int64, computed without overflow; total length checked."""
     if arrays_fit_int32(starts, ends):
-        n = np.abs(ends - starts).max(axis=1, initial=0)
+        n = _row_max(np.abs(ends - starts))
     else:  # differences may overflow int64: exact Python integers
         n = np.array([max(abs(int(b) - int(a)) for a, b in zip(s, t, strict=True))
                       for s, t in zip(starts, ends, strict=True)], dtype=object)
