@@ -252,15 +252,16 @@ static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
     int64_t n = ax->n, lo = ax->lo, hi = ax->hi, y = d->y, q = d->q, rem = d->rem;
     int32_t s = (int32_t)ax->s, vf = (int32_t)(ax->a0 + ax->s * y),
             vb = (int32_t)(ax->a0 + ax->s * (ax->e - y));
+    const int64_t a = d->a, b = d->b, a2 = d->a2, b2 = d->b2, two_e = d->two_e, half = d->half;
     if (dbl) {
-        for (; y + 1 < d->half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
-            int64_t r1 = rem + d->b, q1 = q + d->a, r2 = rem + d->b2, q2 = q + d->a2;
-            if (r1 >= d->two_e) {
-                r1 -= d->two_e;
+        for (; y + 1 < half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
+            int64_t r1 = rem + b, q1 = q + a, r2 = rem + b2, q2 = q + a2;
+            if (r1 >= two_e) {
+                r1 -= two_e;
                 q1++;
             }
-            if (r2 >= d->two_e) {
-                r2 -= d->two_e;
+            if (r2 >= two_e) {
+                r2 -= two_e;
                 q2++;
             }
             int64_t c0 = q + 1, m0 = n - q, c1 = q1 + 1, m1 = n - q1;
@@ -280,7 +281,7 @@ static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
             vb -= 2 * s;
         }
     }
-    for (; y < d->half && hi - lo >= 2 * RUN_BLOCK; y++) {
+    for (; y < half && hi - lo >= 2 * RUN_BLOCK; y++) {
         int64_t c = q + 1, m = n - q;
         if (rem == 0)
             tie_fix(ax, y, &c, &m);
@@ -288,10 +289,10 @@ static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
         store_block(row + hi - RUN_BLOCK, vb);
         lo = c;
         hi = m;
-        rem += d->b; /* span_step */
-        q += d->a;
-        if (rem >= d->two_e) {
-            rem -= d->two_e;
+        rem += b; /* span_step */
+        q += a;
+        if (rem >= two_e) {
+            rem -= two_e;
             q++;
         }
         vf += s;
@@ -345,14 +346,15 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
      * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
      * holds at most floor(n / e) + 1 integers j. Those fit one block.
      */
-    if (a + 1 <= RUN_BLOCK) {
+    int short_spans = a + 1 <= RUN_BLOCK;
+    if (short_spans) {
         dda_span_t d = {y, q, rem, half, two_e, a, b, a2, b2};
         place_short_spans(&ax, &d, dbl);
         y = d.y;
         q = d.q;
         rem = d.rem;
     }
-    if (dbl) {
+    if (dbl && !short_spans) { /* after the fast part, the last spans one by one */
         for (; y + 1 < half; y += 2) {
             int64_t r1 = rem + b, q1 = q + a; /* state y + 1, off the carried path */
             int64_t r2 = rem + b2, q2 = q + a2; /* state y + 2: one decision */
