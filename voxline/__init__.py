@@ -24,8 +24,15 @@ _FAST = ("line", "indices", "lines")
 
 
 def __getattr__(name: str) -> Any:
+    """Load ``voxline.fast`` on first use of ``line``/``indices``/``lines``, then bind them here.
+
+    Binding them as module globals means later lookups never come back to this
+    function, so ``voxline.line`` costs what ``voxline.fast.line`` costs.
+    """
     if name in _FAST:
         from voxline import fast
 
-        return getattr(fast, name)
+        for attr in _FAST:
+            globals()[attr] = getattr(fast, attr)
+        return globals()[name]
     raise AttributeError(f"module 'voxline' has no attribute {name!r}")
