@@ -58,13 +58,20 @@ static void fill_run(int32_t *row, int64_t lo, int64_t hi, int64_t value)
  * first column of the mirrored half already written; backward, the end of the
  * computed half. Those spill columns are overwritten by the spans that own
  * them, which are placed later (the two halves grow toward each other). Within
- * a block of the meeting point, and for a span's last values, exact stores.
+ * a block of the meeting point, and for a span's last values, one half block
+ * if it fits, then exact stores.
  */
 enum { RUN_BLOCK = 8 };
 
 static inline void store_block(int32_t *dst, int32_t value)
 {
     for (int i = 0; i < RUN_BLOCK; i++) /* two 16-byte stores of a splat at SSE2 */
+        dst[i] = value;
+}
+
+static inline void store_half_block(int32_t *dst, int32_t value)
+{
+    for (int i = 0; i < RUN_BLOCK / 2; i++) /* one 16-byte store at SSE2 */
         dst[i] = value;
 }
 
@@ -75,6 +82,10 @@ static inline void run_forward(int32_t *row, int64_t lo, int64_t hi, int64_t lim
     int64_t j = lo;
     for (; j < hi && j + RUN_BLOCK <= limit; j += RUN_BLOCK)
         store_block(row + j, value);
+    if (j < hi && j + RUN_BLOCK / 2 <= limit) {
+        store_half_block(row + j, value);
+        j += RUN_BLOCK / 2;
+    }
     for (; j < hi; j++)
         row[j] = value;
 }
@@ -86,6 +97,10 @@ static inline void run_backward(int32_t *row, int64_t lo, int64_t hi, int64_t li
     int64_t j = hi;
     for (; j > lo && j - RUN_BLOCK >= limit; j -= RUN_BLOCK)
         store_block(row + j - RUN_BLOCK, value);
+    if (j > lo && j - RUN_BLOCK / 2 >= limit) {
+        store_half_block(row + j - RUN_BLOCK / 2, value);
+        j -= RUN_BLOCK / 2;
+    }
     for (; j > lo; j--)
         row[j - 1] = value;
 }
