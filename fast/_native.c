@@ -574,6 +574,51 @@ static PyObject *py_fill(PyObject *self, PyObject *args)
 }
 
 /*
+ * One endpoint for line() given as a buffer (exactly a numpy.ndarray,
+ * array.array or memoryview): one dimension of 2 or 3 signed int32 or int64 values in int32.
+ * Returns 1 and fills `v`, or 0 (nothing raised) for anything else, booleans,
+ * unsigned and float formats included: those take the validated path.
+ */
+static int buffer_point(PyObject *obj, int64_t *v, Py_ssize_t *dim)
+{
+    Py_buffer view;
+    /* exact types only: a subclass (a masked array) may mean more than its buffer */
+    const char *type = Py_TYPE(obj)->tp_name;
+    if (!PyMemoryView_Check(obj) && strcmp(type, "numpy.ndarray") != 0 &&
+        strcmp(type, "array.array") != 0)
+        return 0;
+    if (!PyObject_CheckBuffer(obj))
+        return 0;
+    if (PyObject_GetBuffer(obj, &view, PyBUF_STRIDES | PyBUF_FORMAT) < 0) {
+        PyErr_Clear();
+        return 0;
+    }
+    const char *f = view.format ? view.format : "B";
+    if (*f == '@' || *f == '=' || (PY_LITTLE_ENDIAN && *f == '<'))
+        f++;
+    int ok = view.ndim == 1 && view.shape[0] >= 2 && view.shape[0] <= 3 &&
+             (*dim < 0 || view.shape[0] == *dim) && f[0] != '\0' && f[1] == '\0' &&
+             strchr("ilq", f[0]) != NULL && (view.itemsize == 4 || view.itemsize == 8);
+    for (Py_ssize_t k = 0; ok && k < view.shape[0]; k++) {
+        const char *item = (const char *)view.buf + k * view.strides[0];
+        int64_t c;
+        if (view.itemsize == 4) {
+            int32_t c32;
+            memcpy(&c32, item, 4);
+            c = c32;
+        } else {
+            memcpy(&c, item, 8);
+        }
+        ok = c >= INT32_MIN && c <= INT32_MAX;
+        v[k] = c;
+    }
+    if (ok)
+        *dim = view.shape[0];
+    PyBuffer_Release(&view);
+    return ok;
+}
+
+/*
  * One endpoint for line(): a tuple or list (exact types) of `dim` Python ints
  * (exact int: no bool, no subclass) that fit int32. Returns 1 and fills `v`,
  * 0 when the fast path does not apply (nothing raised), -1 on an error.
@@ -589,7 +634,7 @@ static int fast_point(PyObject *obj, int64_t *v, Py_ssize_t *dim)
         items = PySequence_Fast_ITEMS(obj);
         size = PyList_GET_SIZE(obj);
     } else {
-        return 0;
+        return buffer_point(obj, v, dim);
     }
     if (size < 2 || size > 3 || (*dim >= 0 && size != *dim))
         return 0;
@@ -642,8 +687,8 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     long long limit = PyLong_AsLongLong(args[6]);
     if (limit == -1 && PyErr_Occurred())
         return NULL;
-    int64_t n = chebyshev(p, q, (int)dim);
-    if (policy < 0 || n + 1 > limit)
+    int64_t n = chebyshev(p, q, (int)dim); /* -1 outside int32: cannot happen here */
+    if (n < 0 || policy < 0 || n + 1 > limit)
         return Py_NewRef(Py_None);
     PyObject *shape = Py_BuildValue("(nL)", dim, (long long)(n + 1));
     if (shape == NULL)

@@ -26,7 +26,9 @@ def line(
     """The fast path of ``voxline.fast.line``: the ``(D, n + 1)`` block, or ``None``.
 
     When ``p`` and ``q`` are tuples or lists of 2 or 3 Python ints (exact
-    ``int``, no ``bool``) in int32, ``ties`` is a policy name and the line has
+    ``int``, no ``bool``) or one-dimensional ``numpy.ndarray`` / ``array.array``
+    / ``memoryview`` of 2 or 3 signed int32 or int64 (exact types), all in
+    int32, ``ties`` is a policy name and the line has
     at most ``max_voxels`` voxels: allocates ``empty((D, n + 1), int32)``
     (``numpy.empty``, ``numpy.dtype("int32")``) and writes the line into it.
     Otherwise returns ``None`` and raises nothing, so the caller validates the

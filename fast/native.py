@@ -50,8 +50,8 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
-    # Fast path: _native.line takes the common call (tuples or lists of 2 or 3
-    # Python ints in int32, a valid policy, at most MAX_VOXELS voxels) with no
+    # Fast path: _native.line takes the common call (tuples, lists or int
+    # arrays of 2 or 3 ints in int32, a valid policy, at most MAX_VOXELS voxels) with no
     # Python work around the kernel; it returns None for anything else, which
     # is then validated the spec's way: same result, same errors.
     out = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VOXELS)

@@ -6,6 +6,7 @@ These tests need the extension: they skip without it, or fail when
 
 from __future__ import annotations
 
+import array
 import os
 
 import numpy as np
@@ -89,12 +90,33 @@ def test_the_fast_line_entry_allocates_the_spec_line(native, kernel, segment, ti
 
 
 @pytest.mark.parametrize(
+    ("p", "q"),
+    [
+        (np.array([0, 0, 0]), np.array([9, -4, 1])),
+        (np.array([0, 0], dtype=np.int32), (5, -3)),
+        (array.array("q", [1, 2]), [7, 9]),
+        (np.array([3, 2, 1, 0, -1, -2])[::-2], (8, 8, 8)),  # strided view: (-2, 0, 2)
+        (memoryview(np.array([INT32_MAX, INT32_MIN])), (INT32_MAX - 9, INT32_MIN + 4)),
+    ],
+)
+def test_the_fast_line_entry_reads_integer_arrays(native, p, q):
+    assert fast_line(native, p, q).T.tolist() == [list(v) for v in spec.line(p, q)]
+
+
+@pytest.mark.parametrize(
     ("p", "q", "ties"),
     [
         ((0, True), (5, 1), "symmetric"),  # bool is not an exact int
+        (np.array([0, 1], dtype=np.uint64), (5, 1), "symmetric"),  # arrays: signed ints only
+        (np.array([True, False]), (5, 1), "symmetric"),
+        (np.array([0.0, 1.0]), (5, 1), "symmetric"),
+        (np.array([[0, 1]]), (5, 1), "symmetric"),
+        (np.array([0, 2**40]), (5, 1), "symmetric"),
+        (np.array([0, 1], dtype=np.int16), (5, 1), "symmetric"),
+        (np.ma.array([0, 1], mask=[False, True]), (5, 1), "symmetric"),  # a subclass
+        (b"ab", (5, 1), "symmetric"),
         ((0, np.int64(1)), (5, 1), "symmetric"),  # NumPy scalars: validated the slow way
         ((0, 1.0), (5, 1), "symmetric"),
-        (np.array([0, 1]), (5, 1), "symmetric"),
         ((0,), (5,), "symmetric"),  # D = 1 and D = 4: the pure path
         ((0, 0, 0, 0), (5, 1, 2, 3), "symmetric"),
         ((0, 0), (5, 1, 2), "symmetric"),  # mismatched dimensions
