@@ -17,7 +17,7 @@ way between two integers (a *tie*) the policy ``ties`` decides:
 ``even``       to the even integer
 ============  ==============================================================
 
-Only integers and ``fractions.Fraction`` are used: no float, no ``round()``.
+Only integers and ``fractions.Fraction`` are used: no floating point, no built-in rounding.
 This module is the truth the other implementations are judged by; nothing in it
 is written for speed.
 """
