@@ -4,7 +4,7 @@
 - ``ci``: what ``make test`` uses: derandomized (the same examples every run),
   no deadline (the machines are shared and noisy), several times more examples;
 - ``thorough``: tens of thousands of examples per test, for a long run
-  (``make test-thorough``).
+  (``HYPOTHESIS_PROFILE=thorough make test``).
 
 Tests read :data:`THOROUGH` to widen their exhaustive ranges.
 """
