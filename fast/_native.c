@@ -245,6 +245,18 @@ static inline void tie_fix(const axis_t *ax, int64_t y, int64_t *c, int64_t *m)
     *m += 1 - tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
 }
 
+/* span_step (fast/spans.py): advance invariant S by the constants (a, b) of one span, or
+ * (a2, b2) of two; at most one carry since rem, b < 2e. */
+static inline void span_step(int64_t *q, int64_t *rem, int64_t a, int64_t b, int64_t two_e)
+{
+    *q += a;
+    *rem += b;
+    if (*rem >= two_e) {
+        *rem -= two_e;
+        (*q)++;
+    }
+}
+
 /* The DDA state of one axis: invariant S at y, and the constants of one and two spans. */
 typedef struct {
     int64_t y, q, rem, half;
@@ -270,15 +282,9 @@ static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
     const int64_t a = d->a, b = d->b, a2 = d->a2, b2 = d->b2, two_e = d->two_e, half = d->half;
     if (dbl) {
         for (; y + 1 < half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
-            int64_t r1 = rem + b, q1 = q + a, r2 = rem + b2, q2 = q + a2;
-            if (r1 >= two_e) {
-                r1 -= two_e;
-                q1++;
-            }
-            if (r2 >= two_e) {
-                r2 -= two_e;
-                q2++;
-            }
+            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
+            span_step(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
+            span_step(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
             int64_t c0 = q + 1, m0 = n - q, c1 = q1 + 1, m1 = n - q1;
             if (rem == 0)
                 tie_fix(ax, y, &c0, &m0);
@@ -304,12 +310,7 @@ static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
         store_block(row + hi - RUN_BLOCK, vb);
         lo = c;
         hi = m;
-        rem += b; /* span_step */
-        q += a;
-        if (rem >= two_e) {
-            rem -= two_e;
-            q++;
-        }
+        span_step(&q, &rem, a, b, two_e);
         vf += s;
         vb -= s;
     }
@@ -371,16 +372,9 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
     }
     if (dbl && !short_spans) { /* after the fast part, the last spans one by one */
         for (; y + 1 < half; y += 2) {
-            int64_t r1 = rem + b, q1 = q + a; /* state y + 1, off the carried path */
-            int64_t r2 = rem + b2, q2 = q + a2; /* state y + 2: one decision */
-            if (r1 >= two_e) {
-                r1 -= two_e;
-                q1++;
-            }
-            if (r2 >= two_e) {
-                r2 -= two_e;
-                q2++;
-            }
+            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
+            span_step(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
+            span_step(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
             place(&ax, y, q, rem);
             place(&ax, y + 1, q1, r1);
             q = q2;
@@ -389,12 +383,7 @@ static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int poli
     }
     for (; y < half; y++) {
         place(&ax, y, q, rem);
-        rem += b; /* span_step: one span, at most one carry */
-        q += a;
-        if (rem >= two_e) {
-            rem -= two_e;
-            q++;
-        }
+        span_step(&q, &rem, a, b, two_e);
     }
     place_middle(&ax, q, rem);
 }
