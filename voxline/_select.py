@@ -16,10 +16,8 @@ T = TypeVar("T")
 
 def select(cond: Any, a: T, b: T) -> T:
     """``a if cond else b`` for Python conditions, ``z3.If(cond, a, b)`` for z3 terms."""
-    if isinstance(cond, bool):
+    if not type(cond).__module__.startswith("z3"):
         return a if cond else b
     import z3  # noqa: PLC0415 - symbolic use only (proofs)
 
-    if isinstance(cond, z3.BoolRef):
-        return z3.If(cond, a, b)  # type: ignore[no-any-return]
-    return a if cond else b
+    return z3.If(cond, a, b)  # type: ignore[no-any-return]
