@@ -44,14 +44,14 @@ two spans with one addition and one decision on the loop-carried state
 point of the span in between comes from the same state, off the critical path.
 
 Every function below uses only integer arithmetic, comparisons and
-:func:`voxline._select.select`, so the proofs can evaluate it on z3 terms.
+:func:`voxline.spec._select.select`, so the proofs can evaluate it on z3 terms.
 """
 
 from __future__ import annotations
 
 from typing import Any, NamedTuple
 
-from voxline._select import select
+from voxline.spec._select import select
 
 
 class Increments(NamedTuple):

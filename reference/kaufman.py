@@ -26,6 +26,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from typing import Any
 
+from voxline.spec._select import select
 from voxline.spec.inputs import (
     Point,
     PointLike,
@@ -33,8 +34,6 @@ from voxline.spec.inputs import (
     as_policy,
     chebyshev_length,
 )
-
-from voxline._select import select
 
 
 def tie_up(ties: str, j: Any, half: Any, n_odd: Any, reflected: Any, odd_here: Any) -> Any:

@@ -79,9 +79,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
+from voxline.reference.trace import Frame, Span, Trace, frame_of
 from voxline.spec.inputs import Point, PointLike
-
-from voxline.trace import Frame, Span, Trace, frame_of
 
 
 @dataclass

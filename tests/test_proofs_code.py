@@ -25,9 +25,9 @@ from hypothesis import strategies as st  # noqa: E402
 from voxline.fast import spans  # noqa: E402
 from voxline.proofs import fast, model, registry, runner  # noqa: E402
 from voxline.reference import paper  # noqa: E402
+from voxline.spec._select import select  # noqa: E402
 
 from voxline import spec  # noqa: E402
-from voxline._select import select  # noqa: E402
 
 ARTIFACTS = Path(registry.__file__).parent / "artifacts"
 

@@ -1,4 +1,4 @@
-"""The span trace (``voxline.trace`` and ``voxline trace``): frame, spans, and the command line.
+"""The span trace (``voxline.reference.trace``, ``voxline trace``): frame, spans, command line.
 
 The expected spans of the spec line for the paper's segment were worked out
 by hand from its voxels (y steps at x = 2, 4, 7, 9, 12, 14, 16, 19, 21, 24, 26;
@@ -13,11 +13,11 @@ import sys
 
 import pytest
 from hypothesis import example, given
+from voxline.reference.trace import frame_of, kind_of, move_code, spec_trace
 
 from tests.strategies import policies, segments
 from voxline import spec
 from voxline.cli import main
-from voxline.trace import frame_of, kind_of, move_code, spec_trace
 
 P, Q = (0, 0, 0), (27, 11, 4)
 SPEC_LABELS = "D D2 S D S2 D D S2 D S2 D -"
@@ -171,8 +171,8 @@ def test_trace_command_rejects_bad_input_in_one_line(args, message):
 
 
 def test_docstring_examples_hold():
-    import voxline.trace
+    import voxline.reference.trace
 
-    result = doctest.testmod(voxline.trace, optionflags=doctest.NORMALIZE_WHITESPACE)
+    result = doctest.testmod(voxline.reference.trace, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0
     assert result.failed == 0

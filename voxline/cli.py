@@ -16,6 +16,7 @@ from typing import NoReturn
 
 from voxline import commands
 from voxline.commands import UsageError
+from voxline.files import OutputError
 
 #: The order ``voxline --help`` lists the commands in; others follow by name.
 ORDER = ("line", "trace", "demo", "check", "vectors", "prove", "bench")
@@ -59,7 +60,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         return int(args.run(args))
-    except UsageError as exc:
+    except (UsageError, OutputError) as exc:
         print(f"voxline {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

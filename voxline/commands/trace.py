@@ -14,8 +14,8 @@ from fractions import Fraction
 from voxline import spec
 from voxline.commands import UsageError
 from voxline.commands.line import parse_coordinates
+from voxline.reference.trace import AXIS_NAMES, Trace, spec_trace
 from voxline.spec import TIES
-from voxline.trace import AXIS_NAMES, Trace, spec_trace
 
 NAME = "trace"
 HELP = "print the spans (S, D, moves 0/1/2) of the line from p to q, as in the paper's Table 1"

@@ -20,7 +20,7 @@ first span or the tail after the last ``1`` of a nearest-voxel line) is a
 *partial* span, marked ``-``.
 
 :func:`spec_trace` decomposes the nearest-voxel line of :mod:`voxline.spec`;
-``voxline.reference.paper.trace`` builds the same :class:`Trace` from the
+:func:`voxline.reference.paper.trace` builds the same :class:`Trace` from the
 paper's own span algorithm. Standard library only.
 """
 
@@ -29,8 +29,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from voxline import spec
 from voxline.spec.inputs import Point, PointLike, as_points, as_policy
+
+from voxline import spec
 
 #: The normalized axes, in order.
 ROLES = ("driving", "first minor", "second minor")
