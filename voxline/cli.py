@@ -1,7 +1,8 @@
 """The ``voxline`` command line: finds the subcommands in :mod:`voxline.commands`.
 
 Exit status: 0 on success, 1 when a check the command ran did not hold, 2 for
-bad input (one line on stderr, never a traceback), 130 on Ctrl-C.
+bad input (one line on stderr, never a traceback), 130 on Ctrl-C, 128 + N
+on SIGTERM/SIGHUP (N = 15 / 1).
 """
 
 from __future__ import annotations
@@ -9,13 +10,14 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import signal
 import sys
 from collections.abc import Sequence
 from types import ModuleType
 from typing import NoReturn
 
 from voxline import commands
-from voxline.commands import UsageError
+from voxline.commands import Terminated, UsageError
 from voxline.files import OutputError
 
 #: The order ``voxline --help`` lists the commands in; others follow by name.
@@ -51,6 +53,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The signals that end a command promptly with exit status 128 + signum.
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+
+
+def _raise_terminated(signum: int, frame: object) -> NoReturn:
+    raise Terminated(signum)
+
+
+def _install_stop_handlers() -> None:
+    for signum in STOP_SIGNALS:
+        signal.signal(signum, _raise_terminated)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line on ``argv`` (default ``sys.argv[1:]``); return the exit status."""
     parser = build_parser()
@@ -58,6 +73,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if getattr(args, "run", None) is None:
         parser.print_help()
         return 2
+    _install_stop_handlers()
     try:
         return int(args.run(args))
     except (UsageError, OutputError) as exc:
@@ -66,6 +82,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"voxline {args.command}: interrupted", file=sys.stderr)
         return 130
+    except Terminated as exc:
+        name = signal.Signals(exc.signum).name
+        print(f"voxline {args.command}: terminated by {name}", file=sys.stderr)
+        return 128 + exc.signum
     except BrokenPipeError:
         return 0
 
