@@ -27,6 +27,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from fractions import Fraction
 
+from .box import as_box, as_endpoint, inside
 from .inputs import (
     Point,
     PointLike,
@@ -102,13 +103,22 @@ def voxel(p: PointLike, q: PointLike, i: int, *, ties: str = "symmetric") -> Poi
 
 
 def iter_line(
-    p: PointLike, q: PointLike, *, ties: str = "symmetric"
+    p: PointLike,
+    q: PointLike,
+    *,
+    ties: str = "symmetric",
+    box: object = None,
+    shape: object = None,
+    endpoint: bool = True,
 ) -> Iterator[Point]:
     """Yield the voxels ``V(0), ..., V(n)`` of the line from ``p`` to ``q`` lazily.
 
     Guarantee: the same voxels as :func:`line`, one at a time, in constant
     memory, so a line of 10**12 voxels can be walked. The arguments are
     validated when this function is called, not at the first ``next()``.
+    With ``box`` or ``shape`` every voxel of the full line is still visited
+    (this is the definition; :func:`voxline.spec.clip.index_range` finds the
+    kept range in O(D)).
 
     >>> next(iter_line((0, 0, 0), (27, 11, 4)))
     (0, 0, 0)
@@ -116,16 +126,34 @@ def iter_line(
     p_, q_ = as_points(p, q)
     ties = as_policy(ties)
     n = chebyshev_length(p_, q_)
-    return (_voxel(p_, q_, i, n, ties) for i in range(n + 1))
+    region = as_box(box, shape, len(p_))
+    last = n if as_endpoint(endpoint) else n - 1
+    voxels = (_voxel(p_, q_, i, n, ties) for i in range(last + 1))
+    return voxels if region is None else (v for v in voxels if inside(v, region))
 
 
-def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> list[Point]:
+def line(
+    p: PointLike,
+    q: PointLike,
+    *,
+    ties: str = "symmetric",
+    box: object = None,
+    shape: object = None,
+    endpoint: bool = True,
+) -> list[Point]:
     """The nearest-voxel discrete line from ``p`` to ``q``, both included.
 
     Guarantee: ``n + 1`` voxels, ``n = max_k |q_k - p_k|``; voxel ``i`` is
     ``c(i) = p + i * (q - p) / n`` rounded to the nearest integer in every
     coordinate, ties decided by ``ties`` (one of :data:`TIES`). Exact for
     integers of any size.
+
+    Clipping and half-open segments (the definition, by filtering):
+    ``endpoint=False`` drops ``V(n)`` (for ``n == 0`` the line is then empty);
+    ``shape=s`` keeps the voxels with ``0 <= v_k < s_k`` and ``box=(lo, hi)``
+    those with ``lo_k <= v_k < hi_k`` (:mod:`voxline.spec.box`), in their
+    order on the full line. The voxels are never re-drawn between clipped
+    endpoints: the result is a sub-sequence of the full line.
 
     >>> line((0, 0, 0), (27, 11, 4))  # doctest: +NORMALIZE_WHITESPACE
     [(0, 0, 0), (1, 0, 0), (2, 1, 0), (3, 1, 0), (4, 2, 1), (5, 2, 1),
@@ -134,4 +162,4 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> list[Point]:
      (18, 7, 3), (19, 8, 3), (20, 8, 3), (21, 9, 3), (22, 9, 3), (23, 9, 3),
      (24, 10, 4), (25, 10, 4), (26, 11, 4), (27, 11, 4)]
     """
-    return list(iter_line(p, q, ties=ties))
+    return list(iter_line(p, q, ties=ties, box=box, shape=shape, endpoint=endpoint))
