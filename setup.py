@@ -7,19 +7,35 @@ compiler command line is recorded in the module (``build_info()``).
 
 Without a working compiler the install still succeeds, with a warning, and
 ``voxline.fast`` runs its pure-Python path. With ``VOXLINE_REQUIRE_NATIVE=1``
-a failed build fails the install instead.
+(or ``yes``/``true``/``on``: the same reading as at run time, ``fast/_env.py``)
+a failed build fails the install instead. The kernel runs its batches on
+POSIX threads (``-pthread``).
 """
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import sys
+from pathlib import Path
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 #: The optimisation and language flags of the kernel (after Python's own CFLAGS).
 KERNEL_FLAGS = ["-std=c99", "-O3", "-Wall", "-Wextra"]
+#: Threads for ``fill_many`` (not on Windows, where the kernel runs batches on one thread).
+THREAD_FLAGS = [] if sys.platform == "win32" else ["-pthread"]
+
+
+def _env_flag(name: str) -> bool:
+    """``fast/_env.py``'s reading of a switch (loaded by path: nothing is installed yet)."""
+    spec = importlib.util.spec_from_file_location("_voxline_env", Path(__file__).parent
+                                                  / "fast" / "_env.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return bool(module.flag(name))
 
 
 def _c_string(text: str) -> str:
@@ -59,11 +75,12 @@ class OptionalBuildExt(build_ext):
 
     @staticmethod
     def _give_up(exc: Exception) -> None:
-        if os.environ.get("VOXLINE_REQUIRE_NATIVE") == "1":
+        if _env_flag("VOXLINE_REQUIRE_NATIVE"):
             raise exc
         print(
             "WARNING: voxline.fast._native could not be compiled "
             f"({type(exc).__name__}: {exc}); voxline.fast will use its pure-Python path. "
+            "Importing voxline.fast will warn about it too (voxline.fast.NATIVE is False). "
             "Set VOXLINE_REQUIRE_NATIVE=1 to make this an error.",
             file=sys.stderr,
         )
@@ -74,7 +91,8 @@ setup(
         Extension(
             "voxline.fast._native",
             sources=["fast/_native.c"],
-            extra_compile_args=KERNEL_FLAGS,
+            extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
+            extra_link_args=THREAD_FLAGS,
         )
     ],
     cmdclass={"build_ext": OptionalBuildExt},

@@ -2,11 +2,15 @@
 
 Public API (also ``voxline.line``, ``voxline.indices``, ``voxline.lines``):
 
-- ``line(p, q, *, ties="symmetric") -> ndarray`` of shape ``(n + 1, D)``;
-- ``indices(p, q, *, ties) -> tuple`` of ``D`` arrays, for ``grid[indices] = 1``;
-- ``lines(starts, ends, *, ties) -> (voxels, offsets)``: line ``j`` is
-  ``voxels[offsets[j]:offsets[j + 1]]``;
-- :data:`NATIVE`: True when the C kernel :mod:`voxline.fast._native` is in use.
+- ``line(p, q, *, ties="symmetric", out=None) -> ndarray`` of shape ``(n + 1, D)``;
+- ``indices(p, q, *, ties, out=None) -> tuple`` of ``D`` arrays, for ``grid[indices] = 1``;
+- ``lines(starts, ends, *, ties, out=None, threads=None) -> (voxels, offsets)``:
+  line ``j`` is ``voxels[offsets[j]:offsets[j + 1]]``; ``threads=None`` uses every
+  usable core, the same result for any ``threads``;
+- ``line_lengths(starts, ends)``: ``n + 1`` per line, so ``offsets`` and an
+  ``out=`` array of shape ``(D, total)`` can be made before the call;
+- :data:`NATIVE`: True when the C kernel :mod:`voxline.fast._native` is in use;
+  :func:`build_info` says which kernel runs and how it was built.
 
 Every result equals ``voxline.spec.line`` for every tie policy. Output is int32
 when every coordinate of the endpoints fits int32, else int64; coordinates
@@ -25,39 +29,67 @@ ties whose mirror goes the same way), and the recurrence advances two spans
 per decision (Rokne's double step). The values are then written span by span:
 by ``np.repeat`` in :mod:`.pure`, by fill loops in ``_native.c``.
 
-Environment: ``VOXLINE_PUREPYTHON=1`` forces the pure path;
-``VOXLINE_REQUIRE_NATIVE=1`` makes this import fail when the C kernel is not
+Environment (switches read by :mod:`._env`: ``1``/``yes``/``true``/``on``, the
+same reading as ``setup.py``): ``VOXLINE_PUREPYTHON`` forces the pure path;
+``VOXLINE_REQUIRE_NATIVE`` makes this import fail when the C kernel is not
 built (``make test`` sets it, so the suite cannot pass on the fallback).
+Without it, a missing kernel gives a :class:`NativeUnavailableWarning` at
+import, so a build without a compiler (``CC=false pip install .``) is never
+silent.
 """
 
 from __future__ import annotations
 
-import os
+import warnings
+from typing import Any
 
-from .checks import MAX_VOXELS
+from ._env import flag
+from .batch import line_lengths
+from .checks import MAX_VALUES, MAX_VOXELS
 
-__all__ = ["MAX_VOXELS", "NATIVE", "indices", "line", "lines"]
+__all__ = ["MAX_VALUES", "MAX_VOXELS", "NATIVE", "NativeUnavailableWarning", "build_info",
+           "indices", "line", "line_lengths", "lines"]
 
 
-def _truthy(name: str) -> bool:
-    return os.environ.get(name, "") not in ("", "0")
+class NativeUnavailableWarning(RuntimeWarning):
+    """The C kernel is not built: voxline.fast runs its (exact, slower) pure-Python path."""
 
 
-if _truthy("VOXLINE_PUREPYTHON"):
+#: Why the C kernel is not in use (None when it is).
+_FALLBACK: str | None = None
+
+if flag("VOXLINE_PUREPYTHON"):
     from .pure import indices, line, lines
 
     NATIVE = False
+    _FALLBACK = "VOXLINE_PUREPYTHON is set"
 else:
     try:
         from .native import indices, line, lines
 
         NATIVE = True
-    except ImportError:
-        if _truthy("VOXLINE_REQUIRE_NATIVE"):
+    except ImportError as exc:
+        if flag("VOXLINE_REQUIRE_NATIVE"):
             raise ImportError(
                 "VOXLINE_REQUIRE_NATIVE is set but the C kernel voxline.fast._native "
-                "is not built (reinstall with a C compiler: pip install -e .)"
+                f"is not built ({exc}); reinstall with a C compiler: pip install -e ."
             ) from None
         from .pure import indices, line, lines
 
         NATIVE = False
+        _FALLBACK = f"the C kernel voxline.fast._native is not built ({exc})"
+        warnings.warn(f"{_FALLBACK}: voxline.fast uses its pure-Python path, exact but "
+                      "much slower; reinstall with a C compiler (pip install -e .), or set "
+                      "VOXLINE_PUREPYTHON=1 to choose the pure path without this warning",
+                      NativeUnavailableWarning, stacklevel=2)
+
+
+def build_info() -> dict[str, Any]:
+    """Which path runs and how it was built: ``native`` (bool), ``reason`` (why not, or
+    None), and for the C kernel its ``compiler``, ``version`` and ``cflags``."""
+    info: dict[str, Any] = {"native": NATIVE, "reason": _FALLBACK}
+    if NATIVE:
+        from . import _native
+
+        info.update(_native.build_info())
+    return info

@@ -22,6 +22,11 @@
 #include <stdint.h>
 #include <string.h>
 
+#if !defined(_WIN32)
+#include <pthread.h>
+#define VOXLINE_THREADS 1
+#endif
+
 #ifndef VOXLINE_CC
 #define VOXLINE_CC "unknown"
 #endif
@@ -643,10 +648,10 @@ static int fast_point(PyObject *obj, int64_t *v, Py_ssize_t *dim)
 }
 
 /*
- * line(kernel, p, q, ties, empty, int32, max_voxels): the fast path of
+ * line(kernel, p, q, ties, empty, int32, max_values): the fast path of
  * voxline.fast.native.line. When p and q are tuples or lists of 2 or 3 exact
- * ints in int32, ties names a policy and the line has at most max_voxels
- * voxels, returns the (D, n + 1) int32 block, allocated by empty(shape,
+ * ints in int32, ties names a policy and the line's block has at most
+ * max_values coordinates (D * (n + 1)), returns the (D, n + 1) int32 block, allocated by empty(shape,
  * int32) (numpy.empty and numpy's int32 dtype), written by the kernel. Returns None otherwise, with
  * nothing raised: the caller then validates the slow way, with the spec's
  * errors. Same voxels as fill() into a block of that shape.
@@ -658,7 +663,7 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     (void)self;
     if (nargs != 7) {
         PyErr_SetString(PyExc_TypeError,
-                        "line(kernel, p, q, ties, empty, int32, max_voxels) takes 7 arguments");
+                        "line(kernel, p, q, ties, empty, int32, max_values) takes 7 arguments");
         return NULL;
     }
     int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
@@ -677,7 +682,7 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     if (limit == -1 && PyErr_Occurred())
         return NULL;
     int64_t n = chebyshev(p, q, (int)dim); /* -1 outside int32: cannot happen here */
-    if (n < 0 || policy < 0 || n + 1 > limit)
+    if (n < 0 || policy < 0 || dim * (n + 1) > limit)
         return Py_NewRef(Py_None);
     PyObject *shape = Py_BuildValue("(nL)", dim, (long long)(n + 1));
     if (shape == NULL)
@@ -708,78 +713,6 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     return out;
 }
 
-/* Check offsets against the lines' lengths; return the total, or -1 with an error set. */
-static int64_t check_offsets(const int64_t *st, const int64_t *en, Py_ssize_t m, int dim,
-                             const int64_t *offsets)
-{
-    if (offsets[0] != 0) {
-        PyErr_SetString(PyExc_ValueError, "offsets[0] must be 0");
-        return -1;
-    }
-    for (Py_ssize_t j = 0; j < m; j++) {
-        int64_t n = chebyshev(st + j * dim, en + j * dim, dim);
-        if (n < 0)
-            return range_error(j);
-        if (offsets[j + 1] - offsets[j] != n + 1) {
-            PyErr_Format(PyExc_ValueError, "offsets[%zd] - offsets[%zd] must be n + 1 = %lld",
-                         j + 1, j, (long long)(n + 1));
-            return -1;
-        }
-    }
-    return offsets[m];
-}
-
-static PyObject *fill_many_checked(int kernel, int policy, Py_buffer *s, Py_buffer *e,
-                                   Py_buffer *o, Py_buffer *out)
-{
-    Py_ssize_t m = s->shape[0];
-    int dim = (int)s->shape[1];
-    const int64_t *st = s->buf, *en = e->buf, *offsets = o->buf;
-    if (o->ndim != 1 || o->shape[0] != m + 1) {
-        PyErr_Format(PyExc_ValueError, "offsets must have m + 1 = %zd entries", m + 1);
-        return NULL;
-    }
-    int64_t total = check_offsets(st, en, m, dim, offsets);
-    if (total < 0)
-        return NULL;
-    if (out->len != (Py_ssize_t)(4 * dim * total)) {
-        PyErr_Format(PyExc_ValueError, "out must hold D * total = %lld int32",
-                     (long long)(dim * total));
-        return NULL;
-    }
-    int32_t *base = out->buf;
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < m; j++)
-        KERNELS[kernel](st + j * dim, en + j * dim, dim, offsets[j + 1] - offsets[j] - 1,
-                        policy, base + offsets[j], total);
-    Py_END_ALLOW_THREADS
-    Py_RETURN_NONE;
-}
-
-static PyObject *py_fill_many(PyObject *self, PyObject *args)
-{
-    PyObject *kname, *sobj, *eobj, *oobj, *tname, *outobj, *result = NULL;
-    Py_buffer s, e, o, out;
-    (void)self;
-    if (!PyArg_ParseTuple(args, "OOOOOO:fill_many", &kname, &sobj, &eobj, &oobj, &tname,
-                          &outobj))
-        return NULL;
-    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
-    int policy = kernel < 0 ? -1 : lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
-    if (policy < 0 || get_points(sobj, eobj, &s, &e) < 0)
-        return NULL;
-    if (get_ints(oobj, &o, 8, 0, "offsets") == 0) {
-        if (get_ints(outobj, &out, 4, 1, "out") == 0) {
-            result = fill_many_checked(kernel, policy, &s, &e, &o, &out);
-            PyBuffer_Release(&out);
-        }
-        PyBuffer_Release(&o);
-    }
-    PyBuffer_Release(&s);
-    PyBuffer_Release(&e);
-    return result;
-}
-
 /*
  * The checksum of one line (the formula is in _native.pyi): per row k a 32-bit
  * wrapping sum of v[i] xor (i * 0x9E3779B1), mixed as sum_k (2k + 1) * S_k
@@ -808,57 +741,338 @@ static uint64_t checksum(const int32_t *out, int64_t stride, int dim, int64_t le
     return h;
 }
 
-static PyObject *workload_checked(int kernel, int policy, Py_buffer *s, Py_buffer *e)
+/* ------------------------------------------------------------ batches */
+
+/*
+ * A batch is copied, under the GIL, into memory that only this call can see
+ * before anything is checked; the checks and the kernels (which run with the
+ * GIL released, perhaps on several threads) then read the very same values.
+ * A caller that changes its arrays meanwhile changes nothing this call
+ * reads: the result is the lines of the values as copied and checked, or an
+ * error, never a write outside `out`.
+ */
+typedef struct {
+    Py_ssize_t m;
+    int dim;
+    int64_t *st, *en, *offsets; /* one allocation; offsets (m + 1 entries) may be NULL */
+} batch_t;
+
+static void batch_free(batch_t *b)
 {
-    Py_ssize_t m = s->shape[0];
-    int dim = (int)s->shape[1];
-    const int64_t *st = s->buf, *en = e->buf;
-    int64_t longest = 0;
-    for (Py_ssize_t j = 0; j < m; j++) {
-        int64_t n = chebyshev(st + j * dim, en + j * dim, dim);
-        if (n < 0)
-            return range_error(j), NULL;
-        longest = n > longest ? n : longest;
+    PyMem_RawFree(b->st);
+    b->st = b->en = b->offsets = NULL;
+}
+
+/* Copy starts, ends (and offsets when oobj != NULL); check every coordinate is in int32. */
+static int batch_copy(batch_t *b, PyObject *sobj, PyObject *eobj, PyObject *oobj)
+{
+    Py_buffer s, e, o;
+    if (get_points(sobj, eobj, &s, &e) < 0)
+        return -1;
+    b->m = s.shape[0];
+    b->dim = (int)s.shape[1];
+    b->st = NULL;
+    size_t points = (size_t)b->m * (size_t)b->dim, extra = 0;
+    int ok = 1;
+    if (oobj != NULL) {
+        ok = get_ints(oobj, &o, 8, 0, "offsets") == 0;
+        if (ok && (o.ndim != 1 || o.shape[0] != b->m + 1)) {
+            PyErr_Format(PyExc_ValueError, "offsets must have m + 1 = %zd entries", b->m + 1);
+            PyBuffer_Release(&o);
+            ok = 0;
+        }
+        extra = (size_t)b->m + 1;
     }
-    if (longest + 1 > MAX_COLUMNS)
-        return PyErr_Format(PyExc_ValueError,
-                            "the longest line has %lld voxels, more than the kernel's "
-                            "buffer limit of 2**28", (long long)(longest + 1));
-    int32_t *buf = PyMem_RawMalloc((size_t)(dim * (longest + 1)) * sizeof(int32_t));
-    if (buf == NULL)
-        return PyErr_NoMemory();
-    uint64_t total = 0;
+    if (ok) {
+        b->st = PyMem_RawMalloc((2 * points + extra + 1) * sizeof(int64_t));
+        if (b->st == NULL) {
+            PyErr_NoMemory();
+        } else {
+            b->en = b->st + points;
+            b->offsets = oobj != NULL ? b->en + points : NULL;
+            memcpy(b->st, s.buf, points * sizeof(int64_t));
+            memcpy(b->en, e.buf, points * sizeof(int64_t));
+            if (oobj != NULL)
+                memcpy(b->offsets, o.buf, extra * sizeof(int64_t));
+        }
+        if (oobj != NULL)
+            PyBuffer_Release(&o);
+    }
+    PyBuffer_Release(&s);
+    PyBuffer_Release(&e);
+    if (b->st == NULL)
+        return -1;
+    for (Py_ssize_t j = 0; j < b->m; j++)
+        if (chebyshev(b->st + j * b->dim, b->en + j * b->dim, b->dim) < 0) {
+            batch_free(b);
+            return range_error(j);
+        }
+    return 0;
+}
+
+/* The copied offsets against the copied lines' lengths: the total, or -1 with an error. */
+static int64_t batch_total(const batch_t *b)
+{
+    const int64_t *offsets = b->offsets;
+    if (offsets[0] != 0) {
+        PyErr_SetString(PyExc_ValueError, "offsets[0] must be 0");
+        return -1;
+    }
+    for (Py_ssize_t j = 0; j < b->m; j++) {
+        int64_t n = length(b->st + j * b->dim, b->en + j * b->dim, b->dim);
+        /* offsets[j] is a sum of j lengths (<= 2**32 each): offsets[j] + n + 1 cannot overflow */
+        if (offsets[j + 1] != offsets[j] + n + 1) {
+            PyErr_Format(PyExc_ValueError, "offsets[%zd] - offsets[%zd] must be n + 1 = %lld",
+                         j + 1, j, (long long)(n + 1));
+            return -1;
+        }
+    }
+    return offsets[b->m];
+}
+
+/* One thread's share of fill_many: lines lo..hi-1. */
+typedef struct {
+    const batch_t *b;
+    const kernel_fn *kernels;
+    int kernel, policy;
+    Py_ssize_t lo, hi;
+    void *out;          /* int32 or int64 (D, total) */
+    int wide;           /* out is int64: each line goes through `scratch`, then widens */
+    int32_t *scratch;   /* D * (longest line of the share + 1) int32 when wide */
+    int64_t total;
+} share_t;
+
+static void *fill_share(void *arg)
+{
+    const share_t *t = arg;
+    const batch_t *b = t->b;
+    kernel_fn fn = t->kernels[t->kernel];
+    for (Py_ssize_t j = t->lo; j < t->hi; j++) {
+        const int64_t *p = b->st + j * b->dim, *q = b->en + j * b->dim;
+        int64_t at = b->offsets[j], n = b->offsets[j + 1] - at - 1;
+        if (!t->wide) {
+            fn(p, q, b->dim, n, t->policy, (int32_t *)t->out + at, t->total);
+            continue;
+        }
+        fn(p, q, b->dim, n, t->policy, t->scratch, n + 1);
+        for (int k = 0; k < b->dim; k++) {
+            int64_t *row = (int64_t *)t->out + k * t->total + at;
+            const int32_t *src = t->scratch + k * (n + 1);
+            for (int64_t i = 0; i <= n; i++)
+                row[i] = src[i];
+        }
+    }
+    return NULL;
+}
+
+/* The first line j with offsets[j] >= target (offsets ascending, offsets[m] = total). */
+static Py_ssize_t first_line_at(const int64_t *offsets, Py_ssize_t m, int64_t target)
+{
+    Py_ssize_t lo = 0, hi = m;
+    while (lo < hi) {
+        Py_ssize_t mid = lo + (hi - lo) / 2;
+        if (offsets[mid] >= target)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+/* Below this many voxels per share another thread costs more than it saves. */
+#define MIN_SHARE_VOXELS ((int64_t)1 << 16)
+#define MAX_THREADS 256
+
+/*
+ * Run the shares of a checked batch: at most `threads` of them (each at least
+ * `min_share` voxels, MIN_SHARE_VOXELS by default; split by voxel count, not line count), the first on
+ * the calling thread, with the GIL released. Lines never straddle shares and
+ * every line is written by one kernel call, so the result does not depend on
+ * the number of threads. A thread that cannot be started has its share run
+ * on the calling thread. Returns -1 with MemoryError set if a scratch buffer
+ * cannot be allocated (nothing written then).
+ */
+static int run_shares(const batch_t *b, int kernel, int policy, void *out, int wide,
+                      int64_t total, int threads, int64_t min_share)
+{
+    share_t shares[MAX_THREADS];
+    int64_t most = total / min_share;
+    int count = threads < 1 ? 1 : (threads > MAX_THREADS ? MAX_THREADS : threads);
+    if (count > most)
+        count = most < 1 ? 1 : (int)most;
+    for (int t = 0; t < count; t++) {
+        Py_ssize_t lo = first_line_at(b->offsets, b->m, total * t / count);
+        shares[t] = (share_t){b, KERNELS, kernel, policy, lo, b->m, out, wide, NULL, total};
+        if (t > 0)
+            shares[t - 1].hi = lo;
+    }
+    for (int t = 0; wide && t < count; t++) {
+        int64_t longest = 0;
+        for (Py_ssize_t j = shares[t].lo; j < shares[t].hi; j++) {
+            int64_t len = b->offsets[j + 1] - b->offsets[j];
+            longest = len > longest ? len : longest;
+        }
+        shares[t].scratch = PyMem_RawMalloc((size_t)(b->dim * longest + 1) * sizeof(int32_t));
+        if (shares[t].scratch == NULL) {
+            for (int u = 0; u < t; u++)
+                PyMem_RawFree(shares[u].scratch);
+            PyErr_NoMemory();
+            return -1;
+        }
+    }
     Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < m; j++) {
-        const int64_t *p = st + j * dim, *q = en + j * dim;
-        int64_t n = length(p, q, dim); /* in range: checked above */
-        KERNELS[kernel](p, q, dim, n, policy, buf, n + 1);
-        total += (2 * (uint64_t)j + 1) * checksum(buf, n + 1, dim, n + 1);
+#ifdef VOXLINE_THREADS
+    pthread_t ids[MAX_THREADS];
+    int started[MAX_THREADS];
+    for (int t = 1; t < count; t++)
+        started[t] = pthread_create(&ids[t], NULL, fill_share, &shares[t]) == 0;
+    fill_share(&shares[0]);
+    for (int t = 1; t < count; t++) {
+        if (started[t])
+            pthread_join(ids[t], NULL);
+        else
+            fill_share(&shares[t]);
     }
+#else
+    for (int t = 0; t < count; t++)
+        fill_share(&shares[t]);
+#endif
     Py_END_ALLOW_THREADS
-    PyMem_RawFree(buf);
-    return PyLong_FromUnsignedLongLong(total);
+    for (int t = 0; t < count; t++)
+        PyMem_RawFree(shares[t].scratch);
+    return 0;
+}
+
+/* `out` of fill_many: a writable C-contiguous buffer of int32 or int64. */
+static int get_out(PyObject *obj, Py_buffer *view)
+{
+    if (PyObject_GetBuffer(obj, view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | PyBUF_WRITABLE) < 0) {
+        PyErr_SetString(PyExc_ValueError, "out must be a C-contiguous writable buffer of "
+                                          "int32 or int64");
+        return -1;
+    }
+    const char *f = view->format ? view->format : "B";
+    if (*f == '@' || *f == '=' || (PY_LITTLE_ENDIAN && *f == '<'))
+        f++;
+    if ((view->itemsize != 4 && view->itemsize != 8) || f[0] == '\0' || f[1] != '\0' ||
+        !strchr("ilq", f[0])) {
+        PyErr_Format(PyExc_ValueError, "out must hold int32 or int64, got format %s",
+                     view->format ? view->format : "B");
+        PyBuffer_Release(view);
+        return -1;
+    }
+    return 0;
+}
+
+static PyObject *py_fill_many(PyObject *self, PyObject *args)
+{
+    PyObject *kname, *sobj, *eobj, *oobj, *tname, *outobj, *result = NULL;
+    int threads = 1;
+    long long min_share = MIN_SHARE_VOXELS;
+    batch_t b;
+    Py_buffer out;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOOO|iL:fill_many", &kname, &sobj, &eobj, &oobj, &tname,
+                          &outobj, &threads, &min_share))
+        return NULL;
+    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    int policy = kernel < 0 ? -1 : lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
+    if (policy < 0)
+        return NULL;
+    if (threads < 1)
+        return PyErr_Format(PyExc_ValueError, "threads must be >= 1, got %d", threads);
+    if (min_share < 1)
+        return PyErr_Format(PyExc_ValueError, "min_share must be >= 1, got %lld", min_share);
+    if (batch_copy(&b, sobj, eobj, oobj) < 0)
+        return NULL;
+    int64_t total = batch_total(&b);
+    if (total >= 0 && get_out(outobj, &out) == 0) {
+        if (out.len != (Py_ssize_t)(out.itemsize * b.dim * total))
+            PyErr_Format(PyExc_ValueError, "out must hold D * total = %lld values, got %zd",
+                         (long long)(b.dim * total), out.len / out.itemsize);
+        else if (run_shares(&b, kernel, policy, out.buf, out.itemsize == 8, total, threads,
+                            min_share) == 0)
+            result = Py_NewRef(Py_None);
+        PyBuffer_Release(&out);
+    }
+    batch_free(&b);
+    return result;
+}
+
+/* Keeps the stores of a line written into `buf` from being optimised away (no code). */
+static inline void clobber(void *buf)
+{
+#if defined(__GNUC__) || defined(__clang__)
+    __asm__ __volatile__("" : : "r"(buf) : "memory");
+#else
+    static void *volatile sink;
+    sink = buf;
+#endif
+}
+
+/*
+ * Every line of a checked batch into one reused buffer. With `sum`, the
+ * checksum of all voxels (line j weighted by 2j + 1); without, each line is
+ * followed by a compiler barrier only (the stores must happen, nothing reads
+ * them) and the result is the number of voxels written: the paper's timing.
+ */
+static uint64_t workload_run(const batch_t *b, int kernel, int policy, int32_t *buf, int sum)
+{
+    kernel_fn fn = KERNELS[kernel];
+    uint64_t total = 0;
+    for (Py_ssize_t j = 0; j < b->m; j++) {
+        const int64_t *p = b->st + j * b->dim, *q = b->en + j * b->dim;
+        int64_t n = length(p, q, b->dim); /* in range: checked by batch_copy */
+        fn(p, q, b->dim, n, policy, buf, n + 1);
+        if (sum) {
+            total += (2 * (uint64_t)j + 1) * checksum(buf, n + 1, b->dim, n + 1);
+        } else {
+            clobber(buf);
+            total += (uint64_t)n + 1;
+        }
+    }
+    return total;
 }
 
 static PyObject *py_workload(PyObject *self, PyObject *args, PyObject *kwargs)
 {
-    static char *keywords[] = {"kernel", "starts", "ends", "ties", NULL};
-    PyObject *kname, *sobj, *eobj, *tname = NULL, *result;
-    Py_buffer s, e;
+    static char *keywords[] = {"kernel", "starts", "ends", "ties", "checksum", NULL};
+    PyObject *kname, *sobj, *eobj, *tname = NULL;
+    int sum = 1;
+    batch_t b;
     (void)self;
-    if (!PyArg_ParseTupleAndKeywords(args, kwargs, "OOO|O:workload", keywords, &kname, &sobj,
-                                     &eobj, &tname))
+    if (!PyArg_ParseTupleAndKeywords(args, kwargs, "OOO|Op:workload", keywords, &kname, &sobj,
+                                     &eobj, &tname, &sum))
         return NULL;
     int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
     int policy = 0;
     if (kernel >= 0 && tname != NULL)
         policy = lookup(tname, POLICY_NAMES, NPOLICIES, "ties", POLICY_LIST);
-    if (kernel < 0 || policy < 0 || get_points(sobj, eobj, &s, &e) < 0)
+    if (kernel < 0 || policy < 0 || batch_copy(&b, sobj, eobj, NULL) < 0)
         return NULL;
-    result = workload_checked(kernel, policy, &s, &e);
-    PyBuffer_Release(&s);
-    PyBuffer_Release(&e);
-    return result;
+    int64_t longest = 0;
+    for (Py_ssize_t j = 0; j < b.m; j++) {
+        int64_t n = length(b.st + j * b.dim, b.en + j * b.dim, b.dim);
+        longest = n > longest ? n : longest;
+    }
+    if (longest + 1 > MAX_COLUMNS) {
+        batch_free(&b);
+        return PyErr_Format(PyExc_ValueError,
+                            "the longest line has %lld voxels, more than the kernel's "
+                            "buffer limit of 2**28", (long long)(longest + 1));
+    }
+    int32_t *buf = PyMem_RawMalloc((size_t)(b.dim * (longest + 1)) * sizeof(int32_t));
+    if (buf == NULL) {
+        batch_free(&b);
+        return PyErr_NoMemory();
+    }
+    uint64_t total;
+    Py_BEGIN_ALLOW_THREADS
+    total = workload_run(&b, kernel, policy, buf, sum);
+    Py_END_ALLOW_THREADS
+    PyMem_RawFree(buf);
+    batch_free(&b);
+    return PyLong_FromUnsignedLongLong(total);
 }
 
 static PyObject *py_build_info(PyObject *self, PyObject *unused)
@@ -878,14 +1092,18 @@ static PyMethodDef methods[] = {
     {"fill", py_fill, METH_VARARGS,
      "fill(kernel, p, q, ties, out): one line into out, a (D, n + 1) int32 buffer."},
     {"line", (PyCFunction)(void (*)(void))py_line, METH_FASTCALL,
-     "line(kernel, p, q, ties, empty, int32, max_voxels) -> block or None: one line allocated by "
+     "line(kernel, p, q, ties, empty, int32, max_values) -> block or None: one line allocated by "
      "empty() when p, q are tuples or lists of 2 or 3 ints in int32 (else None)."},
     {"fill_many", py_fill_many, METH_VARARGS,
-     "fill_many(kernel, starts, ends, offsets, ties, out): many lines into a (D, total) "
-     "int32 buffer, line j in columns offsets[j]..offsets[j+1]; GIL released."},
+     "fill_many(kernel, starts, ends, offsets, ties, out, threads=1, min_share=65536): many "
+     "lines into a "
+     "(D, total) int32 or int64 buffer, line j in columns offsets[j]..offsets[j+1]; the "
+     "inputs copied first; GIL released, work split by voxels over up to `threads` threads "
+     "of at least min_share voxels each."},
     {"workload", (PyCFunction)(void (*)(void))py_workload, METH_VARARGS | METH_KEYWORDS,
-     "workload(kernel, starts, ends, ties='symmetric') -> int: every line into one "
-     "reusable buffer; the checksum of all voxels written; GIL released."},
+     "workload(kernel, starts, ends, ties='symmetric', checksum=True) -> int: every line "
+     "into one reused buffer; the checksum of all voxels written, or (checksum=False) a "
+     "compiler barrier per line and the number of voxels; GIL released."},
     {"build_info", py_build_info, METH_NOARGS,
      "build_info() -> dict: the compiler and the exact flags this module was built with."},
     {NULL, NULL, 0, NULL}};

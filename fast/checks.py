@@ -5,8 +5,10 @@ the spec). On top of that, ``fast`` works in int64 and allocates its output:
 
 - a coordinate outside int64 raises ``OverflowError`` naming ``voxline.spec``
   and ``voxline.reference``, which take integers of any size;
-- a line (or a batch) of more than :data:`MAX_VOXELS` voxels raises
-  ``ValueError`` naming its length, before anything is allocated;
+- a call whose output would hold more than :data:`MAX_VALUES` coordinates
+  (voxels x D: the bound is on memory, so a line in 10 dimensions may have
+  fewer voxels than one in 3) raises ``ValueError`` naming its size, before
+  anything is allocated;
 - ``lines`` takes ``starts`` / ``ends`` of shape ``(m, D)`` with an integer
   dtype; errors name the argument.
 
@@ -24,9 +26,12 @@ from voxline.spec.inputs import Point, PointLike, as_integer, as_points, as_poli
 INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
 
-#: The most voxels one call may return (a line, or a whole batch): 2**27 voxels
-#: is 1.5 GiB of int32 output in 3D. Longer lines: ``voxline.spec.iter_line``.
-MAX_VOXELS = 2**27
+#: The most coordinates (voxels x D) one call may return, a line or a whole batch:
+#: 3 * 2**27 values, 1.5 GiB of int32 (3 GiB of int64) output; 2**27 voxels in 3D.
+#: Longer lines: ``voxline.spec.iter_line``.
+MAX_VALUES = 3 * 2**27
+#: The most voxels of a 3D call (``MAX_VALUES // 3``); ``MAX_VALUES // D`` in D dimensions.
+MAX_VOXELS = MAX_VALUES // 3
 
 
 def check_int64(point: Point, name: str) -> None:
@@ -39,11 +44,13 @@ def check_int64(point: Point, name: str) -> None:
             )
 
 
-def check_length(voxels: int, what: str = "the line from p to q") -> None:
-    """Raise ``ValueError`` if ``voxels`` is more than :data:`MAX_VOXELS`."""
-    if voxels > MAX_VOXELS:
+def check_length(voxels: int, dim: int, what: str = "the line from p to q") -> None:
+    """Raise ``ValueError`` if ``voxels`` voxels of ``dim`` coordinates are more than
+    :data:`MAX_VALUES` values (the bound is on the output's size, voxels x D)."""
+    if voxels * dim > MAX_VALUES:
         raise ValueError(
-            f"{what} has {voxels} voxels, more than voxline.fast.MAX_VOXELS = {MAX_VOXELS}; "
+            f"{what} has {voxels} voxels of {dim} coordinates = {voxels * dim} values, more "
+            f"than voxline.fast.MAX_VALUES = {MAX_VALUES} (the output bound is voxels x D); "
             "walk a line that long lazily with voxline.spec.iter_line"
         )
 
@@ -55,7 +62,7 @@ def line_args(p: PointLike, q: PointLike, ties: object) -> tuple[Point, Point, s
     check_int64(p_, "p")
     check_int64(q_, "q")
     n = max(abs(b - a) for a, b in zip(p_, q_, strict=True))
-    check_length(n + 1)
+    check_length(n + 1, len(p_))
     return p_, q_, policy, n
 
 
@@ -100,7 +107,9 @@ def as_point_array(value: object, name: str) -> np.ndarray:
     if kind == "u" and array.size and int(array.max()) > INT64_MAX:
         j, k = np.unravel_index(int(np.argmax(array)), array.shape)
         check_int64((int(array[j, k]),), f"{name}[{j}]")
-    return np.ascontiguousarray(array, dtype=np.int64)
+    # a private copy, always: every later check and the kernels read the values as copied,
+    # whatever another thread does to the caller's array meanwhile
+    return np.array(array, dtype=np.int64, order="C", copy=True)
 
 
 def batch_args(starts: object, ends: object, ties: object) -> tuple[np.ndarray, np.ndarray, str]:
@@ -136,5 +145,5 @@ def batch_lengths(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
         n = np.array([max(abs(int(b) - int(a)) for a, b in zip(s, t, strict=True))
                       for s, t in zip(starts, ends, strict=True)], dtype=object)
     total = int(n.sum()) + len(n)
-    check_length(total, f"the batch of {len(n)} lines")
+    check_length(total, starts.shape[1], f"the batch of {len(n)} lines")
     return (n + 1).astype(np.int64)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import _native, checks, pure
+from . import _native, batch, checks, pure
 
 #: The kernel ``line`` and ``lines`` use: the span algorithm with the double step.
 KERNEL = "spans2"
@@ -41,44 +41,74 @@ def _validated_block(p: PointLike, q: PointLike, ties: object) -> np.ndarray:
 _EMPTY, _INT32 = np.empty, np.dtype(np.int32)
 
 
-def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
+def _line_into(p: PointLike, q: PointLike, ties: object, out: object,
+               transposed: bool) -> np.ndarray:
+    """``line``/``indices`` with ``out=``: validated, then written in place (the kernel
+    writes straight into ``out`` when its ``(D, n + 1)`` view is C-contiguous int32)."""
+    p_, q_, policy, n = checks.line_args(p, q, ties)
+    target = batch.line_out(out, len(p_), n + 1, not checks.fits_int32(p_, q_), transposed)
+    rows = target.T if transposed else target
+    if _native_ok(p_, q_) and rows.dtype == _INT32 and rows.flags.c_contiguous:
+        _native.fill(KERNEL, p_, q_, policy, rows)
+    else:
+        batch.write_into(block(p_, q_, n, policy), rows)
+    return target
+
+
+def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
+         out: np.ndarray | None = None) -> np.ndarray:
     """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
 
     Guarantee: equal to ``voxline.spec.line(p, q, ties=ties)``; int32 when every
-    coordinate of ``p`` and ``q`` fits int32, else int64.
+    coordinate of ``p`` and ``q`` fits int32, else int64. ``out``: an int32 or
+    int64 array of shape ``(n + 1, D)`` to write into and return (int64 when a
+    coordinate is outside int32; :func:`voxline.fast.batch.line_out`).
 
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
+    if out is not None:
+        return _line_into(p, q, ties, out, True)
     # Fast path: _native.line takes the common call (tuples, lists or int
-    # arrays of 2 or 3 ints in int32, a valid policy, at most MAX_VOXELS voxels) with no
+    # arrays of 2 or 3 ints in int32, a valid policy, at most MAX_VALUES coordinates) with no
     # Python work around the kernel; it returns None for anything else, which
     # is then validated the spec's way: same result, same errors.
-    out = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VOXELS)
-    return (_validated_block(p, q, ties) if out is None else out).T
+    block_ = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VALUES)
+    return (_validated_block(p, q, ties) if block_ is None else block_).T
 
 
-def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> tuple[np.ndarray, ...]:
-    """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``."""
-    out = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VOXELS)  # as in line()
-    return tuple(_validated_block(p, q, ties) if out is None else out)
+def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
+            out: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+    """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``.
+
+    ``out``: an int32 or int64 array of shape ``(D, n + 1)``; its rows are returned.
+    """
+    if out is not None:
+        return tuple(_line_into(p, q, ties, out, False))
+    block_ = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VALUES)  # as line()
+    return tuple(_validated_block(p, q, ties) if block_ is None else block_)
 
 
 def lines(
-    starts: object, ends: object, *, ties: str = "symmetric"
+    starts: object, ends: object, *, ties: str = "symmetric", out: np.ndarray | None = None,
+    threads: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Many lines in one call: ``(voxels, offsets)``; the loop over lines runs in C.
 
     Same contract as :func:`voxline.fast.pure.lines`. A batch with D = 2 or 3
-    and every coordinate in int32 is computed by one kernel call with the GIL
-    released; any other batch line by line, each exactly.
+    and every coordinate in int32 is computed by the kernel with the GIL
+    released, on up to ``threads`` threads (``None``: every usable core), the
+    work split by voxel count; the result is the same for any ``threads``. The
+    inputs are copied before they are checked, so another thread changing them
+    meanwhile cannot change what is computed. Any other batch goes line by line,
+    each exactly. ``out``: a ``(D, total)`` int32 or int64 array to write into
+    (``total`` from :func:`voxline.fast.batch.line_lengths`).
     """
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
+    count = batch.thread_count(threads)
     lengths = checks.batch_lengths(starts_, ends_)
+    block_, offsets = pure.batch_block(starts_, ends_, lengths, out)
     if starts_.shape[1] not in (2, 3) or not checks.arrays_fit_int32(starts_, ends_):
-        return pure.batch(starts_, ends_, lengths, policy, block)
-    offsets = np.zeros(len(starts_) + 1, dtype=np.int64)
-    np.cumsum(lengths, out=offsets[1:])
-    out = np.empty((starts_.shape[1], int(offsets[-1])), dtype=np.int32)
-    _native.fill_many(KERNEL, starts_, ends_, offsets, policy, out)
-    return out.T, offsets
+        return pure.line_by_line(starts_, ends_, lengths, policy, block_, offsets, block)
+    _native.fill_many(KERNEL, starts_, ends_, offsets, policy, block_, count)
+    return block_.T, offsets

@@ -21,7 +21,7 @@ from collections.abc import Callable
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import checks
+from . import batch, checks
 from .spans import change_points, run_lengths
 
 
@@ -46,42 +46,67 @@ def block(p: Point, q: Point, n: int, ties: str) -> np.ndarray:
     return out
 
 
-def line(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> np.ndarray:
+def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
+         out: np.ndarray | None = None) -> np.ndarray:
     """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
 
     Guarantee: ``line(p, q, ties=t).tolist()`` equals ``voxline.spec.line(p, q,
     ties=t)`` (as lists) for every policy and every ``D >= 1``; int32 when every
-    coordinate of ``p`` and ``q`` fits int32, else int64.
+    coordinate of ``p`` and ``q`` fits int32, else int64. ``out``: an int32 or
+    int64 array of shape ``(n + 1, D)`` to write into and return
+    (:func:`voxline.fast.batch.line_out`).
 
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
     p_, q_, policy, n = checks.line_args(p, q, ties)
-    return block(p_, q_, n, policy).T
+    if out is None:
+        return block(p_, q_, n, policy).T
+    target = batch.line_out(out, len(p_), n + 1, not checks.fits_int32(p_, q_), True)
+    batch.write_into(block(p_, q_, n, policy), target.T)
+    return target
 
 
-def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric") -> tuple[np.ndarray, ...]:
+def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
+            out: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
     """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``.
+
+    ``out``: an int32 or int64 array of shape ``(D, n + 1)``; its rows are returned.
 
     >>> [a.tolist() for a in indices((0, 0), (4, 2))]
     [[0, 1, 2, 3, 4], [0, 0, 1, 2, 2]]
     """
     p_, q_, policy, n = checks.line_args(p, q, ties)
-    return tuple(block(p_, q_, n, policy))
+    if out is None:
+        return tuple(block(p_, q_, n, policy))
+    target = batch.line_out(out, len(p_), n + 1, not checks.fits_int32(p_, q_), False)
+    batch.write_into(block(p_, q_, n, policy), target)
+    return tuple(target)
 
 
-def batch(
+def batch_block(starts: np.ndarray, ends: np.ndarray, lengths: np.ndarray,
+                out: object) -> tuple[np.ndarray, np.ndarray]:
+    """The ``(D, total)`` block a batch is written into (``out``, checked, or a new one)
+    and its offsets."""
+    offsets = batch.offsets_of(lengths)
+    wide = not checks.arrays_fit_int32(starts, ends)
+    dim, total = starts.shape[1], int(offsets[-1])
+    if out is not None:
+        return batch.batch_out(out, dim, total, wide), offsets
+    return np.empty((dim, total), dtype=np.int64 if wide else np.int32), offsets
+
+
+def line_by_line(
     starts: np.ndarray,
     ends: np.ndarray,
     lengths: np.ndarray,
     ties: str,
+    out: np.ndarray,
+    offsets: np.ndarray,
     line_block: Callable[[Point, Point, int, str], np.ndarray] = block,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``lines`` on validated int64 arrays and their lengths ``n + 1``, line by line."""
-    offsets = np.zeros(len(starts) + 1, dtype=np.int64)
-    np.cumsum(lengths, out=offsets[1:])
-    dtype = np.int32 if checks.arrays_fit_int32(starts, ends) else np.int64
-    out = np.empty((starts.shape[1], int(offsets[-1])), dtype=dtype)
+    """``lines`` on validated int64 arrays and their lengths ``n + 1``, line by line,
+    into the block ``out`` (:func:`batch_block`)."""
     for j, (s, t) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
         n = int(lengths[j]) - 1
         out[:, offsets[j]:offsets[j + 1]] = line_block(tuple(s), tuple(t), n, ties)
@@ -89,7 +114,8 @@ def batch(
 
 
 def lines(
-    starts: object, ends: object, *, ties: str = "symmetric"
+    starts: object, ends: object, *, ties: str = "symmetric", out: np.ndarray | None = None,
+    threads: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Many lines in one call: ``(voxels, offsets)``.
 
@@ -97,6 +123,11 @@ def lines(
     ``starts`` and ``ends`` have shape ``(m, D)`` and an integer dtype;
     ``voxels`` has shape ``(total, D)`` (int32 when every coordinate fits,
     else int64) and ``offsets`` has ``m + 1`` int64 entries from 0 to ``total``.
+    ``out``: a ``(D, total)`` array to write into (:func:`voxline.fast.batch.batch_out`);
+    ``threads`` is checked like the native path's and has no effect here (one thread).
     """
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
-    return batch(starts_, ends_, checks.batch_lengths(starts_, ends_), policy)
+    batch.thread_count(threads)
+    lengths = checks.batch_lengths(starts_, ends_)
+    block_, offsets = batch_block(starts_, ends_, lengths, out)
+    return line_by_line(starts_, ends_, lengths, policy, block_, offsets)

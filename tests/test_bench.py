@@ -13,6 +13,7 @@ import json
 import os
 import types
 from fractions import Fraction
+from pathlib import Path
 
 import jsonschema
 import numpy as np
@@ -183,14 +184,66 @@ def test_ctrl_c_prints_what_finished_and_writes_it(monkeypatch, capsys, tmp_path
 
 @pytest.mark.parametrize(("args", "message"), [
     (["--x", "0"], "--x values must be integers in 1..5000"),
-    (["--repeat", "0"], "--repeat must be an integer >= 1"),
+    (["--repeat", "0"], "--repeat must be an integer in 1..1000, got 0"),
     (["--ties", "up"], "--ties must be one of symmetric"),
-    (["--len", "-3"], "--len must be an integer >= 1"),
+    (["--len", "-3"], "--len must be an integer in 1..100000, got -3"),
+    (["--len", "1000000000"], "--len must be an integer in 1..100000"),
+    (["--lines", "1000000000"], "--lines must be an integer in 1..10000000"),
+    (["--seed", "-5"], "--seed must be an integer in 0..9223372036854775807, got -5"),
+    (["--sample", "100000000"], "--sample must be an integer in 1..100000"),
+    (["--json", "/proc/x.json"], "--json: directory /proc is not writable"),
+    (["--json", "/nonexistent-dir/x.json"], "--json: directory /nonexistent-dir does not exist"),
+    (["--plot", "/"], "--plot: / is a directory"),
 ])
 def test_bad_arguments_exit_2_with_one_line(args: list[str], message: str, capsys) -> None:
     assert main(["bench", *args]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def test_output_paths_are_checked_before_any_timing(monkeypatch, capsys) -> None:
+    def no_timing(*args, **kwargs):
+        raise AssertionError("the benchmark started before --json was checked")
+
+    from voxline.bench import suite
+
+    monkeypatch.setattr(suite, "run", no_timing)
+    assert main([*TINY, "--json", "/nonexistent-dir/x.json"]) == 2
+    assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_a_failed_final_write_keeps_the_old_file_and_names_the_spare(monkeypatch, capsys,
+                                                                    tmp_path) -> None:
+    """The disk fills after the run: the old record stays whole, the new one goes to a
+    temporary file whose name the one-line error gives."""
+    import voxline.files
+
+    monkeypatch.setattr(native, "load_native", fake_native)
+    target = tmp_path / "bench.json"
+    target.write_text('{"old": true}\n')
+    real_write = voxline.files.write_atomic_with
+    calls = []
+
+    def full_disk(path, write):
+        calls.append(path)
+        if len(calls) == 1:
+            def fail(handle):
+                write(handle)
+                raise OSError(28, "No space left on device")
+            return real_write(path, fail)
+        return real_write(path, write)
+
+    monkeypatch.setattr(voxline.files, "write_atomic_with", full_disk)
+    assert main([*TINY, "--no-python", "--json", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "No space left on device" in err
+    assert target.read_text() == '{"old": true}\n'
+    spare = Path(err.split("saved to ")[1].split(" instead")[0])
+    try:
+        assert json.loads(spare.read_text())["native"]
+    finally:
+        spare.unlink()
+    assert not list(tmp_path.glob(".bench.json.*"))
 
 
 def _native_built() -> bool:

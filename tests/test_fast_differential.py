@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
+from voxline.fast import line_lengths
 from voxline.spec import TIES
 
 from tests.conftest import fewer_examples
@@ -175,3 +176,41 @@ def test_lines_take_every_integer_dtype(fast):  # noqa: F811
     for dtype in (np.int8, np.int16, np.uint16, np.int32, np.uint32, np.uint64):
         got = fast.lines(np.array(starts, dtype=dtype), np.array(ends, dtype=dtype))
         assert got[0].tolist() == want[0].tolist() and got[1].tolist() == want[1].tolist()
+
+
+@fewer_examples(0.25)
+@given(batches(), st.sampled_from(TIES), st.sampled_from([None, 1, 2, 5]),
+       st.sampled_from([np.int32, np.int64]), st.booleans())
+def test_lines_into_out_equal_lines(fast, batch, ties, threads, dtype, as_voxels):  # noqa: F811
+    """``out=`` (a (D, total) block, or the (total, D) voxels of a call) and any ``threads``
+    give the lines of a plain call, written into ``out``."""
+    starts, ends = batch
+    if not starts:
+        return
+    s, e = np.array(starts, dtype=object), np.array(ends, dtype=object)
+    want, offsets = fast.lines(s, e, ties=ties)
+    if want.dtype == np.int64:
+        dtype = np.int64
+    total = int(line_lengths(s, e).sum())
+    assert total == len(want)
+    block = np.full((len(starts[0]), total), -5, dtype=dtype)
+    target = block.T if as_voxels else block
+    got, got_offsets = fast.lines(s, e, ties=ties, out=target, threads=threads)
+    assert np.shares_memory(got, block) and got.shape == want.shape
+    assert np.array_equal(got, want) and np.array_equal(got_offsets, offsets)
+
+
+@given(segments(3) | segments(2) | segments(4), st.sampled_from(TIES),
+       st.sampled_from([np.int32, np.int64]))
+def test_line_and_indices_into_out_equal_them(fast, segment, ties, dtype):  # noqa: F811
+    p, q = segment
+    want = fast.line(p, q, ties=ties)
+    if want.dtype == np.int64:
+        dtype = np.int64
+    out = np.full(want.shape, -5, dtype=dtype)
+    assert fast.line(p, q, ties=ties, out=out) is out and as_tuples(out) == spec.line(
+        p, q, ties=ties)
+    rows = np.full(want.T.shape, -5, dtype=dtype)
+    got = fast.indices(p, q, ties=ties, out=rows)
+    assert all(np.shares_memory(r, rows) for r in got)
+    assert np.array_equal(rows, want.T)

@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 from fractions import Fraction
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -61,13 +62,62 @@ def test_coordinates_beyond_int64_raise_overflow_naming_the_exact_paths(fast, p,
 
 
 def test_a_line_longer_than_the_limit_is_refused_naming_its_length(fast):  # noqa: F811
-    with pytest.raises(ValueError, match="has 1099511627777 voxels, more than"):
+    with pytest.raises(ValueError, match="has 1099511627777 voxels of 3 coordinates"):
         fast.line((0, 0, 0), (2**40, 3, 1))
     with pytest.raises(ValueError, match="has 18446744073709551616 voxels"):
         fast.line((-(2**63), 0), (2**63 - 1, 0))
     with pytest.raises(ValueError, match="batch of 3 lines has"):
         starts = np.zeros((3, 2), np.int64)
-        fast.lines(starts, np.array([[2**26, 0], [2**26, 0], [1, 1]]))
+        fast.lines(starts, np.array([[2**27, 0], [2**27, 0], [1, 1]]))
+
+
+def test_the_output_bound_is_on_voxels_times_d(fast):  # noqa: F811
+    """2**27 - 1 voxels of 10 coordinates once meant a 5 GiB allocation (MemoryError)."""
+    with pytest.raises(ValueError, match=r"of 10 coordinates = 1342177270 values, more than "
+                                         r"voxline\.fast\.MAX_VALUES = 402653184 \(the output "
+                                         r"bound is voxels x D\)"):
+        fast.line((0,) * 10, (2**27 - 2,) + (0,) * 9)
+    with pytest.raises(ValueError, match="of 4 coordinates"):
+        fast.lines(np.zeros((1, 4), np.int64), np.array([[2**27, 0, 0, 0]]))
+    assert len(fast.line((0, 0), (2**16, 1))) == 2**16 + 1  # well inside: computed
+
+
+BAD_OUT = [
+    (np.zeros((3, 5), np.int32), ValueError, r"shape \(D, total\) = \(2, 5\)"),
+    (np.zeros((2, 5), np.int16), TypeError, "dtype int32 or int64, got int16"),
+    (np.zeros((2, 10), np.int32)[:, ::2], ValueError, "C-contiguous"),
+    ([[0] * 5] * 2, TypeError, "numpy.ndarray"),
+]
+
+
+@pytest.mark.parametrize(("out", "error", "message"), BAD_OUT)
+def test_lines_reject_a_bad_out_naming_it(fast, out, error, message):  # noqa: F811
+    with pytest.raises(error, match=message):
+        fast.lines([[0, 0], [1, 1]], [[3, 1], [1, 1]], out=out)
+
+
+def test_out_must_be_int64_when_a_coordinate_is_outside_int32(fast):  # noqa: F811
+    with pytest.raises(TypeError, match="must have dtype int64: a coordinate lies outside"):
+        fast.lines([[2**31, 0]], [[2**31 + 2, 1]], out=np.zeros((2, 3), np.int32))
+    with pytest.raises(TypeError, match="must have dtype int64"):
+        fast.line((2**31, 0), (2**31 + 2, 1), out=np.zeros((3, 2), np.int32))
+    with pytest.raises(ValueError, match=r"out must have shape \(3, 2\)"):
+        fast.line((0, 0), (2, 1), out=np.zeros((2, 3), np.int32))
+    frozen = np.zeros((2, 3), np.int64)
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="out must be writable"):
+        fast.indices((0, 0), (2, 1), out=frozen)
+
+
+@pytest.mark.parametrize(("threads", "error", "message"), [
+    (0, ValueError, r"threads must be None or an integer in 1\.\.256, got 0"),
+    (10**6, ValueError, "in 1..256"),
+    (True, TypeError, "got bool True"),
+    (2.0, TypeError, "got float 2.0"),
+])
+def test_lines_reject_bad_threads(fast, threads, error, message):  # noqa: F811
+    with pytest.raises(error, match=message):
+        fast.lines([[0, 0]], [[3, 1]], threads=threads)
 
 
 BAD_BATCHES = [
@@ -126,7 +176,7 @@ def test_the_cli_draws_the_fast_line(capsys):
         (["0", "0", "1"], "even number of integers"),
         (["0", "0", "3", "1", "--ties", "round"], "ties must be one of"),
         (["0", "0", str(2**64), "1"], "outside the int64 range"),
-        (["0", "0", str(2**40), "1"], "voxels, more than voxline.fast.MAX_VOXELS"),
+        (["0", "0", str(2**40), "1"], "values, more than voxline.fast.MAX_VALUES"),
     ],
 )
 def test_the_cli_reports_bad_input_to_fast_in_one_line(capsys, impl, args, message):
@@ -154,6 +204,31 @@ def test_without_the_kernel_fast_falls_back_to_pure_unless_native_is_required():
     done = run_python(BLOCK_NATIVE + "import voxline.fast as f; print(f.NATIVE, "
                       "f.line((0, 0), (4, 2)).tolist())")
     assert done.stdout.strip() == "False [[0, 0], [1, 0], [2, 1], [3, 2], [4, 2]]", done.stderr
-    done = run_python(BLOCK_NATIVE + "import voxline.fast", VOXLINE_REQUIRE_NATIVE="1")
-    assert done.returncode != 0
-    assert "VOXLINE_REQUIRE_NATIVE is set but the C kernel" in done.stderr
+    assert "NativeUnavailableWarning" in done.stderr and "pure-Python path" in done.stderr
+    for value in ("1", "yes", "TRUE", "on"):
+        done = run_python(BLOCK_NATIVE + "import voxline.fast", VOXLINE_REQUIRE_NATIVE=value)
+        assert done.returncode != 0
+        assert "VOXLINE_REQUIRE_NATIVE is set but the C kernel" in done.stderr
+    done = run_python(BLOCK_NATIVE + "import voxline.fast", VOXLINE_REQUIRE_NATIVE="maybe")
+    assert "VOXLINE_REQUIRE_NATIVE must be one of 1, yes, true, on" in done.stderr
+
+
+def test_the_fallback_is_named_by_build_info():
+    done = run_python(BLOCK_NATIVE + "import warnings; warnings.simplefilter('ignore'); "
+                      "import voxline.fast as f; i = f.build_info(); "
+                      "print(f.NATIVE, i['native'], 'not built' in i['reason'])")
+    assert done.stdout.split() == ["False", "False", "True"], done.stderr
+    done = run_python("import voxline.fast as f; print(f.build_info()['reason'])",
+                      VOXLINE_PUREPYTHON="yes")
+    assert done.stdout.strip() == "VOXLINE_PUREPYTHON is set" and not done.stderr
+
+
+def test_setup_py_reads_the_switch_as_the_import_does():
+    """One reading (fast/_env.py) for both: `yes` is on at install and at run time."""
+    from voxline.fast import _env
+
+    assert _env.flag("X", {"X": " Yes "}) and not _env.flag("X", {"X": "off"})
+    assert not _env.flag("X", {})
+    setup_py = (Path(__file__).parent.parent / "setup.py").read_text()
+    assert '_env_flag("VOXLINE_REQUIRE_NATIVE")' in setup_py
+    assert 'environ.get("VOXLINE_REQUIRE_NATIVE")' not in setup_py

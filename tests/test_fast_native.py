@@ -72,9 +72,9 @@ def test_every_line_kernel_equals_spec_on_long_lines(native, kernel, ties):
         assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
 
 
-def fast_line(native, p, q, ties="symmetric", max_voxels=2**27, kernel="spans2"):
+def fast_line(native, p, q, ties="symmetric", max_values=3 * 2**27, kernel="spans2"):
     """``_native.line``, the fast path of ``voxline.fast.native.line``."""
-    return native.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_voxels)
+    return native.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_values)
 
 
 @pytest.mark.parametrize("kernel", LINE_KERNELS)
@@ -124,15 +124,15 @@ def test_the_fast_line_entry_reads_integer_arrays(native, p, q):
         ((0, 0), (-(2**31) - 1, 1), "symmetric"),
         ((0, 0), (5, 1), "round"),  # unknown policy
         ((0, 0), (5, 1), None),
-        ((0, 0), (6, 1), "symmetric"),  # 7 voxels, more than max_voxels = 6
+        ((0, 0), (6, 1), "symmetric"),  # 7 voxels x 2, more than max_values = 12
     ],
 )
 def test_the_fast_line_entry_declines_what_it_does_not_take(native, p, q, ties):
-    assert fast_line(native, p, q, ties, max_voxels=6) is None
+    assert fast_line(native, p, q, ties, max_values=12) is None
 
 
 def test_the_fast_line_entry_takes_the_longest_allowed_line(native):
-    assert fast_line(native, (0, 0), (5, 1), max_voxels=6).tolist() == [[0, 1, 2, 3, 4, 5],
+    assert fast_line(native, (0, 0), (5, 1), max_values=12).tolist() == [[0, 1, 2, 3, 4, 5],
                                                                         [0, 0, 0, 1, 1, 1]]
 
 
@@ -213,6 +213,53 @@ def test_fill_many_checks_the_offsets(native):
         native.fill_many("spans", starts, ends, np.array([0, 4, 8], np.int64), "symmetric", out)
     native.fill_many("spans", starts, ends, np.array([0, 4, 7], np.int64), "symmetric", out)
     assert out.T.tolist() == [[0, 0], [1, 0], [2, 1], [3, 1], [0, 0], [1, 1], [2, 2]]
+
+
+def random_batch(seed: int, count: int, dim: int, max_len: int) -> tuple[np.ndarray, ...]:
+    rng = np.random.default_rng(seed)
+    starts = rng.integers(-50, 50, size=(count, dim)).astype(np.int64)
+    ends = starts + rng.integers(-max_len, max_len + 1, size=(count, dim))
+    lengths = np.abs(ends - starts).max(axis=1) + 1
+    offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+    return starts, ends, offsets
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_fill_many_gives_the_same_block_for_any_split(native, dim):
+    """Shares of one voxel upward (min_share=1), 1-7 threads, int32 and int64 out: one result,
+    the spec's lines."""
+    starts, ends, offsets = random_batch(dim, 300, dim, 60)
+    total = int(offsets[-1])
+    want = np.empty((dim, total), np.int32)
+    native.fill_many("spans2", starts, ends, offsets, "symmetric", want, 1)
+    for j in range(0, 300, 37):
+        got = [tuple(v) for v in want[:, offsets[j]:offsets[j + 1]].T.tolist()]
+        assert got == spec.line(tuple(starts[j].tolist()), tuple(ends[j].tolist()))
+    for kernel in LINE_KERNELS:
+        for threads in (1, 2, 3, 7):
+            for dtype in (np.int32, np.int64):
+                out = np.full((dim, total), -9, dtype)
+                native.fill_many(kernel, starts, ends, offsets, "symmetric", out, threads, 1)
+                assert np.array_equal(out, want), (kernel, threads, dtype)
+
+
+def test_fill_many_rejects_a_bad_split_or_out(native):
+    starts, ends, offsets = random_batch(1, 4, 2, 5)
+    out = np.zeros((2, int(offsets[-1])), np.int32)
+    with pytest.raises(ValueError, match="threads must be >= 1"):
+        native.fill_many("spans", starts, ends, offsets, "symmetric", out, 0)
+    with pytest.raises(ValueError, match="min_share must be >= 1"):
+        native.fill_many("spans", starts, ends, offsets, "symmetric", out, 2, 0)
+    with pytest.raises(ValueError, match="out must hold int32 or int64"):
+        native.fill_many("spans", starts, ends, offsets, "symmetric", out.astype(np.int16))
+    with pytest.raises(ValueError, match="out must hold D \\* total"):
+        native.fill_many("spans", starts, ends, offsets, "symmetric", out[:, 1:].copy())
+
+
+def test_workload_without_checksum_counts_the_voxels(native):
+    starts, ends, offsets = random_batch(4, 50, 3, 30)
+    for kernel in native.KERNELS:
+        assert native.workload(kernel, starts, ends, checksum=False) == int(offsets[-1])
 
 
 def test_build_info_records_the_compiler_and_flags(native):

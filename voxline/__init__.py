@@ -6,7 +6,8 @@ Layers, each with the same ``line(p, q, *, ties="symmetric")`` signature:
 - :mod:`voxline.reference`: Kaufman's DDA, clear and exact;
 - :mod:`voxline.fast`: the span algorithm, in Python and C, exact.
 
-``voxline.line``, ``voxline.indices`` and ``voxline.lines`` are the fast ones.
+``voxline.line``, ``voxline.indices``, ``voxline.lines`` and ``voxline.line_lengths``
+are the fast ones.
 They are loaded on first use, so ``import voxline.spec`` needs nothing outside
 the standard library.
 """
@@ -17,10 +18,10 @@ from typing import Any
 
 from voxline.spec import TIES
 
-__all__ = ["TIES", "indices", "line", "lines"]
+__all__ = ["TIES", "indices", "line", "line_lengths", "lines"]
 __version__ = "0.1.0"
 
-_FAST = ("line", "indices", "lines")
+_FAST = ("line", "indices", "lines", "line_lengths")
 
 
 def __getattr__(name: str) -> Any:

@@ -15,6 +15,7 @@ from pathlib import Path
 from voxline.bench import table2
 from voxline.bench.native import KERNELS
 from voxline.bench.suite import BenchRun
+from voxline.files import write_atomic_with
 
 STYLE = {"kaufman": "tab:red", "spans": "tab:blue", "spans2": "tab:green", "floor": "black"}
 
@@ -67,5 +68,5 @@ def plot(bench: BenchRun, path: Path) -> None:
     fig.suptitle(f"voxline bench on {machine['cpu_model']} ({machine['usable_cores']} cores), "
                  f"{machine['native'].get('compiler')}", fontsize="small")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    write_atomic_with(path, lambda handle: fig.savefig(handle, format="png", dpi=110))
     plt.close(fig)

@@ -19,6 +19,7 @@ from voxline.bench.native import NativeResult
 from voxline.bench.python_table import SINGLE_P, SINGLE_Q
 from voxline.bench.suite import BenchRun
 from voxline.bench.targets import targets
+from voxline.files import write_atomic
 
 FORMAT = "voxline-bench/1"
 
@@ -103,6 +104,6 @@ def record(bench: BenchRun, argv: list[str]) -> dict[str, Any]:
 
 
 def write(bench: BenchRun, path: Path, argv: list[str] | None = None) -> None:
-    """Write :func:`record` to ``path`` as indented JSON."""
+    """Write :func:`record` to ``path`` as indented JSON, atomically (voxline.files)."""
     data = record(bench, list(sys.argv[2:] if argv is None else argv))
-    path.write_text(json.dumps(data, indent=1) + "\n")
+    write_atomic(path, json.dumps(data, indent=1) + "\n")

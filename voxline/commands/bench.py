@@ -9,13 +9,16 @@ and, with ``--json``/``--plot``, written).
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
+import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from voxline.commands import UsageError
+from voxline.files import OutputError, writable_target
 from voxline.spec import TIES
 
 if TYPE_CHECKING:  # the bench package imports NumPy: loaded only when the command runs
@@ -56,11 +59,19 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
+#: Bounds of the count options: what a run can hold in memory and finish (the random
+#: workload keeps 48 bytes of endpoints per line; the Python table runs the spec
+#: on every sample line).
+LIMITS = (("--repeat", "repeat", 1, 1000), ("--len", "max_len", 1, 100_000),
+          ("--lines", "random_lines", 1, 10_000_000), ("--sample", "sample", 1, 100_000),
+          ("--seed", "seed", 0, 2**63 - 1))
+
+
 def _check(args: argparse.Namespace) -> None:
-    for name, value, low in (("--repeat", args.repeat, 1), ("--len", args.max_len, 1),
-                             ("--lines", args.random_lines, 1), ("--sample", args.sample, 1)):
-        if value < low:
-            raise UsageError(f"{name} must be an integer >= {low}, got {value}")
+    for name, attr, low, high in LIMITS:
+        value = getattr(args, attr)
+        if not low <= value <= high:
+            raise UsageError(f"{name} must be an integer in {low}..{high}, got {value}")
     if not 0 <= args.min_seconds <= 3600:
         raise UsageError(f"--min-time must be in 0..3600 seconds, got {args.min_seconds}")
     if args.callgrind_x is not None and not 1 <= args.callgrind_x <= 1000:
@@ -77,6 +88,10 @@ def _check(args: argparse.Namespace) -> None:
             import matplotlib  # noqa: F401
         except ImportError:
             raise UsageError("--plot needs matplotlib: pip install 'voxline[bench]'") from None
+    # before any timing: a run must never be lost to an unwritable --json/--plot
+    for option in ("json", "plot"):
+        if getattr(args, option) is not None:
+            setattr(args, option, writable_target(getattr(args, option), option=f"--{option}"))
 
 
 def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
@@ -117,9 +132,26 @@ def _print_partial(bench: BenchRun, repeat: int) -> None:
           "finished", file=sys.stderr)
 
 
+def _write_record(bench: BenchRun, path: Path) -> None:
+    """The JSON record into ``path``; if that fails after all (checked up front, but the
+    disk may fill), into a new file in the temporary directory, named in the error."""
+    from voxline.bench import record
+
+    try:
+        record.write(bench, path)
+    except OutputError as exc:
+        fd, spare = tempfile.mkstemp(prefix="voxline-bench-", suffix=".json")
+        os.close(fd)
+        try:
+            record.write(bench, Path(spare))
+        except OutputError:
+            raise exc from None
+        raise OutputError(f"{exc}; the record was saved to {spare} instead") from None
+
+
 def run(args: argparse.Namespace) -> int:
     _check(args)
-    from voxline.bench import record, report, suite, targets
+    from voxline.bench import report, suite, targets
     from voxline.bench.timing import Progress
 
     settings = suite.Settings(xs=tuple(args.x), repeat=args.repeat,
@@ -135,7 +167,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"note: {note}")
     print(report.targets_table(targets.targets(bench)))
     if args.json is not None:
-        record.write(bench, args.json)
+        _write_record(bench, args.json)
         print(f"wrote {args.json}")
     if args.plot is not None:
         from voxline.bench.plot import plot
