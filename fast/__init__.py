@@ -40,6 +40,7 @@ silent.
 
 from __future__ import annotations
 
+import importlib.util
 import warnings
 from typing import Any
 
@@ -77,7 +78,9 @@ else:
         from .pure import indices, line, lines
 
         NATIVE = False
-        _FALLBACK = f"the C kernel voxline.fast._native is not built ({exc})"
+        missing = importlib.util.find_spec(f"{__name__}._native") is None
+        _FALLBACK = ("the C kernel voxline.fast._native is not built" if missing else
+                     f"the C kernel voxline.fast._native does not load ({exc})")
         warnings.warn(f"{_FALLBACK}: voxline.fast uses its pure-Python path, exact but "
                       "much slower; reinstall with a C compiler (pip install -e .), or set "
                       "VOXLINE_PUREPYTHON=1 to choose the pure path without this warning",
