@@ -1,4 +1,4 @@
-"""Build of voxline's one C extension, ``voxline.fast._native`` (metadata: pyproject.toml).
+"""Build of voxline's C extensions, ``voxline.fast._native`` and ``._raster`` (see pyproject).
 
 The kernel is plain C99 against the Python C API and the buffer protocol: it
 needs a C compiler and Python's headers, not NumPy's. Every kernel lives in the
@@ -93,7 +93,13 @@ setup(
             sources=["fast/_native.c"],
             extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
             extra_link_args=THREAD_FLAGS,
-        )
+        ),
+        Extension(  # clipped lines and rays into grids (fast/clip.py, fast/raster.py)
+            "voxline.fast._raster",
+            sources=["fast/_raster.c"],
+            extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
+            extra_link_args=THREAD_FLAGS,
+        ),
     ],
     cmdclass={"build_ext": OptionalBuildExt},
 )

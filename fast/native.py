@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import _native, batch, checks, pure
+from . import _native, _raster, batch, checks, clip, pure
 
 #: The kernel ``line`` and ``lines`` use: the span algorithm with the double step.
 KERNEL = "spans2"
@@ -56,7 +56,8 @@ def _line_into(p: PointLike, q: PointLike, ties: object, out: object,
 
 
 def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
-         out: np.ndarray | None = None) -> np.ndarray:
+         out: np.ndarray | None = None, box: object = None, shape: object = None,
+         endpoint: bool = True) -> np.ndarray:
     """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
 
     Guarantee: equal to ``voxline.spec.line(p, q, ties=ties)``; int32 when every
@@ -67,6 +68,8 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
+    if box is not None or shape is not None or endpoint is not True:  # fast/clip.py
+        return clip.block(p, q, ties, box, shape, endpoint, _raster, out).T
     if out is not None:
         return _line_into(p, q, ties, out, True)
     # Fast path: _native.line takes the common call (tuples, lists or int
@@ -78,11 +81,14 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
 
 
 def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
-            out: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+            out: np.ndarray | None = None, box: object = None, shape: object = None,
+            endpoint: bool = True) -> tuple[np.ndarray, ...]:
     """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``.
 
     ``out``: an int32 or int64 array of shape ``(D, n + 1)``; its rows are returned.
     """
+    if box is not None or shape is not None or endpoint is not True:  # fast/clip.py
+        return tuple(clip.block(p, q, ties, box, shape, endpoint, _raster, out))
     if out is not None:
         return tuple(_line_into(p, q, ties, out, False))
     block_ = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VALUES)  # as line()
@@ -91,7 +97,8 @@ def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
 
 def lines(
     starts: object, ends: object, *, ties: str = "symmetric", out: np.ndarray | None = None,
-    threads: int | None = None,
+    threads: int | None = None, box: object = None, shape: object = None,
+    endpoint: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Many lines in one call: ``(voxels, offsets)``; the loop over lines runs in C.
 
@@ -102,8 +109,11 @@ def lines(
     inputs are copied before they are checked, so another thread changing them
     meanwhile cannot change what is computed. Any other batch goes line by line,
     each exactly. ``out``: a ``(D, total)`` int32 or int64 array to write into
-    (``total`` from :func:`voxline.fast.batch.line_lengths`).
+    (``total`` from :func:`voxline.fast.batch.line_lengths`). With ``box``,
+    ``shape`` or ``endpoint=False``: :func:`voxline.fast.clip.lines`.
     """
+    if box is not None or shape is not None or endpoint is not True:
+        return clip.lines(starts, ends, ties, box, shape, endpoint, _raster, out, threads)
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
     count = batch.thread_count(threads)
     lengths = checks.batch_lengths(starts_, ends_)

@@ -21,7 +21,7 @@ from collections.abc import Callable
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import batch, checks
+from . import batch, checks, clip
 from .spans import change_points, run_lengths
 
 
@@ -47,7 +47,8 @@ def block(p: Point, q: Point, n: int, ties: str) -> np.ndarray:
 
 
 def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
-         out: np.ndarray | None = None) -> np.ndarray:
+         out: np.ndarray | None = None, box: object = None, shape: object = None,
+         endpoint: bool = True) -> np.ndarray:
     """The nearest-voxel line from ``p`` to ``q`` as an ``(n + 1, D)`` array.
 
     Guarantee: ``line(p, q, ties=t).tolist()`` equals ``voxline.spec.line(p, q,
@@ -58,7 +59,12 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
 
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
+
+    ``box``, ``shape``, ``endpoint``: the spec's clipped, half-open line,
+    only the kept steps generated (:mod:`voxline.fast.clip`).
     """
+    if box is not None or shape is not None or endpoint is not True:
+        return clip.block(p, q, ties, box, shape, endpoint, None, out).T
     p_, q_, policy, n = checks.line_args(p, q, ties)
     if out is None:
         return block(p_, q_, n, policy).T
@@ -68,7 +74,8 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
 
 
 def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
-            out: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+            out: np.ndarray | None = None, box: object = None, shape: object = None,
+            endpoint: bool = True) -> tuple[np.ndarray, ...]:
     """The line as ``D`` coordinate arrays, for ``grid[indices(p, q)] = 1``.
 
     ``out``: an int32 or int64 array of shape ``(D, n + 1)``; its rows are returned.
@@ -76,6 +83,8 @@ def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     >>> [a.tolist() for a in indices((0, 0), (4, 2))]
     [[0, 1, 2, 3, 4], [0, 0, 1, 2, 2]]
     """
+    if box is not None or shape is not None or endpoint is not True:
+        return tuple(clip.block(p, q, ties, box, shape, endpoint, None, out))
     p_, q_, policy, n = checks.line_args(p, q, ties)
     if out is None:
         return tuple(block(p_, q_, n, policy))
@@ -115,7 +124,8 @@ def line_by_line(
 
 def lines(
     starts: object, ends: object, *, ties: str = "symmetric", out: np.ndarray | None = None,
-    threads: int | None = None,
+    threads: int | None = None, box: object = None, shape: object = None,
+    endpoint: bool = True,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Many lines in one call: ``(voxels, offsets)``.
 
@@ -125,7 +135,10 @@ def lines(
     else int64) and ``offsets`` has ``m + 1`` int64 entries from 0 to ``total``.
     ``out``: a ``(D, total)`` array to write into (:func:`voxline.fast.batch.batch_out`);
     ``threads`` is checked like the native path's and has no effect here (one thread).
+    With ``box``, ``shape`` or ``endpoint=False`` every line is clipped (:mod:`.clip`).
     """
+    if box is not None or shape is not None or endpoint is not True:
+        return clip.lines(starts, ends, ties, box, shape, endpoint, None, out, threads)
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
     batch.thread_count(threads)
     lengths = checks.batch_lengths(starts_, ends_)
