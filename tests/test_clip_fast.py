@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import itertools
+import os
 
 import numpy as np
 import pytest
@@ -178,3 +179,12 @@ def test_faces_at_ties_and_at_every_step(fast, base):  # noqa: F811
     for p, q, ties, (lo, hi), want in _face_answers():
         got = fast.line(moved(p), moved(q), ties=ties, box=(moved(lo), moved(hi)))
         assert as_lists(got) == [moved(v) for v in want], (p, q, ties, lo, hi)
+
+
+def test_the_raster_kernel_under_test_is_the_expected_build(fast):  # noqa: F811
+    """``make test-sanitize`` names its build: the sanitized ``_raster`` must be the one loaded."""
+    expected = os.environ.get("VOXLINE_EXPECT_NATIVE_FROM")
+    if not expected or fast.__name__.endswith("pure"):
+        pytest.skip("VOXLINE_EXPECT_NATIVE_FROM is not set (only make test-sanitize sets it)")
+    from voxline.fast import _raster
+    assert os.path.realpath(_raster.__file__).startswith(os.path.realpath(expected) + os.sep)
