@@ -9,6 +9,10 @@ Public API (also ``voxline.line``, ``voxline.indices``, ``voxline.lines``):
   usable core, the same result for any ``threads``;
 - ``line_lengths(starts, ends)``: ``n + 1`` per line, so ``offsets`` and an
   ``out=`` array of shape ``(D, total)`` can be made before the call;
+- ``box=``, ``shape=``, ``endpoint=`` on ``line``/``indices``/``lines``: the
+  spec's clipped, half-open lines, only the kept steps generated (:mod:`.clip`);
+  ``polyline(points, *, closed, ties)`` and ``rasterize(starts, ends, shape,
+  ...)``, rays added into a grid in C on every core (:mod:`.raster`);
 - :data:`NATIVE`: True when the C kernel :mod:`voxline.fast._native` is in use;
   :func:`build_info` says which kernel runs and how it was built.
 
@@ -47,9 +51,11 @@ from typing import Any
 from ._env import flag
 from .batch import line_lengths
 from .checks import MAX_VALUES, MAX_VOXELS
+from .polyline import polyline
+from .raster import rasterize
 
 __all__ = ["MAX_VALUES", "MAX_VOXELS", "NATIVE", "NativeUnavailableWarning", "build_info",
-           "indices", "line", "line_lengths", "lines"]
+           "indices", "line", "line_lengths", "lines", "polyline", "rasterize"]
 
 
 class NativeUnavailableWarning(RuntimeWarning):

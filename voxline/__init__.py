@@ -18,10 +18,10 @@ from typing import Any
 
 from voxline.spec import TIES
 
-__all__ = ["TIES", "indices", "line", "line_lengths", "lines"]
+__all__ = ["TIES", "indices", "line", "line_lengths", "lines", "polyline", "rasterize"]
 __version__ = "0.1.0"
 
-_FAST = ("line", "indices", "lines", "line_lengths")
+_FAST = ("line", "indices", "lines", "line_lengths", "polyline", "rasterize")
 
 
 def __getattr__(name: str) -> Any:
