@@ -21,7 +21,7 @@
  * coordinates with |c| < 2**30 (checked), so n, e < 2**31 and every product
  * below (2*i0*e + n, (2u - 1)*n) is < 2**63. fill_state() takes a state that
  * Python computed exactly from integers of any size (fast/clip.py), as long
- * as 2n fits int64. Inputs are copied before the GIL is released; the
+ * as 4n fits int64 (r + 2e < 4n). Inputs are copied before the GIL is released; the
  * caller's arrays are never read after that.
  */
 #define PY_SSIZE_T_CLEAN
@@ -325,7 +325,8 @@ done:
 
 /*
  * fill_state(axes, dim, count, h0, ties, out): count voxels from a state Python computed
- * exactly (axes: int64 (D, 5) rows w, r, 2e, 2n, s with 0 <= r < 2n, 0 <= 2e <= 2n, s = +-1;
+ * exactly (axes: int64 (D, 5) rows w, r, 2e, 2n, s with 0 <= r < 2n, 0 <= 2e <= 2n,
+ * 2n <= INT64_MAX / 2, s = +-1;
  * h0 = 2*i0 - n clamped to [-2*count - 1, 1]) into out, a writable C-contiguous (D, count)
  * int32 or int64 buffer. Every value stays between p_k and q_k, so no overflow.
  */
@@ -349,8 +350,9 @@ static PyObject *py_fill_state(PyObject *self, PyObject *args)
     for (int k = 0; k < dim; k++) {
         const int64_t *row = state + 5 * k;
         axes[k] = (Axis){row[0], row[1], row[2], row[3], row[4]};
-        if (!(row[3] > 0 && row[1] >= 0 && row[1] < row[3] && row[2] >= 0 && row[2] <= row[3] &&
-              (row[4] == 1 || row[4] == -1))) {
+        int ok = row[3] > 0 && row[3] <= INT64_MAX / 2 && row[1] >= 0 && row[1] < row[3] &&
+                 row[2] >= 0 && row[2] <= row[3] && (row[4] == 1 || row[4] == -1);
+        if (!ok) {
             free(state);
             return PyErr_Format(PyExc_ValueError, "axes row %d is not a valid state", k);
         }

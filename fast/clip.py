@@ -17,7 +17,7 @@ the exact state of the DDA at ``i0`` (``_raster.c``: ``w``, ``r``):
 - native: coordinates in ``(-2**30, 2**30)`` are clipped and generated in C
   (``_raster.clip_lines``, a whole batch with the GIL released); larger ones
   are clipped here with Python integers and generated in C from that state
-  (``_raster.fill_state``) while ``2n`` fits int64, else by the pure path;
+  (``_raster.fill_state``) while ``4n`` fits int64, else by the pure path;
 - pure: the spans inside ``[i0, i1]`` by ``np.repeat``, as in :mod:`.pure`.
 
 The output dtype follows the unclipped rule (int32 when every endpoint
@@ -111,10 +111,10 @@ def pure_block(p: Point, q: Point, n: int, steps: range, ties: str) -> np.ndarra
 
 def state_rows(p: Point, q: Point, n: int, i0: int, ties: str) -> list[list[int]] | None:
     """The DDA state ``(w, r, 2e, 2n, s)`` of every axis at step ``i0``, or ``None`` when
-    ``2n`` does not fit int64 (the C loop would overflow)."""
+    ``4n`` does not fit int64 (the C loop's ``r + 2e < 4n`` would overflow)."""
     if n == 0:
         return [[a, 1, 0, 2, 1] for a in p]
-    if 2 * n > _INT64_MAX:
+    if 4 * n > _INT64_MAX:
         return None
     rows = []
     for a, b in zip(p, q, strict=True):

@@ -188,3 +188,11 @@ def test_the_raster_kernel_under_test_is_the_expected_build(fast):  # noqa: F811
         pytest.skip("VOXLINE_EXPECT_NATIVE_FROM is not set (only make test-sanitize sets it)")
     from voxline.fast import _raster
     assert os.path.realpath(_raster.__file__).startswith(os.path.realpath(expected) + os.sep)
+
+
+def test_a_line_near_the_int64_edge_is_clipped_exactly(fast):  # noqa: F811
+    """n = 2**62 - 1: the C loop's r + 2e would pass int64, so this goes the exact way."""
+    assert as_lists(fast.line((1,), (2**62,), shape=(3,))) == [(1,), (2,)]
+    # x = i * 2**61 / (2**62 - 1) is just past 1/2 at i = 1 and just past 1 at i = 2
+    want = [(0, 1), (1, 2), (1, 3)]
+    assert as_lists(fast.line((0, 1), (2**61, 2**62), shape=(2, 4))) == want
