@@ -14,7 +14,7 @@ export HYPOTHESIS_PROFILE
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check --upgrade pip
-	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench,proofs]"
+	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[test,dev,bench,proofs,dask]"
 	touch $(STAMP)
 
 # The main job: the definition on the paper's line, the paper's Table 1 as printed,

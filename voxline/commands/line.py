@@ -7,7 +7,7 @@ import json
 import sys
 
 from voxline.commands import UsageError
-from voxline.implementations import available
+from voxline.implementations import Implementation, available
 from voxline.spec import TIES
 
 NAME = "line"
@@ -34,6 +34,14 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--format", default="text", choices=("text", "json", "csv"),
         help="text: one voxel per line; json: a list of lists; csv: a header then rows",
     )
+    parser.add_argument(
+        "--no-endpoint", dest="endpoint", action="store_false",
+        help="leave q out (a half-open segment, for joining segments without repeats)",
+    )
+    parser.add_argument(
+        "--shape", nargs="+", type=int, metavar="S",
+        help="D sizes: keep only the voxels with 0 <= v_k < S_k (a grid's shape)",
+    )
 
 
 def parse_coordinates(tokens: list[str]) -> tuple[list[int], list[int]]:
@@ -56,14 +64,30 @@ def _axis_names(dim: int) -> list[str]:
     return list("xyz")[:dim] if dim <= 3 else [f"x{k}" for k in range(dim)]
 
 
-def format_line(voxels: list[tuple[int, ...]], fmt: str) -> str:
-    """The voxels as text (``x y z`` per line), JSON or CSV."""
+def format_line(voxels: list[tuple[int, ...]], fmt: str, dim: int | None = None) -> str:
+    """The voxels as text (``x y z`` per line), JSON or CSV (``dim`` names the CSV
+    columns when there are no voxels)."""
     if fmt == "json":
         return json.dumps([list(v) for v in voxels])
     rows = [" ".join(map(str, v)) if fmt == "text" else ",".join(map(str, v)) for v in voxels]
     if fmt == "csv":
-        rows.insert(0, ",".join(_axis_names(len(voxels[0]))))
+        rows.insert(0, ",".join(_axis_names(len(voxels[0]) if voxels else dim or 0)))
     return "\n".join(rows)
+
+
+#: The implementations that take ``shape=`` and ``endpoint=`` (the others draw whole lines).
+CLIPPING = ("spec", "fast", "fast-pure")
+
+
+def _clipped(impl: Implementation, p: list[int], q: list[int], args: argparse.Namespace
+             ) -> list[tuple[int, ...]]:
+    """The line with ``--shape`` / ``--no-endpoint``, from an implementation that clips."""
+    if impl.name not in CLIPPING:
+        raise UsageError(f"--shape and --no-endpoint need --impl {', '.join(CLIPPING)}, "
+                         f"got {impl.name!r}")
+    result = impl.load()(p, q, ties=args.ties, shape=args.shape, endpoint=args.endpoint)
+    rows = result.tolist() if hasattr(result, "tolist") else result
+    return [tuple(int(c) for c in v) for v in rows]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -74,8 +98,12 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--impl must be one of {names}, got {args.impl!r}")
     impl = impls[args.impl]
     try:
-        voxels = impl.line(p, q, ties=args.ties)
+        if args.shape is None and args.endpoint:
+            voxels = impl.line(p, q, ties=args.ties)
+        else:
+            voxels = _clipped(impl, p, q, args)
     except (TypeError, ValueError, IndexError, OverflowError, MemoryError) as exc:
         raise UsageError(str(exc)) from None
-    sys.stdout.write(format_line(voxels, args.format) + "\n")
+    text = format_line(voxels, args.format, len(p))
+    sys.stdout.write(text + "\n" if text else "")
     return 0
