@@ -24,6 +24,7 @@ from typing import Any
 import dask
 import dask.array as da
 import numpy as np
+
 from voxline.spec.box import as_box
 from voxline.spec.inputs import as_policy
 
