@@ -1,20 +1,18 @@
 /*
  * voxline.fast._native: the line kernels in plain C99 (Python C API + buffer protocol).
  *
- * Every kernel writes one line into a (D, n + 1) int32 block: row k holds
- * coordinate k of voxels 0..n, rows `stride` entries apart (D = 2 or 3). The
- * algorithm and its invariants are documented in fast/spans.py (the readable
- * twin of this file); the comments here name the step each line implements.
- *
- * Range (checked before any kernel runs): every coordinate of p and q lies in
- * int32, so n <= 2**32 - 1 and every intermediate below stays far inside
- * int64 (|err|, rem, q, 4n < 2**35). No signed overflow, no write outside
- * row[0..n].
+ * The kernels themselves are in _kernels.h, compiled here once per instruction
+ * set (runtime dispatch, as NumPy does): baseline (what the build flags give:
+ * SSE2 on x86-64), and on x86-64 with GCC or clang also avx2 and avx512 (target
+ * options switched on for those functions only, so the module still loads on
+ * any x86-64 CPU). At import the best variant the CPU supports is chosen;
+ * set_isa() (VOXLINE_ISA from Python) forces another.
  *
  *   kaufman  voxel by voxel, one decision per minor axis per voxel (paper section 3)
  *   spans    span by span, half computed and mirrored (sections 4-5)
  *   spans2   spans with Rokne's double step (section 5)
  *   floor    writes n + 1 voxels with no line logic: the cost of the output alone
+ *   auto     per line: kaufman for short lines, spans2 for long ones (voxline.line/lines)
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -38,8 +36,14 @@ enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NPOLICIES };
 static const char *const POLICY_NAMES[NPOLICIES] = {
     "symmetric", "start", "end", "floor", "ceil", "even"};
 
-enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, NKERNELS };
-static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2", "floor"};
+enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, K_AUTO, NKERNELS };
+static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2", "floor",
+                                                   "auto"};
+
+/* auto: the longest line (n, steps) that goes to kaufman (docs/fast.md: the calibration). */
+#ifndef AUTO_KAUFMAN_MAX
+#define AUTO_KAUFMAN_MAX 12
+#endif
 
 /* The longest line workload() allocates a buffer for (ValueError beyond). */
 #define MAX_COLUMNS ((int64_t)1 << 28)
@@ -47,172 +51,13 @@ static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2",
 typedef void (*kernel_fn)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                           int policy, int32_t *out, int64_t stride);
 
-/* ---------------------------------------------------------------- rows */
-
-static void fill_run(int32_t *row, int64_t lo, int64_t hi, int64_t value)
-{
-    for (int64_t j = lo; j < hi; j++)
-        row[j] = (int32_t)value;
-}
-
-/*
- * Span writes with fixed-width stores. A span of the computed half is written
- * forward from its start in blocks of RUN_BLOCK values, a mirrored span
- * backward from its end. A block may run past the span into columns that are
- * not written yet (between the two halves), never past `limit`: forward, the
- * first column of the mirrored half already written; backward, the end of the
- * computed half. Those spill columns are overwritten by the spans that own
- * them, which are placed later (the two halves grow toward each other). Within
- * a block of the meeting point, and for a span's last values, one half block
- * if it fits, then exact stores.
- */
-enum { RUN_BLOCK = 8 };
-
-static inline void store_block(int32_t *dst, int32_t value)
-{
-    for (int i = 0; i < RUN_BLOCK; i++) /* two 16-byte stores of a splat at SSE2 */
-        dst[i] = value;
-}
-
-static inline void store_half_block(int32_t *dst, int32_t value)
-{
-    for (int i = 0; i < RUN_BLOCK / 2; i++) /* one 16-byte store at SSE2 */
-        dst[i] = value;
-}
-
-/* row[lo..hi) = value, writing nothing at or beyond `limit` (hi <= limit). */
-static inline void run_forward(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
-                               int32_t value)
-{
-    int64_t j = lo;
-    for (; j < hi && j + RUN_BLOCK <= limit; j += RUN_BLOCK)
-        store_block(row + j, value);
-    if (j < hi && j + RUN_BLOCK / 2 <= limit) {
-        store_half_block(row + j, value);
-        j += RUN_BLOCK / 2;
-    }
-    for (; j < hi; j++)
-        row[j] = value;
-}
-
-/* row[lo..hi) = value, writing nothing below `limit` (limit <= lo). */
-static inline void run_backward(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
-                                int32_t value)
-{
-    int64_t j = hi;
-    for (; j > lo && j - RUN_BLOCK >= limit; j -= RUN_BLOCK)
-        store_block(row + j - RUN_BLOCK, value);
-    if (j > lo && j - RUN_BLOCK / 2 >= limit) {
-        store_half_block(row + j - RUN_BLOCK / 2, value);
-        j -= RUN_BLOCK / 2;
-    }
-    for (; j > lo; j--)
-        row[j - 1] = value;
-}
-
-/*
- * A driving axis (e == n): a, a + s, ..., a + s*n, all in int32 (a and a + s*n
- * are). An int32 induction variable, so the loop vectorizes at SSE2; each
- * value is formed before it is stored and none lies outside [a, a + s*n].
- */
-static void fill_iota(int32_t *row, int64_t n, int64_t a, int64_t s)
-{
-    int32_t v = (int32_t)a, step = (int32_t)s;
-    row[0] = v;
-    for (int64_t j = 1; j <= n; j++) {
-        v += step;
-        row[j] = v;
-    }
-}
-
-/* ------------------------------------------------------------ kaufman */
-
-/* Tie at step j of Kaufman's walk: move up (toward q_k)? `v` is the world value. */
-static int tie_up_step(int policy, int64_t j, int64_t n, int reflected, int64_t v)
-{
-    switch (policy) {
-    case SYMMETRIC: return 2 * j > n ? 1 : (2 * j == n ? reflected : 0);
-    case START: return 0;
-    case END: return 1;
-    case FLOOR: return reflected;
-    case CEIL: return !reflected;
-    default: return (int)(v & 1); /* even: leave an odd value */
-    }
-}
-
+/* The state the kernels of _kernels.h keep (shared by every variant). */
 typedef struct {
     int32_t *row;
     int64_t v, s, err, stay, move; /* invariant (I) of reference/kaufman.py */
     int reflected;
 } dda_t;
 
-static dda_t dda_init(int32_t *row, int64_t a, int64_t b, int64_t n)
-{
-    int64_t e = b >= a ? b - a : a - b;
-    dda_t m = {row, a, b >= a ? 1 : -1, 2 * e - n, 2 * e, 2 * e - 2 * n, b < a};
-    row[0] = (int32_t)a;
-    return m;
-}
-
-/* One Kaufman step on one minor axis: err > 0 moves, err == 0 is a tie. */
-static inline void dda_step(dda_t *m, int64_t j, int64_t n, int policy)
-{
-    if (m->err > 0 || (m->err == 0 && tie_up_step(policy, j, n, m->reflected, m->v))) {
-        m->v += m->s;
-        m->err += m->move;
-    } else {
-        m->err += m->stay;
-    }
-    m->row[j] = (int32_t)m->v;
-}
-
-static void kernel_kaufman(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                           int policy, int32_t *out, int64_t stride)
-{
-    int drive = 0, k, minor[2], nminor = 0;
-    for (k = 0; k < dim; k++)
-        if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) == n) {
-            drive = k;
-            break;
-        }
-    for (k = 0; k < dim; k++)
-        if (k != drive)
-            minor[nminor++] = k;
-    int32_t *xrow = out + drive * stride;
-    int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;
-    dda_t a = dda_init(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
-    xrow[0] = (int32_t)x;
-    if (nminor == 1) {
-        for (int64_t j = 1; j <= n; j++) {
-            x += sx;
-            xrow[j] = (int32_t)x;
-            dda_step(&a, j, n, policy);
-        }
-        return;
-    }
-    dda_t b = dda_init(out + minor[1] * stride, p[minor[1]], q[minor[1]], n);
-    for (int64_t j = 1; j <= n; j++) {
-        x += sx;
-        xrow[j] = (int32_t)x;
-        dda_step(&a, j, n, policy);
-        dda_step(&b, j, n, policy);
-    }
-}
-
-/* -------------------------------------------------------------- spans */
-
-/* Tie at increment y (crossing x_y = (2y+1)n/2e): move up? (spans.tie_up) */
-static int tie_up_span(int policy, int64_t y, int64_t e, int reflected, int64_t parity)
-{
-    switch (policy) {
-    case SYMMETRIC: return 2 * y + 1 < e ? 0 : (2 * y + 1 > e ? 1 : reflected);
-    case START: return 0;
-    case END: return 1;
-    case FLOOR: return reflected;
-    case CEIL: return !reflected;
-    default: return (int)((parity + y) & 1);
-    }
-}
 
 typedef struct {
     int32_t *row;
@@ -221,210 +66,115 @@ typedef struct {
     int64_t lo, hi; /* row[0..lo) and row[hi..n] are written */
 } axis_t;
 
-/*
- * Write span y (from the front) and its mirror e - y (from the back), given
- * state (q, rem) of invariant S for y. Change point c_y = q + 1, or q at a
- * tie that moves up; mirror c_{e-1-y} = n + 1 - c_y, corrected by
- * 1 - t_y - t_{e-1-y} when the two mirrored ties do not go opposite ways.
- */
-static inline void place(axis_t *ax, int64_t y, int64_t q, int64_t rem)
-{
-    int64_t c = q + 1, m = ax->n - q;
-    if (rem == 0) {
-        int up = tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
-        int up_there = tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
-        c = up ? q : q + 1;
-        m = ax->n + 1 - c + 1 - up - up_there;
-    }
-    /* forward first: its spill may reach [m, hi), which the mirrored run then rewrites */
-    run_forward(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * y));
-    run_backward(ax->row, m, ax->hi, c, (int32_t)(ax->a0 + ax->s * (ax->e - y)));
-    ax->lo = c;
-    ax->hi = m;
-}
 
-/* At a tie (rem == 0) at y: c = q + 1 - up, m = n - q + 1 - up_there (as in place()). */
-static inline void tie_fix(const axis_t *ax, int64_t y, int64_t *c, int64_t *m)
-{
-    *c -= tie_up_span(ax->policy, y, ax->e, ax->reflected, ax->parity);
-    *m += 1 - tie_up_span(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
-}
-
-/* span_step (fast/spans.py): advance invariant S by the constants (a, b) of one span, or
- * (a2, b2) of two; at most one carry since rem, b < 2e. */
-static inline void span_step(int64_t *q, int64_t *rem, int64_t a, int64_t b, int64_t two_e)
-{
-    *q += a;
-    *rem += b;
-    if (*rem >= two_e) {
-        *rem -= two_e;
-        (*q)++;
-    }
-}
-
-/* The DDA state of one axis: invariant S at y, and the constants of one and two spans. */
 typedef struct {
     int64_t y, q, rem, half;
     int64_t two_e, a, b, a2, b2;
 } dda_span_t;
 
-/*
- * The fast part of an axis whose spans all have at most RUN_BLOCK voxels:
- * each span (front and mirror) is one block store, placed while
- * hi - lo >= 2 * RUN_BLOCK * (spans per step). Then every c <= lo + RUN_BLOCK
- * and m >= hi - RUN_BLOCK, so the blocks stay inside the unwritten columns
- * (same argument as run_forward / run_backward). Locals only in the loop;
- * values carried as int32 (they stay between p_k and q_k). `dbl`: two spans
- * per step from one state (Rokne), the second's change point from the same
- * (q, rem), off the loop-carried path.
- */
-static inline void place_short_spans(axis_t *ax, dda_span_t *d, int dbl)
+
+/* ------------------------------------------------------------ variants */
+
+/* baseline: the build's own flags */
+#define ISA(name) name##_baseline
+#define RUN_BLOCK 8
+#define STORE_BLOCK(d, v)                                                                    \
+    do {                                                                                     \
+        for (int i_ = 0; i_ < 8; i_++) /* two 16-byte stores of a splat at SSE2 */           \
+            (d)[i_] = (v);                                                                   \
+    } while (0)
+#define STORE_HALF_BLOCK(d, v)                                                               \
+    do {                                                                                     \
+        for (int i_ = 0; i_ < 4; i_++) /* one 16-byte store at SSE2 */                       \
+            (d)[i_] = (v);                                                                   \
+    } while (0)
+#include "_kernels.h"
+#undef ISA
+#undef RUN_BLOCK
+#undef STORE_BLOCK
+#undef STORE_HALF_BLOCK
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(VOXLINE_NO_DISPATCH)
+#define VOXLINE_X86_DISPATCH 1
+#include <immintrin.h>
+
+/* avx2: one 32-byte store per block of 8 */
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#endif
+#define ISA(name) name##_avx2
+#define RUN_BLOCK 8
+#define STORE_BLOCK(d, v) _mm256_storeu_si256((__m256i *)(void *)(d), _mm256_set1_epi32(v))
+#define STORE_HALF_BLOCK(d, v) _mm_storeu_si128((__m128i *)(void *)(d), _mm_set1_epi32(v))
+#include "_kernels.h"
+#undef ISA
+#undef RUN_BLOCK
+#undef STORE_BLOCK
+#undef STORE_HALF_BLOCK
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+
+/* avx512: one 64-byte store per block of 16 */
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,avx512f"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f")
+#endif
+#define ISA(name) name##_avx512
+#define RUN_BLOCK 16
+#define STORE_BLOCK(d, v) _mm512_storeu_si512((void *)(d), _mm512_set1_epi32(v))
+#define STORE_HALF_BLOCK(d, v) _mm256_storeu_si256((__m256i *)(void *)(d), _mm256_set1_epi32(v))
+#include "_kernels.h"
+#undef ISA
+#undef RUN_BLOCK
+#undef STORE_BLOCK
+#undef STORE_HALF_BLOCK
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
+#endif
+
+typedef struct {
+    const char *name;
+    const kernel_fn *kernels;
+} isa_t;
+
+static const isa_t ISAS[] = {
+    {"baseline", kernels_baseline},
+#ifdef VOXLINE_X86_DISPATCH
+    {"avx2", kernels_avx2},
+    {"avx512", kernels_avx512},
+#endif
+};
+#define NISAS ((int)(sizeof ISAS / sizeof ISAS[0]))
+
+/* Whether this CPU (and its OS) runs variant i. */
+static int isa_supported(int i)
 {
-    int32_t *row = ax->row;
-    int64_t n = ax->n, lo = ax->lo, hi = ax->hi, y = d->y, q = d->q, rem = d->rem;
-    int32_t s = (int32_t)ax->s, vf = (int32_t)(ax->a0 + ax->s * y),
-            vb = (int32_t)(ax->a0 + ax->s * (ax->e - y));
-    const int64_t a = d->a, b = d->b, a2 = d->a2, b2 = d->b2, two_e = d->two_e, half = d->half;
-    if (dbl) {
-        for (; y + 1 < half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
-            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
-            span_step(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
-            span_step(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
-            int64_t c0 = q + 1, m0 = n - q, c1 = q1 + 1, m1 = n - q1;
-            if (rem == 0)
-                tie_fix(ax, y, &c0, &m0);
-            if (r1 == 0)
-                tie_fix(ax, y + 1, &c1, &m1);
-            store_block(row + lo, vf);
-            store_block(row + hi - RUN_BLOCK, vb);
-            store_block(row + c0, vf + s);
-            store_block(row + m0 - RUN_BLOCK, vb - s);
-            lo = c1;
-            hi = m1;
-            q = q2;
-            rem = r2;
-            vf += 2 * s;
-            vb -= 2 * s;
-        }
-    }
-    for (; y < half && hi - lo >= 2 * RUN_BLOCK; y++) {
-        int64_t c = q + 1, m = n - q;
-        if (rem == 0)
-            tie_fix(ax, y, &c, &m);
-        store_block(row + lo, vf);
-        store_block(row + hi - RUN_BLOCK, vb);
-        lo = c;
-        hi = m;
-        span_step(&q, &rem, a, b, two_e);
-        vf += s;
-        vb -= s;
-    }
-    ax->lo = lo;
-    ax->hi = hi;
-    d->y = y;
-    d->q = q;
-    d->rem = rem;
+#ifdef VOXLINE_X86_DISPATCH
+    __builtin_cpu_init();
+    if (strcmp(ISAS[i].name, "avx2") == 0)
+        return __builtin_cpu_supports("avx2");
+    if (strcmp(ISAS[i].name, "avx512") == 0)
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f");
+#endif
+    return i == 0;
 }
 
-/* The middle, between the computed half and the mirrored half. */
-static inline void place_middle(axis_t *ax, int64_t q, int64_t rem)
-{
-    int64_t half = ax->e / 2;
-    if (ax->e % 2 == 0) {
-        run_forward(ax->row, ax->lo, ax->hi, ax->hi, (int32_t)(ax->a0 + ax->s * half));
-        return;
-    }
-    /* odd e: increment `half` crosses at x = n/2, its own mirror; computed directly */
-    int up = tie_up_span(ax->policy, half, ax->e, ax->reflected, ax->parity);
-    int64_t c = (rem == 0 && up) ? q : q + 1;
-    run_forward(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * half));
-    run_backward(ax->row, c, ax->hi, c, (int32_t)(ax->a0 + ax->s * (half + 1)));
-}
-
-/* One row by the span DDA; `dbl` selects Rokne's double step. */
-static void axis_spans(int32_t *row, int64_t n, int64_t a0, int64_t b0, int policy, int dbl)
-{
-    int64_t e = b0 >= a0 ? b0 - a0 : a0 - b0, s = b0 >= a0 ? 1 : -1;
-    if (e == 0) {
-        fill_run(row, 0, n + 1, a0);
-        return;
-    }
-    if (e == n) {
-        fill_iota(row, n, a0, s);
-        return;
-    }
-    axis_t ax = {row, n, e, a0, s, a0 & 1, policy, b0 < a0, 0, n + 1};
-    /*
-     * invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2. One division:
-     * with n = a*e + r, 2n/e = 2a + [2r >= e], 4n mod 2e = 4r - 2e*[2r >= e],
-     * n / 2e = a / 2 and n mod 2e = (a mod 2)*e + r.
-     */
-    int64_t two_e = 2 * e, a = n / e, r = n % e, b = 2 * r, carry2 = b >= e;
-    int64_t a2 = 2 * a + carry2, b2 = 2 * b - (carry2 ? two_e : 0);
-    int64_t q = a / 2, rem = (a & 1) * e + r, y = 0, half = e / 2;
-    /*
-     * Every span has at most a + 1 voxels, whatever the policy: voxel j has the
-     * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
-     * holds at most floor(n / e) + 1 integers j. Those fit one block.
-     */
-    int short_spans = a + 1 <= RUN_BLOCK;
-    if (short_spans) {
-        dda_span_t d = {y, q, rem, half, two_e, a, b, a2, b2};
-        place_short_spans(&ax, &d, dbl);
-        y = d.y;
-        q = d.q;
-        rem = d.rem;
-    }
-    if (dbl && !short_spans) { /* after the fast part, the last spans one by one */
-        for (; y + 1 < half; y += 2) {
-            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
-            span_step(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
-            span_step(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
-            place(&ax, y, q, rem);
-            place(&ax, y + 1, q1, r1);
-            q = q2;
-            rem = r2;
-        }
-    }
-    for (; y < half; y++) {
-        place(&ax, y, q, rem);
-        span_step(&q, &rem, a, b, two_e);
-    }
-    place_middle(&ax, q, rem);
-}
-
-static void kernel_spans_dbl(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                             int policy, int32_t *out, int64_t stride, int dbl)
-{
-    for (int k = 0; k < dim; k++)
-        axis_spans(out + k * stride, n, p[k], q[k], policy, dbl);
-}
-
-static void kernel_spans(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                         int policy, int32_t *out, int64_t stride)
-{
-    kernel_spans_dbl(p, q, dim, n, policy, out, stride, 0);
-}
-
-static void kernel_spans2(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                          int policy, int32_t *out, int64_t stride)
-{
-    kernel_spans_dbl(p, q, dim, n, policy, out, stride, 1);
-}
-
-/* -------------------------------------------------------------- floor */
-
-static void kernel_floor(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                         int policy, int32_t *out, int64_t stride)
-{
-    (void)policy;
-    fill_iota(out, n, p[0], q[0] >= p[0] ? 1 : -1);
-    for (int k = 1; k < dim; k++)
-        fill_run(out + k * stride, 0, n + 1, p[k]);
-}
-
-static const kernel_fn KERNELS[NKERNELS] = {kernel_kaufman, kernel_spans, kernel_spans2,
-                                             kernel_floor};
+/* The variant in use: read and written only with the GIL held (entries copy the
+ * pointer before releasing it). */
+static int active_isa = 0;
+#define KERNELS (ISAS[active_isa].kernels)
 
 /* ------------------------------------------------------ shared checks */
 
@@ -452,7 +202,7 @@ static inline int64_t length(const int64_t *p, const int64_t *q, int dim)
     return n;
 }
 
-static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor'";
+static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor', 'auto'";
 static const char POLICY_LIST[] = "'symmetric', 'start', 'end', 'floor', 'ceil', 'even'";
 
 /* The index of `name` in `names`, or -1 with ValueError naming `what` and `accepted`. */
@@ -560,8 +310,9 @@ static PyObject *py_fill(PyObject *self, PyObject *args)
         PyBuffer_Release(&out);
         return NULL;
     }
+    kernel_fn fn = KERNELS[kernel]; /* read with the GIL held */
     Py_BEGIN_ALLOW_THREADS
-    KERNELS[kernel](p, q, dim, n, policy, (int32_t *)out.buf, n + 1);
+    fn(p, q, dim, n, policy, (int32_t *)out.buf, n + 1);
     Py_END_ALLOW_THREADS
     PyBuffer_Release(&out);
     Py_RETURN_NONE;
@@ -702,11 +453,12 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
         Py_DECREF(out);
         return NULL;
     }
+    kernel_fn fn = KERNELS[kernel]; /* read with the GIL held */
     if (n < 4096) { /* a short line: releasing the GIL would cost more than the kernel */
-        KERNELS[kernel](p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+        fn(p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
     } else {
         Py_BEGIN_ALLOW_THREADS
-        KERNELS[kernel](p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+        fn(p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
         Py_END_ALLOW_THREADS
     }
     PyBuffer_Release(&view);
@@ -1016,9 +768,8 @@ static inline void clobber(void *buf)
  * followed by a compiler barrier only (the stores must happen, nothing reads
  * them) and the result is the number of voxels written: the paper's timing.
  */
-static uint64_t workload_run(const batch_t *b, int kernel, int policy, int32_t *buf, int sum)
+static uint64_t workload_run(const batch_t *b, kernel_fn fn, int policy, int32_t *buf, int sum)
 {
-    kernel_fn fn = KERNELS[kernel];
     uint64_t total = 0;
     for (Py_ssize_t j = 0; j < b->m; j++) {
         const int64_t *p = b->st + j * b->dim, *q = b->en + j * b->dim;
@@ -1067,8 +818,9 @@ static PyObject *py_workload(PyObject *self, PyObject *args, PyObject *kwargs)
         return PyErr_NoMemory();
     }
     uint64_t total;
+    kernel_fn fn = KERNELS[kernel]; /* read with the GIL held */
     Py_BEGIN_ALLOW_THREADS
-    total = workload_run(&b, kernel, policy, buf, sum);
+    total = workload_run(&b, fn, policy, buf, sum);
     Py_END_ALLOW_THREADS
     PyMem_RawFree(buf);
     batch_free(&b);
@@ -1084,8 +836,65 @@ static PyObject *py_build_info(PyObject *self, PyObject *unused)
 #else
     const char *version = "unknown version";
 #endif
-    return Py_BuildValue("{s:s,s:s,s:s}", "compiler", VOXLINE_CC, "version", version,
-                         "cflags", VOXLINE_CFLAGS);
+    return Py_BuildValue("{s:s,s:s,s:s,s:s}", "compiler", VOXLINE_CC, "version", version,
+                         "cflags", VOXLINE_CFLAGS, "isa", ISAS[active_isa].name);
+}
+
+/* The variants compiled in, and those this CPU runs (a tuple of names each). */
+static PyObject *isa_names(int only_supported)
+{
+    PyObject *t = PyList_New(0);
+    for (int i = 0; t != NULL && i < NISAS; i++) {
+        if (only_supported && !isa_supported(i))
+            continue;
+        PyObject *s = PyUnicode_FromString(ISAS[i].name);
+        if (s == NULL || PyList_Append(t, s) < 0) {
+            Py_XDECREF(s);
+            Py_DECREF(t);
+            return NULL;
+        }
+        Py_DECREF(s);
+    }
+    PyObject *tuple = t == NULL ? NULL : PyList_AsTuple(t);
+    Py_XDECREF(t);
+    return tuple;
+}
+
+static PyObject *py_supported_isas(PyObject *self, PyObject *unused)
+{
+    (void)self;
+    (void)unused;
+    return isa_names(1);
+}
+
+static PyObject *py_isa(PyObject *self, PyObject *unused)
+{
+    (void)self;
+    (void)unused;
+    return PyUnicode_FromString(ISAS[active_isa].name);
+}
+
+static PyObject *py_set_isa(PyObject *self, PyObject *name)
+{
+    (void)self;
+    const char *s = PyUnicode_Check(name) ? PyUnicode_AsUTF8(name) : NULL;
+    for (int i = 0; s != NULL && i < NISAS; i++)
+        if (strcmp(s, ISAS[i].name) == 0) {
+            if (!isa_supported(i))
+                return PyErr_Format(PyExc_ValueError,
+                                    "instruction set %R is compiled in but this CPU lacks it",
+                                    name);
+            active_isa = i;
+            Py_RETURN_NONE;
+        }
+    if (PyErr_Occurred())
+        return NULL;
+    PyObject *names = isa_names(0);
+    if (names != NULL) {
+        PyErr_Format(PyExc_ValueError, "instruction set must be one of %R, got %R", names, name);
+        Py_DECREF(names);
+    }
+    return NULL;
 }
 
 static PyMethodDef methods[] = {
@@ -1104,8 +913,14 @@ static PyMethodDef methods[] = {
      "workload(kernel, starts, ends, ties='symmetric', checksum=True) -> int: every line "
      "into one reused buffer; the checksum of all voxels written, or (checksum=False) a "
      "compiler barrier per line and the number of voxels; GIL released."},
+    {"supported_isas", py_supported_isas, METH_NOARGS,
+     "supported_isas() -> tuple: the compiled variants this CPU runs, best last."},
+    {"isa", py_isa, METH_NOARGS, "isa() -> str: the variant in use."},
+    {"set_isa", py_set_isa, METH_O,
+     "set_isa(name): use variant `name` (one of ISAS, supported by this CPU) from now on."},
     {"build_info", py_build_info, METH_NOARGS,
-     "build_info() -> dict: the compiler and the exact flags this module was built with."},
+     "build_info() -> dict: the compiler and the exact flags this module was built with, "
+     "and the instruction set in use."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "voxline.fast._native",
@@ -1144,5 +959,14 @@ PyMODINIT_FUNC PyInit__native(void)
         Py_DECREF(mod);
         return NULL;
     }
+    PyObject *isas = isa_names(0);
+    if (isas == NULL || PyModule_AddObject(mod, "ISAS", isas) < 0) {
+        Py_XDECREF(isas);
+        Py_DECREF(mod);
+        return NULL;
+    }
+    for (int i = 0; i < NISAS; i++) /* the best the CPU runs; set_isa() may change it */
+        if (isa_supported(i))
+            active_isa = i;
     return mod;
 }

@@ -9,13 +9,30 @@ Importing this module raises ``ImportError`` when the extension is not built.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
 from . import _native, _raster, batch, checks, clip, pure
 
-#: The kernel ``line`` and ``lines`` use: the span algorithm with the double step.
-KERNEL = "spans2"
+#: The kernel ``line`` and ``lines`` use: per line, ``kaufman`` for short lines and
+#: ``spans2`` for long ones (the rule and its calibration: docs/fast.md).
+KERNEL = "auto"
+
+
+def _choose_isa() -> None:
+    """``VOXLINE_ISA`` (baseline, avx2, avx512) forces the kernel's instruction set; else
+    the module chose the best one this CPU supports."""
+    wanted = os.environ.get("VOXLINE_ISA", "").strip()
+    if wanted:
+        try:
+            _native.set_isa(wanted)
+        except ValueError as exc:
+            raise ValueError(f"VOXLINE_ISA: {exc}") from None
+
+
+_choose_isa()
 
 
 def _native_ok(p: Point, q: Point) -> bool:

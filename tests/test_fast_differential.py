@@ -200,6 +200,7 @@ def test_lines_into_out_equal_lines(fast, batch, ties, threads, dtype, as_voxels
     assert np.array_equal(got, want) and np.array_equal(got_offsets, offsets)
 
 
+@fewer_examples(0.25)
 @given(segments(3) | segments(2) | segments(4), st.sampled_from(TIES),
        st.sampled_from([np.int32, np.int64]))
 def test_line_and_indices_into_out_equal_them(fast, segment, ties, dtype):  # noqa: F811

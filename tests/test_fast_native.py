@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import array
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -15,11 +17,10 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 from voxline.spec import TIES
 
-from tests.fast_paths import REQUIRE_NATIVE, native_module
+from tests.fast_paths import REQUIRE_NATIVE, every_isa, native_module
 from voxline import spec
 
-LINE_KERNELS = ("kaufman", "spans", "spans2")
-INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
+LINE_KERNELS = ("kaufman", "spans", "spans2", "auto")
 
 
 @pytest.fixture(scope="module")
@@ -27,10 +28,22 @@ def native():
     return native_module()
 
 
-def kernel_line(native, kernel, p, q, ties):
+def every_kernel_line(native, p, q, ties):
+    """``{(isa, kernel): voxels}`` for every line kernel on every variant the CPU supports."""
+    return {(isa, k): kernel_line(native, k, p, q, ties) for isa in every_isa(native)
+            for k in LINE_KERNELS}
+
+
+def assert_all_equal(got: dict, want: list) -> None:
+    wrong = [key for key, voxels in got.items() if voxels != want]
+    assert not wrong, f"differ from spec: {wrong}"
+INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
+
+
+def kernel_line(mod, kernel, p, q, ties):
     n = max(abs(b - a) for a, b in zip(p, q, strict=True))
     out = np.full((len(p), n + 1), -7, dtype=np.int32)
-    native.fill(kernel, tuple(p), tuple(q), ties, out)
+    mod.fill(kernel, tuple(p), tuple(q), ties, out)
     return [tuple(v) for v in out.T.tolist()]
 
 
@@ -49,44 +62,45 @@ def int32_segments(draw, max_len=80):
 
 
 def test_the_kernels_are_the_contract(native):
-    assert native.KERNELS == ("kaufman", "spans", "spans2", "floor")
+    assert native.KERNELS == ("kaufman", "spans", "spans2", "floor", "auto")
     assert native.TIES == TIES
 
 
-@pytest.mark.parametrize("kernel", LINE_KERNELS)
 @given(int32_segments(), st.sampled_from(TIES))
 @example(((0, 0, 0), (27, 11, 4)), "symmetric")
 @example(((0, 0, 0), (6, 3, 1)), "symmetric")
 @example(((INT32_MAX, INT32_MIN, 0), (INT32_MAX - 6, INT32_MIN + 3, -1)), "even")
 @example(((INT32_MIN, INT32_MAX), (INT32_MIN + 10, INT32_MAX - 5)), "floor")
-def test_every_line_kernel_equals_spec(native, kernel, segment, ties):
+def test_every_line_kernel_equals_spec(native, segment, ties):
+    """Every kernel on every instruction-set variant, against one spec line."""
     p, q = segment
-    assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
+    assert_all_equal(every_kernel_line(native, p, q, ties), spec.line(p, q, ties=ties))
 
 
-@pytest.mark.parametrize("kernel", LINE_KERNELS)
 @pytest.mark.parametrize("ties", TIES)
-def test_every_line_kernel_equals_spec_on_long_lines(native, kernel, ties):
+def test_every_line_kernel_equals_spec_on_long_lines(native, ties):
     for p, q in [((0, 0, 0), (3001, -1500, 999)), ((5, -5), (-2000, 1000)),
-                 ((0, 0, 0), (2048, 1024, 512)), ((1, 2, 3), (1, 2 + 4000, 3 - 2000))]:
-        assert kernel_line(native, kernel, p, q, ties) == spec.line(p, q, ties=ties)
+                 ((0, 0, 0), (2048, 1024, 512)), ((1, 2, 3), (1, 2 + 4000, 3 - 2000)),
+                 ((0, 0, 0), (12, 5, -9)), ((0, 0, 0), (13, 6, 11)), ((0, 0), (11, 4))]:
+        assert_all_equal(every_kernel_line(native, p, q, ties), spec.line(p, q, ties=ties))
 
 
-def fast_line(native, p, q, ties="symmetric", max_values=3 * 2**27, kernel="spans2"):
+def fast_line(mod, p, q, ties="symmetric", max_values=3 * 2**27, kernel="spans2"):
     """``_native.line``, the fast path of ``voxline.fast.native.line``."""
-    return native.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_values)
+    return mod.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_values)
 
 
-@pytest.mark.parametrize("kernel", LINE_KERNELS)
-@given(int32_segments(), st.sampled_from(TIES), st.booleans())
-def test_the_fast_line_entry_allocates_the_spec_line(native, kernel, segment, ties, as_list):
+@given(int32_segments(), st.sampled_from(TIES), st.booleans(), st.sampled_from(LINE_KERNELS))
+def test_the_fast_line_entry_allocates_the_spec_line(native, segment, ties, as_list, kernel):
     p, q = segment
     if as_list:
         p, q = list(p), list(q)
-    out = fast_line(native, p, q, ties, kernel=kernel)
+    want = spec.line(p, q, ties=ties)
     n = max(abs(b - a) for a, b in zip(p, q, strict=True))
-    assert out.dtype == np.int32 and out.shape == (len(p), n + 1)
-    assert [tuple(v) for v in out.T.tolist()] == spec.line(p, q, ties=ties)
+    for isa in every_isa(native):
+        out = fast_line(native, p, q, ties, kernel=kernel)
+        assert out.dtype == np.int32 and out.shape == (len(p), n + 1)
+        assert [tuple(v) for v in out.T.tolist()] == want, isa
 
 
 @pytest.mark.parametrize(
@@ -137,10 +151,11 @@ def test_the_fast_line_entry_takes_the_longest_allowed_line(native):
 
 
 def test_the_floor_kernel_writes_an_iota_and_constants(native):
-    n = 9
-    out = np.zeros((3, n + 1), dtype=np.int32)
-    native.fill("floor", (5, 6, 7), (-4, 0, 7), "symmetric", out)
-    assert out.tolist() == [list(range(5, -5, -1)), [6] * (n + 1), [7] * (n + 1)]
+    for n in (9, 40):
+        out = np.zeros((3, n + 1), dtype=np.int32)
+        for _ in every_isa(native):
+            native.fill("floor", (5, 6, 7), (5 - n, 0, 7), "symmetric", out)
+            assert out.tolist() == [list(range(5, 4 - n, -1)), [6] * (n + 1), [7] * (n + 1)]
 
 
 def reference_checksum(voxels: np.ndarray, offsets: np.ndarray) -> int:
@@ -165,8 +180,9 @@ def test_workload_checksums_agree_with_the_formula_and_across_kernels(native, di
 
     for ties in TIES:
         want = reference_checksum(*fast_native.lines(starts, ends, ties=ties))
-        for kernel in LINE_KERNELS:
-            assert native.workload(kernel, starts, ends, ties) == want, (kernel, ties)
+        for isa in every_isa(native):
+            for kernel in LINE_KERNELS:
+                assert native.workload(kernel, starts, ends, ties) == want, (isa, kernel, ties)
     floor = native.workload("floor", starts, ends)
     assert floor != native.workload("spans", starts, ends)
 
@@ -235,12 +251,13 @@ def test_fill_many_gives_the_same_block_for_any_split(native, dim):
     for j in range(0, 300, 37):
         got = [tuple(v) for v in want[:, offsets[j]:offsets[j + 1]].T.tolist()]
         assert got == spec.line(tuple(starts[j].tolist()), tuple(ends[j].tolist()))
-    for kernel in LINE_KERNELS:
-        for threads in (1, 2, 3, 7):
-            for dtype in (np.int32, np.int64):
-                out = np.full((dim, total), -9, dtype)
-                native.fill_many(kernel, starts, ends, offsets, "symmetric", out, threads, 1)
-                assert np.array_equal(out, want), (kernel, threads, dtype)
+    for isa in every_isa(native):
+        for kernel in LINE_KERNELS:
+            for threads in (1, 2, 3, 7):
+                for dtype in (np.int32, np.int64):
+                    out = np.full((dim, total), -9, dtype)
+                    native.fill_many(kernel, starts, ends, offsets, "symmetric", out, threads, 1)
+                    assert np.array_equal(out, want), (isa, kernel, threads, dtype)
 
 
 def test_fill_many_rejects_a_bad_split_or_out(native):
@@ -264,8 +281,28 @@ def test_workload_without_checksum_counts_the_voxels(native):
 
 def test_build_info_records_the_compiler_and_flags(native):
     info = native.build_info()
-    assert set(info) == {"compiler", "version", "cflags"}
+    assert set(info) == {"compiler", "version", "cflags", "isa"}
+    assert info["isa"] == native.isa() and native.isa() in native.supported_isas()
+    assert set(native.supported_isas()) <= set(native.ISAS) and native.ISAS[0] == "baseline"
     assert "-O3" in info["cflags"].split() and "-std=c99" in info["cflags"].split()
+
+
+def test_set_isa_takes_the_compiled_variants_only(native):
+    with pytest.raises(ValueError, match="instruction set must be one of \\('baseline'"):
+        native.set_isa("sse9")
+    assert native.isa() in native.supported_isas()  # unchanged by the refusal
+
+
+def test_voxline_isa_forces_a_variant_and_build_info_names_it():
+    env = {k: v for k, v in os.environ.items() if not k.startswith("VOXLINE_")}
+    code = "import voxline.fast as f; print(f.build_info()['isa'])"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env={**env, "VOXLINE_ISA": "baseline"}, check=False, timeout=60)
+    assert done.stdout.strip() == "baseline", done.stderr
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env={**env, "VOXLINE_ISA": "mmx"}, check=False, timeout=60)
+    assert done.returncode != 0 and "VOXLINE_ISA" in done.stderr
+    assert "instruction set must be one of" in done.stderr
 
 
 def test_the_public_api_uses_the_kernel_when_required():

@@ -1,0 +1,403 @@
+/*
+ * voxline.fast._native: the line kernels, compiled once per instruction set.
+ *
+ * _native.c includes this file once per variant (baseline, avx2, avx512),
+ * each time with its own
+ *   ISA(name)          the variant's name for a function (name_baseline, ...),
+ *   RUN_BLOCK          the values one block store writes (8, 8, 16),
+ *   STORE_BLOCK(d, v), STORE_HALF_BLOCK(d, v): RUN_BLOCK (RUN_BLOCK / 2)
+ *                      copies of v at d, as the variant's widest stores,
+ * and, for avx2/avx512, the target options of that instruction set switched
+ * on for every function below. The C is the same in every variant: only the
+ * block width and the instructions the compiler may use differ, so every
+ * variant computes the same voxels (tested on every variant the CPU has).
+ *
+ * Every kernel writes one line into a (D, n + 1) int32 block: row k holds
+ * coordinate k of voxels 0..n, rows `stride` entries apart (D = 2 or 3). The
+ * algorithm and its invariants are documented in fast/spans.py (the readable
+ * twin of this file); the comments here name the step each line implements.
+ *
+ * Range (checked before any kernel runs): every coordinate of p and q lies in
+ * int32, so n <= 2**32 - 1 and every intermediate below stays far inside
+ * int64 (|err|, rem, q, 4n < 2**35). No signed overflow, no write outside
+ * row[0..n].
+ */
+
+/* ---------------------------------------------------------------- rows */
+
+static void ISA(fill_run)(int32_t *row, int64_t lo, int64_t hi, int64_t value)
+{
+    for (int64_t j = lo; j < hi; j++)
+        row[j] = (int32_t)value;
+}
+
+/*
+ * Span writes with fixed-width stores. A span of the computed half is written
+ * forward from its start in blocks of RUN_BLOCK values, a mirrored span
+ * backward from its end. A block may run past the span into columns that are
+ * not written yet (between the two halves), never past `limit`: forward, the
+ * first column of the mirrored half already written; backward, the end of the
+ * computed half. Those spill columns are overwritten by the spans that own
+ * them, which are placed later (the two halves grow toward each other). Within
+ * a block of the meeting point, and for a span's last values, one half block
+ * if it fits, then exact stores.
+ */
+
+static inline void ISA(store_block)(int32_t *dst, int32_t value)
+{
+    STORE_BLOCK(dst, value);
+}
+
+static inline void ISA(store_half_block)(int32_t *dst, int32_t value)
+{
+    STORE_HALF_BLOCK(dst, value);
+}
+
+/* row[lo..hi) = value, writing nothing at or beyond `limit` (hi <= limit). */
+static inline void ISA(run_forward)(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
+                               int32_t value)
+{
+    int64_t j = lo;
+    for (; j < hi && j + RUN_BLOCK <= limit; j += RUN_BLOCK)
+        ISA(store_block)(row + j, value);
+    if (j < hi && j + RUN_BLOCK / 2 <= limit) {
+        ISA(store_half_block)(row + j, value);
+        j += RUN_BLOCK / 2;
+    }
+    for (; j < hi; j++)
+        row[j] = value;
+}
+
+/* row[lo..hi) = value, writing nothing below `limit` (limit <= lo). */
+static inline void ISA(run_backward)(int32_t *row, int64_t lo, int64_t hi, int64_t limit,
+                                int32_t value)
+{
+    int64_t j = hi;
+    for (; j > lo && j - RUN_BLOCK >= limit; j -= RUN_BLOCK)
+        ISA(store_block)(row + j - RUN_BLOCK, value);
+    if (j > lo && j - RUN_BLOCK / 2 >= limit) {
+        ISA(store_half_block)(row + j - RUN_BLOCK / 2, value);
+        j -= RUN_BLOCK / 2;
+    }
+    for (; j > lo; j--)
+        row[j - 1] = value;
+}
+
+/*
+ * A driving axis (e == n): a, a + s, ..., a + s*n, all in int32 (a and a + s*n
+ * are). An int32 induction variable, so the loop vectorizes at SSE2; each
+ * value is formed before it is stored and none lies outside [a, a + s*n].
+ */
+static void ISA(fill_iota)(int32_t *row, int64_t n, int64_t a, int64_t s)
+{
+    int32_t v = (int32_t)a, step = (int32_t)s;
+    row[0] = v;
+    for (int64_t j = 1; j <= n; j++) {
+        v += step;
+        row[j] = v;
+    }
+}
+
+/* ------------------------------------------------------------ kaufman */
+
+/* Tie at step j of Kaufman's walk: move up (toward q_k)? `v` is the world value. */
+static int ISA(tie_up_step)(int policy, int64_t j, int64_t n, int reflected, int64_t v)
+{
+    switch (policy) {
+    case SYMMETRIC: return 2 * j > n ? 1 : (2 * j == n ? reflected : 0);
+    case START: return 0;
+    case END: return 1;
+    case FLOOR: return reflected;
+    case CEIL: return !reflected;
+    default: return (int)(v & 1); /* even: leave an odd value */
+    }
+}
+
+static dda_t ISA(dda_init)(int32_t *row, int64_t a, int64_t b, int64_t n)
+{
+    int64_t e = b >= a ? b - a : a - b;
+    dda_t m = {row, a, b >= a ? 1 : -1, 2 * e - n, 2 * e, 2 * e - 2 * n, b < a};
+    row[0] = (int32_t)a;
+    return m;
+}
+
+/* One Kaufman step on one minor axis: err > 0 moves, err == 0 is a tie. */
+static inline void ISA(dda_step)(dda_t *m, int64_t j, int64_t n, int policy)
+{
+    if (m->err > 0 || (m->err == 0 && ISA(tie_up_step)(policy, j, n, m->reflected, m->v))) {
+        m->v += m->s;
+        m->err += m->move;
+    } else {
+        m->err += m->stay;
+    }
+    m->row[j] = (int32_t)m->v;
+}
+
+static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                           int policy, int32_t *out, int64_t stride)
+{
+    int drive = 0, k, minor[2], nminor = 0;
+    for (k = 0; k < dim; k++)
+        if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) == n) {
+            drive = k;
+            break;
+        }
+    for (k = 0; k < dim; k++)
+        if (k != drive)
+            minor[nminor++] = k;
+    int32_t *xrow = out + drive * stride;
+    int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;
+    dda_t a = ISA(dda_init)(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
+    xrow[0] = (int32_t)x;
+    if (nminor == 1) {
+        for (int64_t j = 1; j <= n; j++) {
+            x += sx;
+            xrow[j] = (int32_t)x;
+            ISA(dda_step)(&a, j, n, policy);
+        }
+        return;
+    }
+    dda_t b = ISA(dda_init)(out + minor[1] * stride, p[minor[1]], q[minor[1]], n);
+    for (int64_t j = 1; j <= n; j++) {
+        x += sx;
+        xrow[j] = (int32_t)x;
+        ISA(dda_step)(&a, j, n, policy);
+        ISA(dda_step)(&b, j, n, policy);
+    }
+}
+
+/* -------------------------------------------------------------- spans */
+
+/* Tie at increment y (crossing x_y = (2y+1)n/2e): move up? (spans.tie_up) */
+static int ISA(tie_up_span)(int policy, int64_t y, int64_t e, int reflected, int64_t parity)
+{
+    switch (policy) {
+    case SYMMETRIC: return 2 * y + 1 < e ? 0 : (2 * y + 1 > e ? 1 : reflected);
+    case START: return 0;
+    case END: return 1;
+    case FLOOR: return reflected;
+    case CEIL: return !reflected;
+    default: return (int)((parity + y) & 1);
+    }
+}
+
+/*
+ * Write span y (from the front) and its mirror e - y (from the back), given
+ * state (q, rem) of invariant S for y. Change point c_y = q + 1, or q at a
+ * tie that moves up; mirror c_{e-1-y} = n + 1 - c_y, corrected by
+ * 1 - t_y - t_{e-1-y} when the two mirrored ties do not go opposite ways.
+ */
+static inline void ISA(place)(axis_t *ax, int64_t y, int64_t q, int64_t rem)
+{
+    int64_t c = q + 1, m = ax->n - q;
+    if (rem == 0) {
+        int up = ISA(tie_up_span)(ax->policy, y, ax->e, ax->reflected, ax->parity);
+        int up_there = ISA(tie_up_span)(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
+        c = up ? q : q + 1;
+        m = ax->n + 1 - c + 1 - up - up_there;
+    }
+    /* forward first: its spill may reach [m, hi), which the mirrored run then rewrites */
+    ISA(run_forward)(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * y));
+    ISA(run_backward)(ax->row, m, ax->hi, c, (int32_t)(ax->a0 + ax->s * (ax->e - y)));
+    ax->lo = c;
+    ax->hi = m;
+}
+
+/* At a tie (rem == 0) at y: c = q + 1 - up, m = n - q + 1 - up_there (as in place()). */
+static inline void ISA(tie_fix)(const axis_t *ax, int64_t y, int64_t *c, int64_t *m)
+{
+    *c -= ISA(tie_up_span)(ax->policy, y, ax->e, ax->reflected, ax->parity);
+    *m += 1 - ISA(tie_up_span)(ax->policy, ax->e - 1 - y, ax->e, ax->reflected, ax->parity);
+}
+
+/* ISA(span_step) (fast/spans.py): advance invariant S by the constants (a, b) of one span, or
+ * (a2, b2) of two; at most one carry since rem, b < 2e. */
+static inline void ISA(span_step)(int64_t *q, int64_t *rem, int64_t a, int64_t b, int64_t two_e)
+{
+    *q += a;
+    *rem += b;
+    if (*rem >= two_e) {
+        *rem -= two_e;
+        (*q)++;
+    }
+}
+
+/* The DDA state of one axis: invariant S at y, and the constants of one and two spans. */
+/*
+ * The fast part of an axis whose spans all have at most RUN_BLOCK voxels:
+ * each span (front and mirror) is one block store, placed while
+ * hi - lo >= 2 * RUN_BLOCK * (spans per step). Then every c <= lo + RUN_BLOCK
+ * and m >= hi - RUN_BLOCK, so the blocks stay inside the unwritten columns
+ * (same argument as run_forward / run_backward). Locals only in the loop;
+ * values carried as int32 (they stay between p_k and q_k). `dbl`: two spans
+ * per step from one state (Rokne), the second's change point from the same
+ * (q, rem), off the loop-carried path.
+ */
+static inline void ISA(place_short_spans)(axis_t *ax, dda_span_t *d, int dbl)
+{
+    int32_t *row = ax->row;
+    int64_t n = ax->n, lo = ax->lo, hi = ax->hi, y = d->y, q = d->q, rem = d->rem;
+    int32_t s = (int32_t)ax->s, vf = (int32_t)(ax->a0 + ax->s * y),
+            vb = (int32_t)(ax->a0 + ax->s * (ax->e - y));
+    const int64_t a = d->a, b = d->b, a2 = d->a2, b2 = d->b2, two_e = d->two_e, half = d->half;
+    if (dbl) {
+        for (; y + 1 < half && hi - lo >= 4 * RUN_BLOCK; y += 2) {
+            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
+            ISA(span_step)(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
+            ISA(span_step)(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
+            int64_t c0 = q + 1, m0 = n - q, c1 = q1 + 1, m1 = n - q1;
+            if (rem == 0)
+                ISA(tie_fix)(ax, y, &c0, &m0);
+            if (r1 == 0)
+                ISA(tie_fix)(ax, y + 1, &c1, &m1);
+            ISA(store_block)(row + lo, vf);
+            ISA(store_block)(row + hi - RUN_BLOCK, vb);
+            ISA(store_block)(row + c0, vf + s);
+            ISA(store_block)(row + m0 - RUN_BLOCK, vb - s);
+            lo = c1;
+            hi = m1;
+            q = q2;
+            rem = r2;
+            vf += 2 * s;
+            vb -= 2 * s;
+        }
+    }
+    for (; y < half && hi - lo >= 2 * RUN_BLOCK; y++) {
+        int64_t c = q + 1, m = n - q;
+        if (rem == 0)
+            ISA(tie_fix)(ax, y, &c, &m);
+        ISA(store_block)(row + lo, vf);
+        ISA(store_block)(row + hi - RUN_BLOCK, vb);
+        lo = c;
+        hi = m;
+        ISA(span_step)(&q, &rem, a, b, two_e);
+        vf += s;
+        vb -= s;
+    }
+    ax->lo = lo;
+    ax->hi = hi;
+    d->y = y;
+    d->q = q;
+    d->rem = rem;
+}
+
+/* The middle, between the computed half and the mirrored half. */
+static inline void ISA(place_middle)(axis_t *ax, int64_t q, int64_t rem)
+{
+    int64_t half = ax->e / 2;
+    if (ax->e % 2 == 0) {
+        ISA(run_forward)(ax->row, ax->lo, ax->hi, ax->hi, (int32_t)(ax->a0 + ax->s * half));
+        return;
+    }
+    /* odd e: increment `half` crosses at x = n/2, its own mirror; computed directly */
+    int up = ISA(tie_up_span)(ax->policy, half, ax->e, ax->reflected, ax->parity);
+    int64_t c = (rem == 0 && up) ? q : q + 1;
+    ISA(run_forward)(ax->row, ax->lo, c, ax->hi, (int32_t)(ax->a0 + ax->s * half));
+    ISA(run_backward)(ax->row, c, ax->hi, c, (int32_t)(ax->a0 + ax->s * (half + 1)));
+}
+
+/* One row by the span DDA; `dbl` selects Rokne's double step. */
+static void ISA(axis_spans)(int32_t *row, int64_t n, int64_t a0, int64_t b0, int policy, int dbl)
+{
+    int64_t e = b0 >= a0 ? b0 - a0 : a0 - b0, s = b0 >= a0 ? 1 : -1;
+    if (e == 0) {
+        ISA(fill_run)(row, 0, n + 1, a0);
+        return;
+    }
+    if (e == n) {
+        ISA(fill_iota)(row, n, a0, s);
+        return;
+    }
+    axis_t ax = {row, n, e, a0, s, a0 & 1, policy, b0 < a0, 0, n + 1};
+    /*
+     * invariant S at y = 0; 2n = a*2e + b; 4n = a2*2e + b2. One division:
+     * with n = a*e + r, 2n/e = 2a + [2r >= e], 4n mod 2e = 4r - 2e*[2r >= e],
+     * n / 2e = a / 2 and n mod 2e = (a mod 2)*e + r.
+     */
+    int64_t two_e = 2 * e, a = n / e, r = n % e, b = 2 * r, carry2 = b >= e;
+    int64_t a2 = 2 * a + carry2, b2 = 2 * b - (carry2 ? two_e : 0);
+    int64_t q = a / 2, rem = (a & 1) * e + r, y = 0, half = e / 2;
+    /*
+     * Every span has at most a + 1 voxels, whatever the policy: voxel j has the
+     * value y only if |j e / n - y| <= 1/2, an interval of length n / e, which
+     * holds at most floor(n / e) + 1 integers j. Those fit one block.
+     */
+    int short_spans = a + 1 <= RUN_BLOCK;
+    if (short_spans) {
+        dda_span_t d = {y, q, rem, half, two_e, a, b, a2, b2};
+        ISA(place_short_spans)(&ax, &d, dbl);
+        y = d.y;
+        q = d.q;
+        rem = d.rem;
+    }
+    if (dbl && !short_spans) { /* after the fast part, the last spans one by one */
+        for (; y + 1 < half; y += 2) {
+            int64_t q1 = q, r1 = rem, q2 = q, r2 = rem;
+            ISA(span_step)(&q1, &r1, a, b, two_e);   /* state y + 1, off the carried path */
+            ISA(span_step)(&q2, &r2, a2, b2, two_e); /* state y + 2: one decision */
+            ISA(place)(&ax, y, q, rem);
+            ISA(place)(&ax, y + 1, q1, r1);
+            q = q2;
+            rem = r2;
+        }
+    }
+    for (; y < half; y++) {
+        ISA(place)(&ax, y, q, rem);
+        ISA(span_step)(&q, &rem, a, b, two_e);
+    }
+    ISA(place_middle)(&ax, q, rem);
+}
+
+static void ISA(kernel_spans_dbl)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                             int policy, int32_t *out, int64_t stride, int dbl)
+{
+    for (int k = 0; k < dim; k++)
+        ISA(axis_spans)(out + k * stride, n, p[k], q[k], policy, dbl);
+}
+
+static void ISA(kernel_spans)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                         int policy, int32_t *out, int64_t stride)
+{
+    ISA(kernel_spans_dbl)(p, q, dim, n, policy, out, stride, 0);
+}
+
+static void ISA(kernel_spans2)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                          int policy, int32_t *out, int64_t stride)
+{
+    ISA(kernel_spans_dbl)(p, q, dim, n, policy, out, stride, 1);
+}
+
+/* -------------------------------------------------------------- floor */
+
+static void ISA(kernel_floor)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                         int policy, int32_t *out, int64_t stride)
+{
+    (void)policy;
+    ISA(fill_iota)(out, n, p[0], q[0] >= p[0] ? 1 : -1);
+    for (int k = 1; k < dim; k++)
+        ISA(fill_run)(out + k * stride, 0, n + 1, p[k]);
+}
+
+
+
+/* --------------------------------------------------------------- auto */
+
+/*
+ * The kernel voxline.line and voxline.lines use, chosen per line by its
+ * length: kaufman up to AUTO_KAUFMAN_MAX steps (no division, no set-up: what
+ * short lines need), spans2 beyond (a division per axis, then whole spans).
+ * The rule is calibrated by `voxline bench` (its by-length table) and
+ * documented in docs/fast.md.
+ */
+static void ISA(kernel_auto)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                             int policy, int32_t *out, int64_t stride)
+{
+    if (n <= AUTO_KAUFMAN_MAX)
+        ISA(kernel_kaufman)(p, q, dim, n, policy, out, stride);
+    else
+        ISA(kernel_spans2)(p, q, dim, n, policy, out, stride);
+}
+
+static const kernel_fn ISA(kernels)[NKERNELS] = {
+    ISA(kernel_kaufman), ISA(kernel_spans), ISA(kernel_spans2), ISA(kernel_floor),
+    ISA(kernel_auto)};
