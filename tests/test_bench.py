@@ -140,17 +140,25 @@ def fake_native(bad_kernel: str | None = None, interrupt_after: int | None = Non
     """A stand-in C module computing lines with the closed form (checks the bookkeeping)."""
     state = {"calls": 0}
 
-    def workload(kernel: str, starts, ends, ties: str = "symmetric") -> int:
+    def workload(kernel: str, starts, ends, ties: str = "symmetric", checksum=True) -> int:
         state["calls"] += 1
         if interrupt_after is not None and state["calls"] > interrupt_after:
             raise KeyboardInterrupt
         voxels, _ = closed_form.lines(starts, ends, ties)
+        if not checksum:
+            return len(voxels)
         if kernel == "floor":
             voxels[:, 1:] = 0
         total = int((voxels * np.arange(1, len(voxels) + 1)[:, None]).sum())
         return (total + (kernel == bad_kernel)) & native.MASK64
 
-    return types.SimpleNamespace(KERNELS=native.KERNELS, workload=workload,
+    def fill(kernel: str, p, q, ties: str, out) -> None:
+        voxels, _ = closed_form.lines(np.array([p]), np.array([q]), ties)
+        out[...] = voxels.T
+
+    return types.SimpleNamespace(KERNELS=native.KERNELS, workload=workload, fill=fill,
+                                 isa=lambda: "baseline", supported_isas=lambda: ("baseline",),
+                                 set_isa=lambda name: None,
                                  build_info=lambda: {"compiler": "fake", "cflags": ""})
 
 
@@ -166,9 +174,9 @@ def test_a_kernel_with_a_different_checksum_is_reported(monkeypatch, capsys) -> 
 
 
 def test_ctrl_c_prints_what_finished_and_writes_it(monkeypatch, capsys, tmp_path) -> None:
-    # x = 6: 4 warm-up calls + 2 rounds of 4 kernels; x = 9: warm-up, then 2 kernels of
-    # round 1 finish before the 19th call is interrupted
-    monkeypatch.setattr(native, "load_native", lambda: fake_native(interrupt_after=18))
+    # x = 6: 5 warm-up calls, 5 verification calls, 2 rounds of 5 kernels; x = 9: warm-up,
+    # verification, then 2 kernels of round 1 finish before the 33rd call is interrupted
+    monkeypatch.setattr(native, "load_native", lambda: fake_native(interrupt_after=32))
     out_json = tmp_path / "partial.json"
     assert main([*TINY, "--json", str(out_json)]) == 130
     captured = capsys.readouterr()
@@ -246,6 +254,24 @@ def test_a_failed_final_write_keeps_the_old_file_and_names_the_spare(monkeypatch
     assert not list(tmp_path.glob(".bench.json.*"))
 
 
+def test_the_rust_peer_is_skipped_with_a_note_without_cargo(monkeypatch, capsys) -> None:
+    from voxline.bench import rust_peer
+
+    monkeypatch.setattr(native, "load_native", fake_native)
+    monkeypatch.setattr(rust_peer.shutil, "which", lambda name: None)
+    assert main([*TINY, "--peer", "rust"]) == 0
+    out = capsys.readouterr().out
+    assert "note: Rust peer skipped: cargo is not on PATH" in out
+    assert "not measured (run with --peer rust" in out
+
+
+def test_the_checksummed_timing_stays_visible(monkeypatch, capsys) -> None:
+    monkeypatch.setattr(native, "load_native", fake_native)
+    assert main([*TINY, "--no-python", "--checksummed"]) == 0
+    assert "checksummed (the old method, checksum in the timed loop): kaufman" in (
+        capsys.readouterr().out)
+
+
 def _native_built() -> bool:
     try:
         native.load_native()
@@ -278,6 +304,13 @@ def test_bench_runs_end_to_end_on_the_real_kernels(require_native, tmp_path, cap
         assert table["rounds_completed"] == 2
         assert all(len(k["seconds"]) == 2 for k in table["kernels"].values())
     assert [t["lines"] for t in data["native"]] == [44, 110]
+    for table in data["native"]:
+        assert set(table["spec_sample_differing"].values()) == {0}
+        assert table["timing"].startswith("paper") and table["checksummed"] is None
+    from voxline.fast import _native
+
+    assert {f"floor {isa}" for isa in _native.supported_isas()} <= set(data["isa"]["paths"])
+    assert set(data["lengths"]) == {"2", "4", "8", "12", "16", "24", "32", "64", "128"}
     assert data["machine"]["native"]["cflags"]
     paths = data["python"]["paths"]
     assert {"spec", "reference", "voxline.line", "voxline.lines"} <= set(paths)
@@ -323,11 +356,15 @@ def test_targets_are_read_at_x500_or_else_at_the_largest_x(monkeypatch) -> None:
                               max_len=5, python=False)
     bench = suite.run(settings, timing.Progress(enabled=False), lambda *_: None)
     found = {t["name"]: t for t in targets.targets(bench)}
-    row = bench.native[-1].rows()["spans2"]
-    assert found["spans2 vs kaufman"]["where"] == "pyramid x=9"
-    assert found["spans2 vs kaufman"]["measured"] == row["speedup_vs_kaufman"]
-    assert found["spans2 vs floor"]["met"] == (row["cost_vs_floor"] <= 2)
-    assert found["voxline.lines vs native spans2"]["met"] is None
+    rows = bench.native[-1].rows()
+    best = min(("spans", "spans2", "auto"), key=lambda k: rows[k]["median"])
+    pyramid = found["kaufman / best line kernel, pyramid"]
+    assert pyramid["where"] == f"pyramid x=9, isa=baseline, best {best}"
+    assert pyramid["measured"] == rows[best]["speedup_vs_kaufman"]
+    floor = found["best line kernel / write floor"]
+    assert floor["met"] == (rows[best]["cost_vs_floor"] <= 4)
+    assert found["voxline.lines (out=) / kernel"]["met"] is None  # no Python table
+    assert found["Rust Bresenham3d / voxline.lines"]["met"] is None
 
 
 def test_callgrind_totals_are_read_and_a_missing_valgrind_is_named(tmp_path,

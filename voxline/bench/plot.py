@@ -17,7 +17,8 @@ from voxline.bench.native import KERNELS
 from voxline.bench.suite import BenchRun
 from voxline.files import write_atomic_with
 
-STYLE = {"kaufman": "tab:red", "spans": "tab:blue", "spans2": "tab:green", "floor": "black"}
+STYLE = {"kaufman": "tab:red", "spans": "tab:blue", "spans2": "tab:green", "floor": "black",
+         "auto": "tab:purple"}
 
 
 class PlotUnavailable(RuntimeError):

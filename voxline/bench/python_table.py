@@ -200,13 +200,18 @@ def run_single(result: PythonResult, ties: str, repeat: int, progress: Progress,
     interleaved(loops, repeat, progress, "single 100-voxel line", result.single)
 
 
-def batch_runner(starts: np.ndarray, ends: np.ndarray, ties: str) -> Callable[[], int] | None:
-    """One ``voxline.lines`` call over the given lines (None without the C kernel)."""
+def batch_runner(starts: np.ndarray, ends: np.ndarray, ties: str, reuse: bool = False,
+                 threads: int | None = 1) -> Callable[[], int] | None:
+    """One ``voxline.lines`` call over the given lines (None without the C kernel): into
+    one ``out=`` array made up front (``reuse``) or a new one each call, on ``threads``."""
     fast = _optional("voxline.fast")
     if fast is None or not getattr(fast, "NATIVE", False):
         return None
+    out = None
+    if reuse:
+        out = np.empty((starts.shape[1], int(fast.line_lengths(starts, ends).sum())), np.int32)
 
     def run() -> int:
-        voxels, _ = fast.lines(starts, ends, ties=ties)
+        voxels, _ = fast.lines(starts, ends, ties=ties, out=out, threads=threads)
         return len(voxels)
     return run

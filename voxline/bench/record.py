@@ -21,7 +21,7 @@ from voxline.bench.suite import BenchRun
 from voxline.bench.targets import targets
 from voxline.files import write_atomic
 
-FORMAT = "voxline-bench/1"
+FORMAT = "voxline-bench/2"
 
 
 def _native(result: NativeResult) -> dict[str, Any]:
@@ -38,9 +38,14 @@ def _native(result: NativeResult) -> dict[str, Any]:
         "ties": result.ties,
         "rounds_completed": result.rounds.complete_rounds,
         "order": list(result.rounds.order),
+        "timing": "paper: reused buffer, a compiler barrier per line, no checksum",
+        "isa": result.isa,
         "kernels": {k: {**summaries[k].as_dict(), **rows[k],
-                        "checksum": f"{result.rounds.results[k]:#018x}"}
-                    for k in summaries},
+                        "checksum": f"{result.verified[k]:#018x}"}
+                    for k in summaries if k in result.verified},
+        "checksummed": ({k: v.as_dict() for k, v in result.summed.summaries().items()}
+                        if result.summed is not None else None),
+        "spec_sample_differing": result.spec_wrong,
         "checksums_agree": result.checksums_agree(),
         "unstable_checksums": sorted(result.rounds.unstable),
         "paper_seconds": paper,
@@ -80,6 +85,31 @@ def _batch(bench: BenchRun) -> dict[str, Any] | None:
             "paths": {k: v.as_dict() for k, v in b.rounds.summaries().items()}}
 
 
+def _isa(bench: BenchRun) -> dict[str, Any] | None:
+    t = bench.isa
+    if t is None:
+        return None
+    return {"x": t.x, "voxels": t.voxels,
+            "paths": {k: v.as_dict() for k, v in t.rounds.summaries().items()}}
+
+
+def _lengths(bench: BenchRun) -> dict[str, Any] | None:
+    t = bench.lengths
+    if t is None:
+        return None
+    return {str(n): {"voxels": t.voxels[n],
+                     "kernels": {k: v.as_dict() for k, v in t.rounds[n].summaries().items()}}
+            for n in t.lengths if n in t.rounds}
+
+
+def _peer(bench: BenchRun) -> dict[str, Any] | None:
+    p = bench.peer
+    if p is None:
+        return None
+    return {"x": p.x, "voxels": p.voxels, "rustc": p.rustc,
+            "paths": {k: v.as_dict() for k, v in p.rounds.summaries().items()}}
+
+
 def record(bench: BenchRun, argv: list[str]) -> dict[str, Any]:
     """The whole run as a JSON-ready dict (see :data:`voxline.bench.schema.SCHEMA`)."""
     return {
@@ -97,6 +127,9 @@ def record(bench: BenchRun, argv: list[str]) -> dict[str, Any]:
         else None,
         "python": _python(bench),
         "batch": _batch(bench),
+        "isa": _isa(bench),
+        "lengths": _lengths(bench),
+        "peer": _peer(bench),
         "instructions": bench.instructions,
         "targets": targets(bench),
         "notes": bench.notes,

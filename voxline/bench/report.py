@@ -7,7 +7,7 @@ from typing import Any
 from voxline.bench import table2
 from voxline.bench.native import LINE_KERNELS, NativeResult
 from voxline.bench.python_table import SINGLE_P, SINGLE_Q, PythonResult
-from voxline.bench.suite import Batch
+from voxline.bench.suite import Batch, IsaTable, LengthTable, Peer
 
 
 def _fmt(value: float | None, spec: str) -> str:
@@ -27,7 +27,8 @@ def native_table(result: NativeResult, repeat: int) -> str:
     paper = table2.SECONDS.get(w.x) if w.x is not None else None
     head = (f"Native table: {w.name}: {w.lines:,} lines, {w.voxels:,} voxels; "
             f"{len(w.parts)} call(s) per kernel per round, "
-            f"{_rounds(result.rounds.complete_rounds, repeat)}, ties={result.ties}")
+            f"{_rounds(result.rounds.complete_rounds, repeat)}, ties={result.ties}, "
+            f"isa={result.isa}; paper timing (reused buffer, a compiler barrier per line)")
     lines = [head,
              f"  {'kernel':<9}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"
              f"{'x kaufman':>11}{'x floor':>9}{'logic ns/v':>12}  |{'paper s':>10}"
@@ -41,6 +42,11 @@ def native_table(result: NativeResult, repeat: int) -> str:
             f"{_fmt(row.get('cost_vs_floor'), '.2f'):>9}"
             f"{_fmt(row.get('logic_ns_per_voxel'), '.3f'):>12}  |{_fmt(p_s, '.2f'):>10}"
             f"{_fmt(p_x, '.2f'):>13}")
+    if result.summed is not None:
+        lines.append("  checksummed (the old method, checksum in the timed loop): " + ", ".join(
+            f"{k} {row['checksummed_ns_per_voxel']:.3f} ns/v "
+            f"({_fmt(row.get('checksummed_speedup_vs_kaufman'), '.2f')}x kaufman)"
+            for k, row in rows.items() if "checksummed_ns_per_voxel" in row))
     lines.append(_checksum_line(result))
     if {"kaufman", "spans", "spans2"} <= set(rows):
         ours_k = rows["kaufman"]["median"] / rows["spans2"]["median"]
@@ -60,8 +66,10 @@ def _checksum_line(result: NativeResult) -> str:
     line_sums = {f"{sums[k]:#018x}" for k in LINE_KERNELS if k in sums}
     floor = f"{sums['floor']:#018x}" if "floor" in sums else "-"
     verdict = "agree" if result.checksums_agree() else "DISAGREE"
-    return (f"  checksums: kaufman, spans, spans2 {verdict} ({', '.join(sorted(line_sums))}); "
-            f"floor {floor} (no line logic)")
+    wrong = sum(result.spec_wrong.values())
+    return (f"  verified untimed: checksums of {', '.join(LINE_KERNELS)} {verdict} "
+            f"({', '.join(sorted(line_sums))}); floor {floor} (no line logic); "
+            f"{wrong} of the sample lines differ from voxline.spec")
 
 
 def python_table(py: PythonResult, repeat: int) -> str:
@@ -101,26 +109,84 @@ def single_table(py: PythonResult, repeat: int) -> str:
     return "\n".join(lines)
 
 
+def _timing_rows(s: dict, voxels: int, width: int = 26) -> list[str]:
+    return [f"  {name:<{width}}{summ.median:>10.4f}{summ.low:>10.4f}{summ.high:>10.4f}"
+            f"{summ.median * 1e9 / max(voxels, 1):>10.3f}" for name, summ in s.items()]
+
+
+def _head(width: int = 26) -> str:
+    return (f"  {'path':<{width}}{'median s':>10}{'min s':>10}{'max s':>10}"
+            f"{'ns/voxel':>10}")
+
+
 def batch_table(batch: Batch, repeat: int) -> str:
-    """``voxline.lines`` on a whole workload beside the native ``spans2`` kernel."""
+    """``voxline.lines`` (reused ``out=`` on 1 and all threads, a new array) beside the
+    kernel the paper's way and a fresh output array written with no line logic."""
     s = batch.rounds.summaries()
     lines = [f"voxline.lines over the whole pyramid x={batch.x} ({batch.lines:,} lines, "
-             f"{batch.voxels:,} voxels) in one call, beside native spans2 (reused buffer, "
-             f"checksum only) and a fresh output array written with no line logic, "
-             f"{_rounds(batch.rounds.complete_rounds, repeat)}",
-             f"  {'path':<16}{'median s':>10}{'min s':>10}{'max s':>10}{'ns/voxel':>10}"]
+             f"{batch.voxels:,} voxels) in one call, beside the auto kernel (paper timing, "
+             f"reused buffer) and a fresh array written with no line logic, "
+             f"{_rounds(batch.rounds.complete_rounds, repeat)}", _head()]
+    lines += _timing_rows(s, batch.voxels)
+    one, kernel = s.get("voxline.lines out= threads=1"), s.get("kernel auto")
+    if one and kernel:
+        lines.append(f"  voxline.lines (out=, threads=1) / kernel = "
+                     f"{one.median / kernel.median:.2f}")
+    every = s.get("voxline.lines out= threads=all")
+    if one and every:
+        lines.append(f"  voxline.lines threads=1 / threads=all = {one.median / every.median:.2f}")
+    return "\n".join(lines)
+
+
+def isa_table(table: IsaTable, repeat: int) -> str:
+    """floor and the span kernels per instruction set, the best kernel against floor."""
+    s = table.rounds.summaries()
+    lines = [f"Instruction sets: pyramid x={table.x} ({table.voxels:,} voxels), paper timing, "
+             f"{_rounds(table.rounds.complete_rounds, repeat)}", _head()]
+    lines += _timing_rows(s, table.voxels)
+    isas = list(dict.fromkeys(name.split()[1] for name in s))
+    for isa in isas:
+        floor = s.get(f"floor {isa}")
+        best = min((v.median for k, v in s.items() if k.endswith(f" {isa}")
+                    and not k.startswith("floor")), default=None)
+        if floor and best:
+            lines.append(f"  {isa}: best line kernel / write floor = {best / floor.median:.2f}")
+    return "\n".join(lines)
+
+
+def length_table(table: LengthTable, repeat: int) -> str:
+    """ns/voxel per kernel for lines of each fixed length: where auto's rule comes from."""
+    names = tuple(table.rounds[table.lengths[0]].order) if table.rounds else ()
+    lines = [f"Lines of one length n (random directions), paper timing, ns/voxel "
+             f"(medians of {repeat}+ interleaved rounds): the calibration of auto",
+             "  " + f"{'n':>5}" + "".join(f"{k:>10}" for k in names) + "   fastest"]
+    for n in table.lengths:
+        s = table.rounds[n].summaries() if n in table.rounds else {}
+        if not s:
+            continue
+        per = {k: v.median * 1e9 / table.voxels[n] for k, v in s.items()}
+        best = min((k for k in per if k != "auto"), key=per.__getitem__)
+        lines.append("  " + f"{n:>5}" + "".join(f"{per.get(k, float('nan')):>10.3f}"
+                                                 for k in names) + f"   {best}")
+    return "\n".join(lines)
+
+
+def peer_table(peer: Peer, repeat: int) -> str:
+    s = peer.rounds.summaries()
+    lines = [f"Peer: the Rust crate line_drawing Bresenham3d ({peer.rustc}, --release, "
+             f"collected into a reused Vec) on pyramid x={peer.x} ({peer.voxels:,} voxels), "
+             f"{_rounds(peer.rounds.complete_rounds, repeat)}", _head()]
+    lines += _timing_rows(s, peer.voxels)
+    rust = s.get("rust Bresenham3d")
     for name, summ in s.items():
-        lines.append(f"  {name:<16}{summ.median:>10.4f}{summ.low:>10.4f}{summ.high:>10.4f}"
-                     f"{summ.median * 1e9 / batch.voxels:>10.3f}")
-    if {"voxline.lines", "native spans2"} <= set(s):
-        ratio = s["voxline.lines"].median / s["native spans2"].median
-        lines.append(f"  voxline.lines / native spans2 = {ratio:.2f}")
+        if rust and name != "rust Bresenham3d":
+            lines.append(f"  {name}: {rust.median / summ.median:.2f}x faster than Bresenham3d")
     return "\n".join(lines)
 
 
 def targets_table(items: list[dict[str, Any]]) -> str:
     """Each target, its measured ratio and whether it is met."""
-    lines = ["Targets (issue 4; measured, not asserted)"]
+    lines = ["Targets (issue 11; measured, not asserted)"]
     for t in items:
         verdict = {True: "met", False: "MISSED", None: "not measured"}[t["met"]]
         lines.append(f"  {t['name']:<34}{t['target']:<34}"

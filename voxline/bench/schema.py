@@ -1,4 +1,5 @@
-"""The JSON Schema of ``voxline bench --json`` records (format ``voxline-bench/1``).
+"""The JSON Schema of ``voxline bench --json`` records (format ``voxline-bench/2``: the
+paper's timing, verification rounds apart, instruction sets, the by-length table, peers).
 
 Every field a reader needs to redo the arithmetic is required: raw seconds per
 round, workload sizes, checksums, the machine, the compiler flags and the
@@ -32,13 +33,16 @@ _KERNEL = {
 _NATIVE = {
     "type": "object",
     "required": ["workload", "recipe", "x", "lines", "voxels", "calls_per_round", "ties",
-                 "rounds_completed", "order", "kernels", "checksums_agree",
-                 "unstable_checksums", "paper_seconds", "paper_ratios"],
+                 "rounds_completed", "order", "timing", "isa", "kernels", "checksummed",
+                 "spec_sample_differing", "checksums_agree", "unstable_checksums",
+                 "paper_seconds", "paper_ratios"],
     "properties": {
         "lines": _INT, "voxels": _INT, "calls_per_round": _INT, "rounds_completed": _INT,
         "x": {"type": ["integer", "null"]},
         "kernels": {"type": "object", "additionalProperties": _KERNEL,
-                    "propertyNames": {"enum": ["kaufman", "spans", "spans2", "floor"]}},
+                    "propertyNames": {"enum": ["kaufman", "spans", "spans2", "floor", "auto"]}},
+        "checksummed": {"type": ["object", "null"], "additionalProperties": _TIMING},
+        "spec_sample_differing": {"type": "object", "additionalProperties": _INT},
         "checksums_agree": {"type": "boolean"},
         "paper_seconds": {"type": ["object", "null"]},
         "paper_ratios": {"type": ["object", "null"]},
@@ -83,22 +87,26 @@ SCHEMA: dict[str, Any] = {
     "title": "voxline bench record",
     "type": "object",
     "required": ["format", "created", "command", "interrupted", "settings", "machine",
-                 "paper_table2", "native", "random", "python", "batch", "instructions",
-                 "targets", "notes"],
+                 "paper_table2", "native", "random", "python", "batch", "isa", "lengths",
+                 "peer", "instructions", "targets", "notes"],
     "properties": {
-        "format": {"const": "voxline-bench/1"},
+        "format": {"const": "voxline-bench/2"},
         "created": _STR,
         "command": {"type": "array", "items": _STR},
         "interrupted": {"type": ["string", "null"]},
         "settings": {"type": "object",
                      "required": ["x", "repeat", "min_time", "ties", "seed", "random_lines", "len",
-                                  "sample", "chunk_lines", "python", "callgrind_x"]},
+                                  "sample", "chunk_lines", "python", "callgrind_x",
+                                  "checksummed", "peer_rust", "peer_x"]},
         "machine": _MACHINE,
         "paper_table2": {"type": "object", "required": ["seconds", "machine", "names"]},
         "native": {"type": "array", "items": _NATIVE},
         "random": {"oneOf": [{"type": "null"}, _NATIVE]},
         "python": _PYTHON,
         "batch": {"type": ["object", "null"], "required": ["x", "lines", "voxels", "paths"]},
+        "isa": {"type": ["object", "null"], "required": ["x", "voxels", "paths"]},
+        "lengths": {"type": ["object", "null"]},
+        "peer": {"type": ["object", "null"], "required": ["x", "voxels", "rustc", "paths"]},
         "instructions": {"type": ["object", "null"], "required": ["x", "voxels", "kernels"]},
         "targets": {"type": "array", "items": _TARGET},
         "notes": {"type": "array", "items": _STR},

@@ -12,14 +12,16 @@ interrupted and returns what finished; rounds already timed are kept.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from types import ModuleType
 from typing import Any
 
 import numpy as np
 
-from voxline.bench import instructions
+from voxline.bench import instructions, workloads
 from voxline.bench import native as nat
 from voxline.bench import python_table as pyt
 from voxline.bench.machine import machine
@@ -28,6 +30,12 @@ from voxline.bench.timing import Progress, Rounds, interleaved
 #: ``voxline.lines`` over a whole workload is measured only up to this many voxels
 #: (its output is 12 bytes per voxel).
 BATCH_MAX_VOXELS = 200_000_000
+
+#: The ``voxline.lines`` calls of the batch table: into a reused ``out=`` on one
+#: thread and on every core, and a fresh array each call on one thread.
+BATCH_CALLS = {"out= threads=1": {"reuse": True, "threads": 1},
+               "out= threads=all": {"reuse": True, "threads": None},
+               "new array threads=1": {"reuse": False, "threads": 1}}
 
 
 @dataclass(frozen=True)
@@ -47,13 +55,21 @@ class Settings:
     python: bool = True
     #: pyramid x at which to count instructions with callgrind (None: skip)
     callgrind_x: int | None = None
+    #: also time the old method (checksum of every voxel inside the timed loop)
+    checksummed: bool = False
+    #: the Rust line_drawing peer (``--peer rust``), built with cargo when available
+    peer_rust: bool = False
+    #: pyramid x of the Rust comparison (the issue's: 120)
+    peer_x: int = 120
 
     def as_dict(self) -> dict[str, Any]:
         return {"x": list(self.xs), "repeat": self.repeat, "min_time": self.min_seconds,
                 "ties": self.ties,
                 "seed": self.seed, "random_lines": self.random_lines, "len": self.max_len,
                 "sample": self.sample, "chunk_lines": self.chunk_lines,
-                "python": self.python, "callgrind_x": self.callgrind_x}
+                "python": self.python, "callgrind_x": self.callgrind_x,
+                "checksummed": self.checksummed, "peer_rust": self.peer_rust,
+                "peer_x": self.peer_x}
 
 
 @dataclass
@@ -67,6 +83,34 @@ class Batch:
 
 
 @dataclass
+class IsaTable:
+    """The write floor and the line kernels on every instruction set the CPU runs."""
+
+    x: int
+    voxels: int
+    rounds: Rounds
+
+
+@dataclass
+class LengthTable:
+    """Lines of one length ``n`` each (random directions): the calibration of ``auto``."""
+
+    lengths: tuple[int, ...]
+    voxels: dict[int, int]
+    rounds: dict[int, Rounds]
+
+
+@dataclass
+class Peer:
+    """``voxline.lines`` beside the Rust crate line_drawing's Bresenham3d, pyramid ``x``."""
+
+    x: int
+    voxels: int
+    rounds: Rounds
+    rustc: str | None
+
+
+@dataclass
 class BenchRun:
     """Everything one run measured; sections not reached stay empty."""
 
@@ -76,6 +120,9 @@ class BenchRun:
     random: nat.NativeResult | None = None
     python: pyt.PythonResult | None = None
     batch: Batch | None = None
+    isa: IsaTable | None = None
+    lengths: LengthTable | None = None
+    peer: Peer | None = None
     #: callgrind instruction counts (:func:`voxline.bench.instructions.per_kernel`)
     instructions: dict[str, Any] | None = None
     #: the section a Ctrl-C stopped, or None if the run finished
@@ -92,12 +139,64 @@ def _native_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: 
         work = nat.pyramid_workload(x, s.chunk_lines)
         result = nat.NativeResult(work, s.ties, Rounds(nat.KERNELS))
         bench.native.append(result)
-        nat.run_native(mod, work, s.ties, s.repeat, progress, result, s.min_seconds)
+        nat.run_native(mod, work, s.ties, s.repeat, progress, result, s.min_seconds,
+                       s.checksummed)
         emit("native", bench)
     work = nat.random_workload(s.random_lines, s.max_len, s.seed)
     bench.random = nat.NativeResult(work, s.ties, Rounds(nat.KERNELS))
-    nat.run_native(mod, work, s.ties, s.repeat, progress, bench.random, s.min_seconds)
+    nat.run_native(mod, work, s.ties, s.repeat, progress, bench.random, s.min_seconds,
+                   s.checksummed)
     emit("random", bench)
+
+
+#: The kernels timed on every instruction set (at the largest pyramid x up to ISA_MAX_X),
+#: and the line lengths of the calibration.
+ISA_MAX_X = 200
+ISA_KERNELS = ("floor", "spans", "spans2", "auto")
+CALIBRATION_LENGTHS = (2, 4, 8, 12, 16, 24, 32, 64, 128)
+CALIBRATION_KERNELS = ("kaufman", "spans", "spans2", "auto")
+
+
+def _on_isa(mod: ModuleType, isa: str, run: Callable[[], int]) -> Callable[[], int]:
+    def switched() -> int:
+        mod.set_isa(isa)
+        return run()
+    return switched
+
+
+def _isa_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: Emit) -> None:
+    """floor and the span kernels on every variant, at the largest x up to 200, interleaved."""
+    s = bench.settings
+    x = max([x for x in s.xs if x <= ISA_MAX_X] or [min(s.xs)])
+    work = nat.pyramid_workload(x, s.chunk_lines)
+    before = mod.isa()
+    candidates = {f"{k} {isa}": _on_isa(mod, isa, nat.timed_runner(mod, k, work, s.ties))
+                  for isa in mod.supported_isas() for k in ISA_KERNELS}
+    bench.isa = IsaTable(x, work.voxels, Rounds(tuple(candidates)))
+    try:
+        interleaved(candidates, s.repeat, progress, f"instruction sets x={x}",
+                    bench.isa.rounds, s.min_seconds)
+    finally:
+        mod.set_isa(before)
+    emit("isa", bench)
+
+
+def _length_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: Emit) -> None:
+    s = bench.settings
+    table = LengthTable(CALIBRATION_LENGTHS, {}, {})
+    bench.lengths = table
+    for n in CALIBRATION_LENGTHS:
+        # as many voxels per length as 4 x the random workload's lines (400,000 by default)
+        count = max(20, 4 * s.random_lines // (n + 1))
+        starts, ends = workloads.fixed_length_lines(count, n, s.seed)
+        work = nat.Workload(f"length {n}", None, len(starts), len(starts) * (n + 1),
+                            ((starts, ends),), {"kind": "fixed length", "n": n})
+        candidates = {k: nat.timed_runner(mod, k, work, s.ties) for k in CALIBRATION_KERNELS}
+        table.voxels[n] = work.voxels
+        table.rounds[n] = Rounds(tuple(candidates))
+        interleaved(candidates, s.repeat, progress, f"lines of length {n}", table.rounds[n],
+                    s.min_seconds / 4)
+    emit("lengths", bench)
 
 
 def output_only(dim: int, voxels: int) -> Callable[[], int]:
@@ -117,25 +216,65 @@ def _batch_x(bench: BenchRun) -> int | None:
     return x if fits else None
 
 
+def _whole(work: nat.Workload) -> tuple[np.ndarray, np.ndarray]:
+    return (np.concatenate([part[0] for part in work.parts]),
+            np.concatenate([part[1] for part in work.parts]))
+
+
 def _batch_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: Emit) -> None:
     x = _batch_x(bench)
     if x is None:
         bench.notes.append("voxline.lines batch skipped: the smallest x is too large")
         return
     work = nat.pyramid_workload(x, bench.settings.chunk_lines)
-    starts = np.concatenate([part[0] for part in work.parts])
-    ends = np.concatenate([part[1] for part in work.parts])
-    runner = pyt.batch_runner(starts, ends, bench.settings.ties)
-    if runner is None:
+    starts, ends = _whole(work)
+    ties = bench.settings.ties
+    runners = {f"voxline.lines {label}": pyt.batch_runner(starts, ends, ties, **kw)
+               for label, kw in BATCH_CALLS.items()}
+    if None in runners.values():
         return
-    names = ("voxline.lines", "native spans2", "output only")
-    bench.batch = Batch(x, work.lines, work.voxels, Rounds(names))
-    candidates = {"voxline.lines": runner,
-                  "native spans2": nat.checksum_runner(mod, "spans2", work, bench.settings.ties),
+    candidates = {**runners, "kernel auto": nat.timed_runner(mod, "auto", work, ties),
                   "output only": output_only(3, work.voxels)}
+    bench.batch = Batch(x, work.lines, work.voxels, Rounds(tuple(candidates)))
     interleaved(candidates, bench.settings.repeat, progress, f"voxline.lines x={x}",
                 bench.batch.rounds, bench.settings.min_seconds)
     emit("batch", bench)
+
+
+def _peer_section(bench: BenchRun, progress: Progress, emit: Emit) -> None:
+    """Rounds alternate: one Rust round (its own clock: one timed pass after an untimed one),
+    then each voxline.lines call."""
+    from voxline.bench import rust_peer
+
+    s = bench.settings
+    try:
+        progress.note("building the Rust line_drawing peer with cargo")
+        binary = rust_peer.build(Path("build") / "rust-peer")
+    except (rust_peer.PeerUnavailable, OSError) as exc:
+        bench.notes.append(f"Rust peer skipped: {exc}")
+        return
+    work = nat.pyramid_workload(s.peer_x, s.chunk_lines)
+    starts, ends = _whole(work)
+    runners = {f"voxline.lines {label}": pyt.batch_runner(starts, ends, s.ties, **kw)
+               for label, kw in BATCH_CALLS.items() if kw["reuse"]}
+    names = ("rust Bresenham3d", *runners)
+    bench.peer = Peer(s.peer_x, work.voxels, Rounds(names), rust_peer.rustc_version())
+    for r in range(s.repeat):
+        progress.note(f"Rust peer x={s.peer_x}: round {r + 1}")
+        try:
+            got = rust_peer.run(binary, s.peer_x, 1)
+        except rust_peer.PeerUnavailable as exc:
+            bench.notes.append(f"Rust peer stopped: {exc}")
+            break
+        if got["voxels"] != work.voxels:
+            bench.notes.append(f"Rust peer wrote {got['voxels']} voxels, expected {work.voxels}")
+        bench.peer.rounds.seconds.setdefault(names[0], []).append(got["seconds"][0])
+        for name, run in runners.items():
+            assert run is not None
+            began = time.perf_counter()
+            run()
+            bench.peer.rounds.seconds.setdefault(name, []).append(time.perf_counter() - began)
+    emit("peer", bench)
 
 
 def _python_section(bench: BenchRun, progress: Progress, emit: Emit) -> None:
@@ -172,6 +311,14 @@ def run(settings: Settings, progress: Progress, emit: Emit) -> BenchRun:
             if mod is not None:
                 section = "batch"
                 _batch_section(mod, bench, progress, emit)
+        if mod is not None:
+            section = "isa"
+            _isa_section(mod, bench, progress, emit)
+            section = "lengths"
+            _length_section(mod, bench, progress, emit)
+        if settings.peer_rust and settings.python and mod is not None:
+            section = "peer"
+            _peer_section(bench, progress, emit)
     except KeyboardInterrupt:
         bench.interrupted = section
     return bench

@@ -134,6 +134,17 @@ def random_lines(count: int, max_len: int, seed: int, spread: int = 1_000_000) -
     return np.ascontiguousarray(starts), np.ascontiguousarray(starts + delta)
 
 
+def fixed_length_lines(count: int, n: int, seed: int) -> Endpoints:
+    """``count`` seeded lines of exactly ``n`` steps in every direction (as
+    :func:`random_lines`, with ``n`` fixed): the by-length calibration of ``auto``."""
+    rng = np.random.default_rng(seed + n)
+    delta = rng.integers(-n, n + 1, size=(count, 3)).astype(np.int64)
+    delta[np.arange(count), rng.integers(0, 3, size=count)] = rng.choice(
+        np.array([-n, n]), size=count)
+    starts = rng.integers(-1000, 1001, size=(count, 3)).astype(np.int64)
+    return np.ascontiguousarray(starts), np.ascontiguousarray(starts + delta)
+
+
 def total_voxels(starts: np.ndarray, ends: np.ndarray) -> int:
     """The number of voxels of all lines ``starts[i] -> ends[i]``: sum of ``n + 1``."""
     return int((np.abs(ends - starts).max(axis=1) + 1).sum())

@@ -56,6 +56,12 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--callgrind", type=int, metavar="X", dest="callgrind_x",
                         help="also count instructions per kernel at pyramid X with valgrind "
                         "--tool=callgrind (about half a minute at X=100)")
+    parser.add_argument("--checksummed", action="store_true",
+                        help="also time the kernels the old way, a checksum of every voxel "
+                        "inside the timed loop (beside the paper's timing)")
+    parser.add_argument("--peer", choices=["rust"], action="append", default=[],
+                        help="add a peer: rust = the line_drawing crate's Bresenham3d on "
+                        "pyramid x=120, built with cargo (skipped with a note without it)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 
@@ -113,6 +119,12 @@ def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
             print(instructions.table(bench.instructions), end="\n\n")
         elif section == "batch":
             print(report.batch_table(bench.batch, repeat), end="\n\n")
+        elif section == "isa":
+            print(report.isa_table(bench.isa, repeat), end="\n\n")
+        elif section == "lengths":
+            print(report.length_table(bench.lengths, repeat), end="\n\n")
+        elif section == "peer":
+            print(report.peer_table(bench.peer, repeat), end="\n\n")
         sys.stdout.flush()
     return emit
 
@@ -158,7 +170,8 @@ def run(args: argparse.Namespace) -> int:
                               min_seconds=args.min_seconds, ties=args.ties,
                               seed=args.seed, random_lines=args.random_lines,
                               max_len=args.max_len, sample=args.sample,
-                              python=not args.no_python, callgrind_x=args.callgrind_x)
+                              python=not args.no_python, callgrind_x=args.callgrind_x,
+                              checksummed=args.checksummed, peer_rust="rust" in args.peer)
     progress = Progress(enabled=not args.quiet)
     bench = suite.run(settings, progress, _emitter(args.repeat))
     if bench.interrupted:
