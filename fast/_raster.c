@@ -77,10 +77,9 @@ static inline int64_t axis_next(Axis *a, int policy, int64_t h)
     if (a->r == 0 && !tie_up(policy, a->w, a->s, h))
         v -= a->s;
     a->r += a->two_e;
-    if (a->r >= a->two_n) {
-        a->r -= a->two_n;
-        a->w += a->s;
-    }
+    int64_t carry = a->r >= a->two_n; /* branch-free: a minor axis carries at random */
+    a->r -= carry * a->two_n;
+    a->w += carry * a->s;
     return v;
 }
 
@@ -156,19 +155,23 @@ static int coords_ok(const int64_t *c, int64_t count)
 }
 
 /* count voxels from the axes' states (step i0, h0 = 2*i0 - n, clamped by the caller when
- * large) into out: row k at out + k*stride, int32 (size 4) or int64 (size 8). */
+ * large) into out: row k at out + k*stride, int32 (size 4) or int64 (size 8). Axis by axis,
+ * so each axis's state stays in registers and its row is written in order. */
 static void fill_axes(Axis *axes, int dim, int64_t count, int64_t h0, int policy, void *out,
                       int64_t stride, int size)
 {
-    for (int64_t j = 0; j < count; j++) {
-        int64_t h = h0 + 2 * j;
-        for (int k = 0; k < dim; k++) {
-            int64_t v = axis_next(&axes[k], policy, h);
-            if (size == 4)
-                ((int32_t *)out)[k * stride + j] = (int32_t)v;
-            else
-                ((int64_t *)out)[k * stride + j] = v;
+    for (int k = 0; k < dim; k++) {
+        Axis a = axes[k];
+        if (size == 4) {
+            int32_t *row = (int32_t *)out + k * stride;
+            for (int64_t j = 0; j < count; j++)
+                row[j] = (int32_t)axis_next(&a, policy, h0 + 2 * j);
+        } else {
+            int64_t *row = (int64_t *)out + k * stride;
+            for (int64_t j = 0; j < count; j++)
+                row[j] = axis_next(&a, policy, h0 + 2 * j);
         }
+        axes[k] = a;
     }
 }
 
@@ -260,15 +263,13 @@ static PyObject *py_clip_lines(PyObject *self, PyObject *args)
         PyErr_NoMemory();
         goto done;
     }
-    Py_BEGIN_ALLOW_THREADS
-    b.offsets[0] = 0;
+    b.offsets[0] = 0; /* O(D) per line: not worth releasing the GIL for */
     for (Py_ssize_t j = 0; j < m; j++) {
         int64_t n;
         int64_t count = clip_line(b.st + j * b.dim, b.en + j * b.dim, b.dim, b.lo, b.hi,
                                   b.policy, b.endpoint, &b.first[j], &n);
         b.offsets[j + 1] = b.offsets[j] + count;
     }
-    Py_END_ALLOW_THREADS
     int64_t total = b.offsets[m];
     if (total > limit) { /* the caller raises its own error, naming the limit */
         batch_free(&b);
@@ -290,7 +291,7 @@ static PyObject *py_clip_lines(PyObject *self, PyObject *args)
     } else {
         memcpy(ov.buf, b.offsets, (size_t)(m + 1) * 8);
         void *base = out.buf;
-        Py_BEGIN_ALLOW_THREADS
+        PyThreadState *save = total >= 4096 ? PyEval_SaveThread() : NULL; /* GIL released */
         Axis axes[MAX_DIM];
         for (Py_ssize_t j = 0; j < m; j++) {
             const int64_t *p = b.st + j * b.dim, *q = b.en + j * b.dim;
@@ -306,7 +307,8 @@ static PyObject *py_clip_lines(PyObject *self, PyObject *args)
             char *dst = (char *)base + b.offsets[j] * size;
             fill_axes(axes, b.dim, count, 2 * i0 - n, b.policy, dst, total, size);
         }
-        Py_END_ALLOW_THREADS
+        if (save != NULL)
+            PyEval_RestoreThread(save);
     }
     PyBuffer_Release(&out);
     PyBuffer_Release(&ov);
@@ -382,20 +384,40 @@ static const int GRID_SIZE[NGRID] = {1, 2, 4, 8, 1, 2, 4, 8, 4, 8};
 typedef void (*walk_fn)(Axis *axes, int dim, int64_t count, int64_t h0, int policy,
                         char *base, const int64_t *strides, const char *weight);
 
+/* The byte offsets in the grid of the next count (<= WALK_BLOCK) voxels, axis by axis. */
+enum { WALK_BLOCK = 256 };
+
+static void block_offsets(Axis *axes, int dim, int64_t count, int64_t h0, int policy,
+                          const int64_t *strides, int64_t *off)
+{
+    for (int64_t j = 0; j < count; j++)
+        off[j] = 0;
+    for (int k = 0; k < dim; k++) {
+        Axis a = axes[k];
+        int64_t stride = strides[k];
+        for (int64_t j = 0; j < count; j++)
+            off[j] += axis_next(&a, policy, h0 + 2 * j) * stride;
+        axes[k] = a;
+    }
+}
+
 /* count voxels from the axes' states, adding *weight to each one's cell of the grid at
- * base (strides in bytes). Integers wrap modulo 2**bits, like NumPy's add. */
+ * base (strides in bytes), WALK_BLOCK voxels at a time. Integers wrap modulo 2**bits,
+ * like NumPy's add. */
 #define WALK(SUFFIX, T, ADD)                                                                  \
     static void walk_##SUFFIX(Axis *axes, int dim, int64_t count, int64_t h0, int policy,    \
                               char *base, const int64_t *strides, const char *weight)        \
     {                                                                                         \
         T w;                                                                                  \
+        int64_t off[WALK_BLOCK];                                                              \
         memcpy(&w, weight, sizeof w);                                                         \
-        for (int64_t j = 0; j < count; j++) {                                                 \
-            int64_t h = h0 + 2 * j, off = 0;                                                  \
-            for (int k = 0; k < dim; k++)                                                     \
-                off += axis_next(&axes[k], policy, h) * strides[k];                           \
-            T *cell = (T *)(base + off);                                                      \
-            ADD;                                                                              \
+        for (int64_t b = 0; b < count; b += WALK_BLOCK) {                                     \
+            int64_t len = count - b < WALK_BLOCK ? count - b : WALK_BLOCK;                    \
+            block_offsets(axes, dim, len, h0 + 2 * b, policy, strides, off);                  \
+            for (int64_t j = 0; j < len; j++) {                                               \
+                T *cell = (T *)(base + off[j]);                                               \
+                ADD;                                                                          \
+            }                                                                                 \
         }                                                                                     \
     }
 

@@ -38,6 +38,7 @@ from .spans import tie_up
 
 #: Coordinates below this bound (in absolute value) are clipped inside the C kernel.
 C_LIMIT = 2**30
+_INT64_MIN = -(2**63)
 #: The most coordinates the C kernel takes per point (more: the per-line path).
 MAX_DIM = 32
 _INT64_MAX = 2**63 - 1
@@ -155,7 +156,7 @@ def block(p: PointLike, q: PointLike, ties: object, box: object, shape: object,
     region = as_box(box, shape, len(p_))
     ends = as_endpoint(endpoint)
     if raster is not None and len(p_) <= MAX_DIM and _small(p_, q_):
-        return _native_batch(raster, np.array([p_]), np.array([q_]), region, policy, ends)[0].T
+        return _native_one(raster, p_, q_, region, policy, ends)
     steps = kept(p_, q_, n, region, policy, ends)
     checks.check_length(len(steps), len(p_))
     if raster is None:
@@ -163,8 +164,18 @@ def block(p: PointLike, q: PointLike, ties: object, box: object, shape: object,
     return native_block(raster, p_, q_, n, steps, policy)
 
 
+def _plain(point: object) -> bool:
+    """A tuple or list of exact ``int`` inside int64 (nothing to convert or reject)."""
+    return (type(point) in (tuple, list) and len(point) > 0  # type: ignore[arg-type]
+            and all(type(c) is int and _INT64_MIN <= c <= _INT64_MAX for c in point))
+
+
 def _line_args(p: PointLike, q: PointLike, ties: object) -> tuple[Point, Point, str, int]:
-    """``checks.line_args`` without its full-length limit: only the kept part is made."""
+    """``checks.line_args`` without its full-length limit: only the kept part is made.
+    Plain tuples of ints skip the per-coordinate conversion (same result, same errors)."""
+    if _plain(p) and _plain(q) and len(p) == len(q) and ties in TIES:
+        p_, q_ = tuple(p), tuple(q)
+        return p_, q_, str(ties), max(abs(b - a) for a, b in zip(p_, q_, strict=True))
     p_, q_ = as_points(p, q)
     policy = as_policy(ties)
     checks.check_int64(p_, "p")
@@ -172,16 +183,41 @@ def _line_args(p: PointLike, q: PointLike, ties: object) -> tuple[Point, Point, 
     return p_, q_, policy, max(abs(b - a) for a, b in zip(p_, q_, strict=True))
 
 
+def _faces(region: tuple[Point, Point] | None, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    """``lo``, ``hi`` as int64 arrays for the C kernel; faces beyond +-2**62 keep what
+    +-2**62 keeps (every coordinate there is below 2**30), no region is every voxel."""
+    if region is None:
+        region = ((-C_LIMIT,) * dim, (C_LIMIT,) * dim)
+    lo, hi = region
+    if -(2**62) <= min(lo) and max(hi) <= 2**62 and min(hi) >= -(2**62):
+        return np.array(lo, dtype=np.int64), np.array(hi, dtype=np.int64)
+    return tuple(np.array([min(max(v, -(2**62)), 2**62) for v in r], dtype=np.int64)
+                 for r in region)  # type: ignore[return-value]
+
+
+def _native_one(raster: ModuleType, p: Point, q: Point, region: tuple[Point, Point] | None,
+                ties: str, endpoint: bool) -> np.ndarray:
+    """One line with coordinates below :data:`C_LIMIT`, clipped and generated in C."""
+    lo, hi = _faces(region, len(p))
+    dim = len(p)
+    result = raster.clip_lines(np.array(p, dtype=_INT64), np.array(q, dtype=_INT64), lo,
+                               hi, 1, dim, TIES.index(ties), endpoint, np.empty,
+                               _INT32 if checks.fits_int32(p, q) else _INT64,
+                               checks.MAX_VALUES // dim)
+    if isinstance(result, int):
+        checks.check_length(result, dim)
+    return result[0]
+
+
+_INT32, _INT64 = np.dtype(np.int32), np.dtype(np.int64)
+
+
 def _native_batch(raster: ModuleType, starts: np.ndarray, ends: np.ndarray,
                   region: tuple[Point, Point] | None, ties: str,
                   endpoint: bool) -> tuple[np.ndarray, np.ndarray]:
     """A batch with every coordinate below :data:`C_LIMIT`, clipped and generated in C."""
     m, dim = starts.shape
-    if region is None:
-        region = ((-C_LIMIT,) * dim, (C_LIMIT,) * dim)
-    # faces beyond +-2**62 keep what +-2**62 keeps (every coordinate is below 2**30)
-    lo, hi = (np.array([min(max(v, -(2**62)), 2**62) for v in r], dtype=np.int64)
-              for r in region)
+    lo, hi = _faces(region, dim)
     dtype = np.int32 if checks.arrays_fit_int32(starts, ends) else np.int64
     result = raster.clip_lines(np.ascontiguousarray(starts, dtype=np.int64),
                                np.ascontiguousarray(ends, dtype=np.int64), lo, hi, m, dim,

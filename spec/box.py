@@ -38,6 +38,9 @@ def as_box(box: object, shape: object, dim: int) -> Box | None:
     """
     if box is not None and shape is not None:
         raise ValueError("give box or shape, not both")
+    if (type(shape) is tuple and len(shape) == dim
+            and all(type(s) is int and s >= 0 for s in shape)):
+        return (0,) * dim, shape  # the common call, already valid
     if shape is not None:
         hi = _coordinates(shape, "shape", dim)
         for k, s in enumerate(hi):

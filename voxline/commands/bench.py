@@ -63,6 +63,14 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="add a peer: rust = the line_drawing crate's Bresenham3d on "
                         "pyramid x=120, built with cargo (skipped with a note without it)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    parser.add_argument("--grids", action="store_true",
+                        help="instead: rays into a grid (rasterize, lines + np.add.at, "
+                        "skimage line_nd) and the cost of clipping (voxline/bench/grids.py); "
+                        "--plot draws rays rasterized into a slice")
+    parser.add_argument("--rays", type=int, default=1_000_000, metavar="M",
+                        help="--grids: random rays (default 1000000)")
+    parser.add_argument("--grid", type=int, default=256, metavar="N",
+                        help="--grids: the grid is N^3 (default 256)")
 
 
 #: Bounds of the count options: what a run can hold in memory and finish (the random
@@ -163,6 +171,13 @@ def _write_record(bench: BenchRun, path: Path) -> None:
 
 def run(args: argparse.Namespace) -> int:
     _check(args)
+    if args.grids:
+        if not 1 <= args.rays <= 10**8 or not 1 <= args.grid <= 2048:
+            raise UsageError(f"--rays must be in 1..10**8 and --grid in 1..2048, got "
+                             f"{args.rays} and {args.grid}")
+        from voxline.bench.grids import command
+
+        return command(args)
     from voxline.bench import report, suite, targets
     from voxline.bench.timing import Progress
 
