@@ -5,7 +5,8 @@ instructions a kernel executes is not. For each kernel, a fresh Python process
 builds the pyramid workload and makes one ``workload`` call on it under
 callgrind with ``--toggle-collect='*workload*'``: only instructions executed
 inside the C module's ``workload`` functions (and what they call: the kernel,
-the range checks, the checksum) are counted, so Python's start-up, the imports
+the copy and range checks of the batch) are counted, timed the paper's way (no
+checksum: ``checksum=False``), so Python's start-up, the imports
 and the workload construction are left out, and two runs give the same count.
 Counts are of instructions executed (``Ir``), not cycles: they ignore cache
 misses and instruction-level parallelism, so they explain time ratios rather
@@ -35,7 +36,7 @@ from voxline.bench.workloads import pyramid_chunks
 from voxline.fast import _native
 x, kernel, ties = int(sys.argv[1]), sys.argv[2], sys.argv[3]
 for chunk in pyramid_chunks(x, 1 << 24):
-    _native.workload(kernel, chunk.starts, chunk.ends, ties)
+    _native.workload(kernel, chunk.starts, chunk.ends, ties, checksum=False)
 """
 
 
