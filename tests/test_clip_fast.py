@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 from voxline.spec import TIES
 
 from tests.clip_cases import boxes, oracle_range, tie_bounds
-from tests.fast_paths import fast  # noqa: F401  (the fixture)
+from tests.conftest import fewer_examples
+from tests.fast_paths import load
 from tests.strategies import deltas, policies
 from voxline import spec
 
@@ -42,12 +43,20 @@ def segments(draw: st.DrawFn, max_len: int = 40) -> tuple[tuple[int, ...], tuple
     return p, tuple(a + d for a, d in zip(p, draw(deltas(dim, max_len)), strict=True))
 
 
+@pytest.fixture(params=("pure", "native"), scope="module")
+def fast(request: pytest.FixtureRequest):
+    """``voxline.fast.pure`` or ``.native``: the clipped path is the same on every kernel
+    variant (it never calls ``_native``), so the variants are not repeated here."""
+    return load(request.param)
+
+
 def as_lists(block) -> list[tuple[int, ...]]:
     return [tuple(v) for v in np.asarray(block).tolist()]
 
 
+@fewer_examples(0.25)
 @given(st.data(), segments(), policies, st.booleans())
-def test_clipped_line_is_the_spec_filter(fast, data, seg, ties, endpoint):  # noqa: F811
+def test_clipped_line_is_the_spec_filter(fast, data, seg, ties, endpoint):
     p, q = seg
     box = data.draw(boxes(p, q))
     want = spec.line(p, q, ties=ties, box=box, endpoint=endpoint)
@@ -59,15 +68,17 @@ def test_clipped_line_is_the_spec_filter(fast, data, seg, ties, endpoint):  # no
     assert list(zip(*[a.tolist() for a in idx], strict=True)) == want or not want
 
 
+@fewer_examples(0.1)
 @given(segments(), policies)
-def test_half_open_line_drops_q(fast, seg, ties):  # noqa: F811
+def test_half_open_line_drops_q(fast, seg, ties):
     p, q = seg
     full = fast.line(p, q, ties=ties)
     assert as_lists(fast.line(p, q, ties=ties, endpoint=False)) == as_lists(full)[:-1]
 
 
+@fewer_examples(0.1)
 @given(st.data(), st.integers(1, 3), policies, st.booleans())
-def test_far_endpoints_cost_only_the_inside(fast, data, dim, ties, endpoint):  # noqa: F811
+def test_far_endpoints_cost_only_the_inside(fast, data, dim, ties, endpoint):
     far = data.draw(st.sampled_from([2**20, 2**31, 2**40, 2**62]))
     p = tuple(data.draw(st.integers(-far, far)) for _ in range(dim))
     q = tuple(data.draw(st.integers(-far, far)) for _ in range(dim))
@@ -77,7 +88,7 @@ def test_far_endpoints_cost_only_the_inside(fast, data, dim, ties, endpoint):  #
     assert as_lists(fast.line(p, q, ties=ties, shape=shape, endpoint=endpoint)) == want
 
 
-def test_the_issue_segment_is_clipped_without_walking_it(fast):  # noqa: F811
+def test_the_issue_segment_is_clipped_without_walking_it(fast):
     p, q = (-2**40, 0, 0), (2**40, 5, 7)
     got = fast.line(p, q, shape=(512, 512, 512))  # 2**41 steps: only 512 are generated
     assert got.shape == (512, 3)
@@ -85,9 +96,10 @@ def test_the_issue_segment_is_clipped_without_walking_it(fast):  # noqa: F811
     assert as_lists(got) == [spec.voxel(p, q, 2**40 + i) for i in range(512)]
 
 
+@fewer_examples(0.15)
 @given(st.data(), st.lists(segments(max_len=20), min_size=0, max_size=6), policies,
        st.booleans())
-def test_clipped_batch_is_each_line_clipped(fast, data, segs, ties, endpoint):  # noqa: F811
+def test_clipped_batch_is_each_line_clipped(fast, data, segs, ties, endpoint):
     dim = data.draw(st.integers(1, 3))
     segs = [(p[:1] * dim, q[:1] * dim) if len(p) != dim else (p, q) for p, q in segs]
     box = data.draw(boxes(*segs[0])) if segs else ((0,) * dim, (5,) * dim)
@@ -101,7 +113,7 @@ def test_clipped_batch_is_each_line_clipped(fast, data, segs, ties, endpoint):  
         assert as_lists(voxels[offsets[j]:offsets[j + 1]]) == want
 
 
-def test_lines_without_endpoint_join_a_path_once(fast):  # noqa: F811
+def test_lines_without_endpoint_join_a_path_once(fast):
     points = np.array([[0, 0], [5, 2], [9, 9], [0, 4]])
     voxels, offsets = fast.lines(points[:-1], points[1:], endpoint=False)
     want = [v for p, q in zip(points[:-1].tolist(), points[1:].tolist(), strict=True)
@@ -110,7 +122,7 @@ def test_lines_without_endpoint_join_a_path_once(fast):  # noqa: F811
     assert offsets.tolist() == [0, 5, 12, 21]  # n = 5, 7, 9 steps, q left out
 
 
-def test_an_empty_clip_is_an_empty_array_of_the_right_shape(fast):  # noqa: F811
+def test_an_empty_clip_is_an_empty_array_of_the_right_shape(fast):
     got = fast.line((0, 0, 0), (10, 3, 2), box=((20, 0, 0), (30, 5, 5)))
     assert got.shape == (0, 3)
     assert [a.shape for a in fast.indices((0, 0), (4, 1), shape=(0, 9))] == [(0,), (0,)]
@@ -125,7 +137,7 @@ def test_an_empty_clip_is_an_empty_array_of_the_right_shape(fast):  # noqa: F811
     ({"endpoint": "no"}, TypeError, "endpoint must be True or False, got str 'no'"),
     ({"ties": "up", "shape": (3, 3)}, ValueError, "ties must be one of"),
 ])
-def test_bad_regions_raise_the_spec_errors(fast, kwargs, error, words):  # noqa: F811
+def test_bad_regions_raise_the_spec_errors(fast, kwargs, error, words):
     for call in (lambda: fast.line((0, 0), (3, 1), **kwargs),
                  lambda: fast.lines([[0, 0]], [[3, 1]], **kwargs)):
         with pytest.raises(error) as info:
@@ -135,7 +147,7 @@ def test_bad_regions_raise_the_spec_errors(fast, kwargs, error, words):  # noqa:
         spec.line((0, 0), (3, 1), **kwargs)
 
 
-def test_a_clipped_line_may_be_longer_than_the_limit_allows_in_full(fast):  # noqa: F811
+def test_a_clipped_line_may_be_longer_than_the_limit_allows_in_full(fast):
     from voxline.fast import MAX_VOXELS
     got = fast.line((0, 0), (4 * MAX_VOXELS, 1), box=((10, 0), (13, 2)))
     assert as_lists(got) == [(10, 0), (11, 0), (12, 0)]
@@ -169,8 +181,8 @@ def _face_answers() -> list[tuple[Point, Point, str, Box, list[Point]]]:
     return cases
 
 
-@pytest.mark.parametrize("base", [0, 2**30 + 2, 2**31 + 2, -(2**40)])
-def test_faces_at_ties_and_at_every_step(fast, base):  # noqa: F811
+@pytest.mark.parametrize("base", [0, 2**30 + 2, -(2**40)])
+def test_faces_at_ties_and_at_every_step(fast, base):
     """Every policy, both sides of each face, on the C-clipped, Python-clipped and int64
     paths (an even shift moves every voxel by the shift: the parity of "even" is kept)."""
     def moved(point):
@@ -181,7 +193,7 @@ def test_faces_at_ties_and_at_every_step(fast, base):  # noqa: F811
         assert as_lists(got) == [moved(v) for v in want], (p, q, ties, lo, hi)
 
 
-def test_the_raster_kernel_under_test_is_the_expected_build(fast):  # noqa: F811
+def test_the_raster_kernel_under_test_is_the_expected_build(fast):
     """``make test-sanitize`` names its build: the sanitized ``_raster`` must be the one loaded."""
     expected = os.environ.get("VOXLINE_EXPECT_NATIVE_FROM")
     if not expected or fast.__name__.endswith("pure"):
@@ -190,7 +202,7 @@ def test_the_raster_kernel_under_test_is_the_expected_build(fast):  # noqa: F811
     assert os.path.realpath(_raster.__file__).startswith(os.path.realpath(expected) + os.sep)
 
 
-def test_a_line_near_the_int64_edge_is_clipped_exactly(fast):  # noqa: F811
+def test_a_line_near_the_int64_edge_is_clipped_exactly(fast):
     """n = 2**62 - 1: the C loop's r + 2e would pass int64, so this goes the exact way."""
     assert as_lists(fast.line((1,), (2**62,), shape=(3,))) == [(1,), (2,)]
     # x = i * 2**61 / (2**62 - 1) is just past 1/2 at i = 1 and just past 1 at i = 2

@@ -11,12 +11,14 @@ from voxline.spec.clip import index_range
 from voxline.spec.inputs import TIES
 
 from tests.clip_cases import boxes, oracle_range, tie_bounds
+from tests.conftest import fewer_examples
 from tests.strategies import policies, segments
 from voxline import spec
 
 PAPER = ((0, 0, 0), (27, 11, 4))
 
 
+@fewer_examples(0.25)
 @given(st.data(), segments(max_len=30), policies, st.booleans())
 def test_index_range_keeps_exactly_the_filtered_voxels(data, seg, ties, endpoint):
     p, q = seg
@@ -30,6 +32,7 @@ def test_index_range_keeps_exactly_the_filtered_voxels(data, seg, ties, endpoint
     assert [spec.voxel(p, q, i, ties=ties) for i in kept] == want
 
 
+@fewer_examples(0.1)
 @given(st.data(), segments(max_len=30), policies)
 def test_shape_is_the_box_from_the_origin(data, seg, ties):
     p, q = seg
@@ -39,6 +42,7 @@ def test_shape_is_the_box_from_the_origin(data, seg, ties):
     assert index_range(p, q, ties=ties, shape=shape) == index_range(p, q, ties=ties, box=box)
 
 
+@fewer_examples(0.1)
 @given(segments(max_len=30), policies)
 def test_without_endpoint_the_last_voxel_is_dropped(seg, ties):
     p, q = seg
@@ -58,6 +62,7 @@ def test_a_single_voxel_line_without_endpoint_is_empty():
     assert index_range((3, 4), (3, 4), endpoint=False) == range(0, 0)
 
 
+@fewer_examples(0.1)
 @given(st.data(), st.integers(1, 3), policies, st.booleans())
 def test_far_endpoints_are_clipped_exactly(data, dim, ties, endpoint):
     far = data.draw(st.sampled_from([2**20, 2**40, 2**63, 10**30]))

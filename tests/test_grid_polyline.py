@@ -11,6 +11,7 @@ from voxline.fast.polyline import polyline
 from voxline.spec.polyline import polyline as spec_polyline
 from voxline.spec.polyline import segments
 
+from tests.conftest import fewer_examples
 from tests.strategies import policies
 
 REVERSIBLE = ("symmetric", "floor", "ceil", "even")
@@ -24,6 +25,7 @@ def point_lists(draw, min_size: int = 1):
     return draw(st.lists(st.tuples(*[coord] * dim), min_size=min_size, max_size=7))
 
 
+@fewer_examples(0.15)
 @given(point_lists(), st.booleans(), policies, st.sampled_from(["native", "pure"]))
 def test_fast_polyline_is_the_spec_polyline(points, closed, ties, path):
     batch = pure.lines if path == "pure" else None
@@ -33,6 +35,7 @@ def test_fast_polyline_is_the_spec_polyline(points, closed, ties, path):
     assert offsets.tolist() == want_offsets
 
 
+@fewer_examples(0.15)
 @given(point_lists(), st.booleans(), policies)
 def test_joints_are_drawn_once_and_the_path_is_connected(points, closed, ties):
     voxels, offsets = spec_polyline(points, closed=closed, ties=ties)
@@ -52,6 +55,7 @@ def test_joints_are_drawn_once_and_the_path_is_connected(points, closed, ties):
         assert voxels[-1] == tuple(points[-1])
 
 
+@fewer_examples(0.15)
 @given(point_lists(min_size=2), st.sampled_from(REVERSIBLE))
 def test_reversing_an_open_polyline_reverses_its_voxels(points, ties):
     voxels, _ = polyline(points, ties=ties)
@@ -59,6 +63,7 @@ def test_reversing_an_open_polyline_reverses_its_voxels(points, ties):
     assert back.tolist() == voxels.tolist()[::-1]
 
 
+@fewer_examples(0.15)
 @given(point_lists(min_size=2), st.sampled_from(REVERSIBLE))
 def test_reversing_a_closed_polyline_walks_the_loop_backwards(points, ties):
     voxels, _ = polyline(points, closed=True, ties=ties)

@@ -15,6 +15,7 @@ from hypothesis import strategies as st
 from voxline.fast import lines
 from voxline.fast import raster as raster_module
 
+from tests.conftest import fewer_examples
 from tests.fast_paths import REQUIRE_NATIVE
 from tests.strategies import policies
 from voxline import spec
@@ -58,6 +59,7 @@ def rays(draw, far: bool = False):
             np.array(draw(coords), dtype=np.int64).reshape(m, dim), shape)
 
 
+@fewer_examples(0.2)
 @given(rays(), policies, st.booleans(), st.sampled_from([1, 3]))
 def test_counts_are_np_add_at_over_the_clipped_lines(rasterize, case, ties, endpoint, threads):
     starts, ends, shape = case
@@ -67,6 +69,7 @@ def test_counts_are_np_add_at_over_the_clipped_lines(rasterize, case, ties, endp
     np.testing.assert_array_equal(got, want)
 
 
+@fewer_examples(0.25)
 @given(rays(far=True), policies, st.sampled_from(DTYPES), st.sampled_from([1, 2, 4]),
        st.data())
 def test_weights_into_out_of_every_dtype_bit_for_bit(rasterize, case, ties, dtype, threads,

@@ -1,9 +1,10 @@
 """The picture of ``voxline bench --grids --plot``: a fan of rays rasterized into a volume.
 
-A point source outside a 128^3 grid sends rays to every voxel of the far
-face's grid of detector cells (a cone-beam projector's rays), each counted
-once per voxel it crosses by :func:`voxline.rasterize`; the figure shows the
-middle slice and one ray's voxels from :func:`voxline.line` with ``shape=``.
+A point source outside a 128^3 grid sends rays to a square of detector cells
+beyond the far face (a cone-beam projector's rays), each counted once per voxel
+it crosses by :func:`voxline.rasterize`; the figure shows the middle slice
+(the rays of the detector row in that plane, denser toward the source) and
+one ray's voxels from :func:`voxline.line` with ``shape=``.
 Needs matplotlib (the ``bench`` extra); written through
 :func:`voxline.files.write_atomic_with`.
 """
@@ -20,10 +21,11 @@ from voxline.files import write_atomic_with
 SIZE = 128
 
 
-def fan(detectors: int = 64) -> tuple[np.ndarray, np.ndarray]:
-    """Rays from a source behind the ``x = -SIZE`` plane to a ``detectors``^2 grid on x = 2*SIZE."""
+def fan(pitch: int = 4) -> tuple[np.ndarray, np.ndarray]:
+    """Rays from a source on the plane ``x = -SIZE`` to a square of detector cells (every
+    ``pitch``-th integer, the middle one included) on ``x = 2 * SIZE``."""
     source = np.array([-SIZE, SIZE // 2, SIZE // 2])
-    cells = np.linspace(-SIZE // 2, SIZE + SIZE // 2, detectors).round().astype(np.int64)
+    cells = np.arange(SIZE // 2 - SIZE, 2 * SIZE - SIZE // 2 + 1, pitch, dtype=np.int64)
     yy, zz = np.meshgrid(cells, cells, indexing="ij")
     ends = np.stack([np.full(yy.size, 2 * SIZE), yy.ravel(), zz.ravel()], axis=1)
     return np.broadcast_to(source, ends.shape).copy(), ends
