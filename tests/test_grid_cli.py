@@ -37,3 +37,10 @@ def test_bad_clipping_options_are_one_line_and_exit_2(extra, words, capsys):
     assert main(["line", *PAPER, *extra]) == 2
     err = capsys.readouterr().err
     assert words in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_far_segment_clipped_by_the_spec_prints_only_the_kept_voxels(capsys):
+    far = ["-1099511627776", "0", "0", "1099511627776", "5", "7"]  # 2**41 steps
+    assert main(["line", *far, "--shape", "512", "512", "512", "--format", "json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    assert len(got) == 512 and got[:2] == [[0, 2, 3], [1, 3, 4]]  # x = 0 is the middle step

@@ -8,7 +8,8 @@ import sys
 
 from voxline.commands import UsageError
 from voxline.implementations import Implementation, available
-from voxline.spec import TIES
+from voxline.spec import TIES, voxel
+from voxline.spec.clip import index_range
 
 NAME = "line"
 HELP = "print the voxels of the line from p to q (the first half of the integers is p)"
@@ -85,6 +86,9 @@ def _clipped(impl: Implementation, p: list[int], q: list[int], args: argparse.Na
     if impl.name not in CLIPPING:
         raise UsageError(f"--shape and --no-endpoint need --impl {', '.join(CLIPPING)}, "
                          f"got {impl.name!r}")
+    if impl.name == "spec":  # the kept steps in O(D), then the definition's voxels
+        kept = index_range(p, q, ties=args.ties, shape=args.shape, endpoint=args.endpoint)
+        return [voxel(p, q, i, ties=args.ties) for i in kept]
     result = impl.load()(p, q, ties=args.ties, shape=args.shape, endpoint=args.endpoint)
     rows = result.tolist() if hasattr(result, "tolist") else result
     return [tuple(int(c) for c in v) for v in rows]
