@@ -11,14 +11,14 @@ from hypothesis import strategies as st
 from tests.strategies import segments
 from voxline import spec
 from voxline.cli import main
-from voxline.conformance import geometry, oracle
+from voxline.conformance import geometry, oracle, ties
 from voxline.conformance.checker import Check, Options
 from voxline.conformance.targets import own_target
 from voxline.implementations import available
 
 #: the project's implementations that claim every policy (all must be importable here)
 CONFORMING = ("spec", "reference", "fast", "fast-pure")
-QUICK = Options(examples=25, cube=1)
+QUICK = Options(examples=25, cube=1, tie_sizes=ties.Sizes(8, 2, 4))
 
 
 @given(segments(), st.sampled_from(spec.TIES))

@@ -1,7 +1,10 @@
 """Untrusted targets: crashes, hangs, garbage and short answers are reported, never fatal.
 
 Each bad target is a small program written into a temporary folder. Every
-test also checks that no child (nor grandchild) outlives the check.
+test also checks that no child (nor grandchild) outlives the check. A failure
+does not end the check: the program is restarted and the check goes on until
+the --budget of time lost to failures runs out; a target that never answered
+is an error (exit 2), one that failed some requests does not conform (exit 1).
 """
 
 from __future__ import annotations
@@ -54,7 +57,7 @@ def alive(pid: int) -> bool:
 
 def run_check(target: str, tmp_path: Path, capsys, *extra: str):
     report = tmp_path / "report.json"
-    status = main(["check", target, "--mode", "vectors", "--timeout", "10",
+    status = main(["check", target, "--mode", "vectors", "--timeout", "10", "--budget", "3",
                    "--json", str(report), *extra])
     assert not process._LIVE, "a child process was left running"
     return status, capsys.readouterr().out, json.loads(report.read_text())
@@ -71,16 +74,24 @@ def script(tmp_path: Path, name: str, body: str) -> str:
     ("exits", "exited with status 3"),
     ("garbage", "printed garbage: token 1 is 'hello'"),
     ("odd_count", "printed 2 integers, not a multiple of the dimension 3"),
-    ("twice", "printed output nobody asked for"),
     ("flood", "without ending the line"),
-    ("declines", "declined ('overflow') a request inside the int64 range"),
+    ("declines", "declined ('overflow') a request inside the domain int64"),
 ])
-def test_a_broken_program_is_an_error_with_its_request(name, says, tmp_path, capsys):
+def test_a_program_that_never_answers_is_an_error_with_its_requests(name, says, tmp_path,
+                                                                    capsys):
     status, text, report = run_check(script(tmp_path, name, PROGRAMS[name]), tmp_path, capsys)
     assert status == 2 and report["verdict"] == "error"
     assert says in report["errors"][0]["message"]
+    assert report["cases"]["failed"] > 3  # restarted after each failure, not stopped at 3
     assert "p" in report["errors"][0] and "q" in report["errors"][0]
-    assert "ERROR: the target failed" in text and says in text
+    assert "ERROR: the target never answered" in text and says in text
+
+
+def test_extra_output_is_a_failure_of_a_target_that_also_answers(tmp_path, capsys):
+    status, text, report = run_check(script(tmp_path, "twice", PROGRAMS["twice"]), tmp_path,
+                                     capsys)
+    assert status == 1 and report["verdict"] == "nonconforming"
+    assert "printed output nobody asked for" in report["errors"][0]["message"]
 
 
 def test_the_stderr_of_a_crashed_program_is_quoted(tmp_path, capsys):
@@ -105,7 +116,8 @@ def test_a_hanging_program_times_out_and_leaves_no_process(tmp_path, capsys):
     assert time.monotonic() - start < 30
     assert status == 2
     assert all("did not answer within 1 s" in e["message"] for e in report["errors"])
-    assert len(report["errors"]) == 3  # restarted after each failure, then stopped
+    assert report["cases"]["failed"] >= 3  # restarted after each failure
+    assert "budget" in report["stopped"]  # then stopped by the --budget
     pids = [int(pid) for f in tmp_path.glob("pids-*") for pid in f.read_text().split()]
     assert len(pids) >= 2  # (a very slow start may be killed before it writes its pids)
     deadline = time.monotonic() + 5
@@ -117,6 +129,7 @@ def test_a_hanging_program_times_out_and_leaves_no_process(tmp_path, capsys):
 def test_a_missing_program_cannot_be_run(tmp_path, capsys):
     status, _, report = run_check("cmd:/nonexistent/line-program", tmp_path, capsys)
     assert status == 2 and "cannot start" in report["errors"][0]["message"]
+    assert report["verdict"] == "error"
 
 
 def test_python_targets_failures_are_reported(tmp_path, capsys):
@@ -181,6 +194,7 @@ def test_a_library_writing_past_its_capacity_is_caught(bad_lib, tmp_path, capsys
 def test_a_missing_symbol_cannot_be_run(bad_lib, tmp_path, capsys):
     status, _, report = run_check(f"lib:{bad_lib}:nosuch", tmp_path, capsys)
     assert status == 2 and "cannot load nosuch" in report["errors"][0]["message"]
+    assert report["verdict"] == "error"
 
 
 def _checker_with_a_hanging_target(tmp_path: Path) -> tuple[subprocess.Popen, list[int]]:

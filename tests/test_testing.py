@@ -50,31 +50,34 @@ def test_segments_reach_midpoint_ties_and_huge_coordinates():
 
 @pytest.mark.parametrize("ties", spec.TIES)
 def test_a_conforming_function_passes(ties):
-    assert_conforms(lambda p, q: reference.line(p, q, ties=ties), ties=ties, examples=30)
+    assert_conforms(lambda p, q: reference.line(p, q, ties=ties), ties=ties, examples=30,
+                    tie_search=16)
 
 
 def test_two_dimensional_functions_can_be_checked():
-    assert_conforms(spec.line, dim=2, examples=30)
+    assert_conforms(spec.line, dim=2, examples=30, tie_search=16)
 
 
 def test_a_wrong_policy_fails_with_the_minimal_counterexample():
     with pytest.raises(AssertionError) as failure:
-        assert_conforms(lambda p, q: spec.line(p, q, ties="start"), examples=50)
+        assert_conforms(lambda p, q: spec.line(p, q, ties="start"), examples=50, tie_search=16)
     message = str(failure.value)
-    assert "minimal counterexample for ties=symmetric" in message
+    assert "smallest counterexample found for ties=symmetric" in message
     assert " n 2 " in message and "first differing index 1" in message
 
 
 def test_the_float_line_fails_past_2_to_the_53():
     with pytest.raises(AssertionError, match="DOES NOT CONFORM to even") as failure:
-        assert_conforms(float_line(), ties="even", examples=50)
+        assert_conforms(float_line(), ties="even", examples=50, tie_search=16)
     assert "nearest: no" in str(failure.value)
 
 
 def test_the_float_line_rounds_ties_to_even_so_it_fails_symmetric_on_small_lines():
     with pytest.raises(AssertionError) as failure:
-        assert_conforms(float_line(), ties="symmetric", examples=50, max_coord=2**40)
-    counterexample = str(failure.value).split("minimal counterexample")[1].split("nearest:")[0]
+        assert_conforms(float_line(), ties="symmetric", examples=50, max_coord=2**40,
+                        tie_search=16)
+    message = str(failure.value)
+    counterexample = message.split("smallest counterexample found")[1].split("nearest:")[0]
     assert " n 2 " in counterexample and "9007199254" not in counterexample
 
 
@@ -83,11 +86,11 @@ def test_an_exception_in_the_function_is_an_assertion_naming_it():
         raise ZeroDivisionError("n is zero")
 
     with pytest.raises(AssertionError, match="raised ZeroDivisionError: n is zero"):
-        assert_conforms(broken, examples=5)
+        assert_conforms(broken, examples=5, tie_search=16)
 
 
 def test_a_bad_policy_is_rejected_like_the_spec_rejects_it():
-    with pytest.raises(ValueError, match="ties must be one of"):
+    with pytest.raises(ValueError, match="ties must be auto, one of"):
         assert_conforms(spec.line, ties="nearest")
 
 
@@ -124,12 +127,13 @@ def test_the_module_docstring_example_holds():
 def test_a_function_returning_floats_is_refused_even_when_they_are_integral():
     with pytest.raises(AssertionError, match="voxel 0 is not a sequence of integers"):
         assert_conforms(lambda p, q: [[float(c) for c in v] for v in spec.line(p, q)],
-                        examples=5)
+                        examples=5, tie_search=16)
 
 
 def test_numpy_arrays_are_accepted():
     np = pytest.importorskip("numpy")
-    assert_conforms(lambda p, q: np.array(reference.line(p, q), dtype=object), examples=20)
+    assert_conforms(lambda p, q: np.array(reference.line(p, q), dtype=object), examples=20,
+                    tie_search=16)
 
 
 def test_a_generator_failing_midway_is_reported_not_raised():
@@ -138,4 +142,4 @@ def test_a_generator_failing_midway_is_reported_not_raised():
         raise RuntimeError("lost my place")
 
     with pytest.raises(AssertionError, match="raised RuntimeError: lost my place"):
-        assert_conforms(half_a_line, examples=5)
+        assert_conforms(half_a_line, examples=5, tie_search=16)

@@ -1,35 +1,57 @@
 """``voxline check TARGET``: does an implementation compute the spec's line, under which policy?
 
 Exit status: 0 when the target conforms to the requested policy (with
-``--ties auto``: to at least one), 1 when it does not, 2 for a usage error or a
-target that could not be run (crash, hang, garbage). ``voxline check --own``
-prints one table for the project's own implementations; its exit status is 1
-if one that claims to conform does not (the paper's printed algorithm claims
-nothing and never fails the run).
+``--ties auto``: to at least one) on every request sent inside the domain;
+1 when it does not, including when any request inside the domain failed
+(crash, exception, hang, garbage, decline); 2 for a usage error, or a target
+that cannot be started or never answers. The status does not depend on
+stdout: a closed pipe does not turn a verdict into success, and ``--json`` /
+``--junit`` are written first. 128 + N when stopped by signal N (130 for
+Ctrl-C), after every process the target started is gone.
+
+``voxline check --own`` prints one table for the project's own
+implementations; its exit status is 1 if one that claims to conform does not
+(the paper's printed algorithm claims nothing and never fails the run).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
 import re
 import signal
 import sys
 import threading
-from pathlib import Path
+from collections.abc import Iterator
 from typing import Any
 
-from voxline.commands import UsageError
+from voxline.commands import Terminated, UsageError
 from voxline.spec import TIES
 
 NAME = "check"
-HELP = ("check an implementation against the spec (vectors, fuzzing, exhaustive): "
+HELP = ("check an implementation against the spec (vectors, ties, fuzzing, exhaustive): "
         "TARGET is python:MODULE:FUNCTION, cmd:'PROGRAM ARGS', lib:PATH.so:SYMBOL or a "
         "project implementation (spec, reference, fast, fast-pure, paper)")
-MODE_CHOICES = ("vectors", "fuzz", "exhaustive", "all")
 EXIT = {"conforms": 0, "nonconforming": 1, "error": 2}
 #: the exhaustive cube of --own (kept small so the table takes seconds; --cube widens it)
 OWN_CUBE = {2: 2, 3: 1}
+
+
+class _Once(argparse.Action):
+    """Store the value; giving the option twice is an error, not a silent override."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        seen = getattr(namespace, "_given", set())
+        if self.dest in seen:
+            parser.error(f"{option_string} given twice (use one {option_string} with a "
+                         "comma-separated list)" if self.dest == "mode" else
+                         f"{option_string} given twice")  # not a silent override
+        seen.add(self.dest)
+        namespace._given = seen
+        setattr(namespace, self.dest, values)
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -37,117 +59,212 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="the implementation under test (see above)")
     parser.add_argument("--own", action="store_true",
                         help="check every project implementation importable here; one table")
-    parser.add_argument("--ties", default="auto", metavar="POLICY|auto",
-                        help=f"the policy to check: {', '.join(TIES)}, or auto (default): "
-                        "find every policy the target matches")
+    parser.add_argument("--ties", default="auto", action=_Once, metavar="POLICY|auto",
+                        help=f"the policy to check: {', '.join(TIES)}; POLICY@smaller or "
+                        "POLICY@driving (that policy drawn from the smaller endpoint / the "
+                        "lower end of the driving axis); or auto (default): find every "
+                        "policy the target matches")
     parser.add_argument("--dim", default="3", metavar="2|3",
                         help="dimension of the segments (default 3)")
-    parser.add_argument("--mode", default="all", metavar="MODE",
-                        help="vectors, fuzz, exhaustive or all (default: all, in that order)")
+    parser.add_argument("--mode", default="all", action=_Once, metavar="MODE[,MODE...]",
+                        help="vectors, ties, fuzz, exhaustive, or a comma-separated list "
+                        "of them, or all (default: all, in that order)")
+    parser.add_argument("--domain", default="int64", metavar="DOMAIN",
+                        help="the requests sent: int32, int53, int64 (default), any, an "
+                        "integer or 2**K: the largest |coordinate| and |difference| of any "
+                        "request, in every mode; the verdict holds for this domain only")
     parser.add_argument("--max-coord", default="2**64", metavar="INT",
-                        help="largest |coordinate| the fuzzer draws (an integer or 2**K; "
-                        "default 2**64)")
+                        help="largest |coordinate| the fuzzer draws, within the domain "
+                        "(an integer or 2**K; default 2**64)")
     parser.add_argument("--examples", default="200", metavar="N",
-                        help="fuzz examples per policy before shrinking (default 200)")
+                        help="fuzz examples per round before shrinking (default 200)")
     parser.add_argument("--timeout", default="5", metavar="SECONDS",
                         help="per-request timeout for child-process targets (default 5)")
+    parser.add_argument("--budget", default="30", metavar="SECONDS",
+                        help="seconds lost to failing requests (hangs, restarts) after "
+                        "which the check stops asking (default 30)")
     parser.add_argument("--cube", default=None, metavar="R",
                         help="exhaustive mode checks every segment in [-R, R]^D "
                         "(default R = 2 in 3D, 4 in 2D; with --own 1 and 2)")
-    parser.add_argument("--json", type=Path, default=None, metavar="FILE",
-                        help="also write the report as JSON to FILE")
+    parser.add_argument("--json", default=None, metavar="FILE",
+                        help="also write the report as JSON to FILE (atomically)")
+    parser.add_argument("--junit", default=None, metavar="FILE",
+                        help="also write a JUnit XML report to FILE: one test case per "
+                        "policy and per property")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress lines on stderr")
 
 
-def _integer(text: str, option: str, low: int) -> int:
-    match = re.fullmatch(r"\s*(\d+)\s*(?:\*\*\s*(\d+)\s*)?", text)
+def _integer(text: str, option: str, low: int, high: int | None = None) -> int:
+    match = re.fullmatch(r"\s*(\d{1,30})\s*(?:\*\*\s*(\d{1,5})\s*)?", text)
     if match is None or (match[2] is not None and int(match[2]) > 4096):
-        raise UsageError(f"{option} must be an integer (or 2**K), got {text!r}")
+        shown = text if len(text) <= 40 else text[:40] + "..."
+        raise UsageError(f"{option} must be an integer (or 2**K, K <= 4096), got {shown!r}")
     value = int(match[1]) ** int(match[2]) if match[2] is not None else int(match[1])
     if value < low:
         raise UsageError(f"{option} must be at least {low}, got {value}")
+    if high is not None and value > high:
+        raise UsageError(f"{option} must be at most {high}, got {text.strip()!r}")
     return value
 
 
-def _seconds(text: str) -> float:
+def _seconds(text: str, option: str) -> float:
     try:
         value = float(text)
     except ValueError:
         value = -1.0
     if not 0 < value <= 3600:
-        raise UsageError(f"--timeout must be a number of seconds in (0, 3600], got {text!r}")
+        raise UsageError(f"{option} must be a number of seconds in (0, 3600], got {text!r}")
     return value
+
+
+def _modes(text: str) -> tuple[str, ...]:
+    from voxline.conformance.checker import MODES
+
+    if text.strip() == "all":
+        return MODES
+    names = [m.strip() for m in text.split(",")]
+    bad = [m for m in names if m not in MODES]
+    if bad or not names:
+        raise UsageError(f"--mode must be all or a comma-separated list of {', '.join(MODES)}, "
+                         f"got {text!r}")
+    if len(set(names)) != len(names):
+        raise UsageError(f"--mode names a mode twice: {text!r}")
+    return tuple(m for m in MODES if m in names)
 
 
 def options_from(args: argparse.Namespace) -> Any:
     """The checker's :class:`~voxline.conformance.checker.Options` from the arguments."""
-    from voxline.conformance.checker import MODES, Options
+    from voxline.conformance import policies
+    from voxline.conformance import ties as tie_search
+    from voxline.conformance.checker import MAX_CUBE, Options
+    from voxline.conformance.domain import parse_domain
 
-    if args.ties != "auto" and args.ties not in TIES:
-        raise UsageError(f"--ties must be auto or one of {', '.join(TIES)}, got {args.ties!r}")
+    ties = args.ties
+    if ties != "auto":
+        try:
+            ties = policies.parse(ties)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
     if args.dim not in ("2", "3"):
         raise UsageError(f"--dim must be 2 or 3, got {args.dim!r}")
-    if args.mode not in MODE_CHOICES:
-        raise UsageError(f"--mode must be one of {', '.join(MODE_CHOICES)}, got {args.mode!r}")
+    try:
+        domain = parse_domain(args.domain)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     return Options(
-        ties=args.ties, dim=int(args.dim),
-        modes=MODES if args.mode == "all" else (args.mode,),
+        ties=ties, dim=int(args.dim), modes=_modes(args.mode),
         max_coord=_integer(args.max_coord, "--max-coord", 1),
         examples=_integer(args.examples, "--examples", 1),
-        timeout=_seconds(args.timeout),
-        cube=_integer(args.cube, "--cube", 0) if args.cube is not None else (
+        timeout=_seconds(args.timeout, "--timeout"),
+        budget=_seconds(args.budget, "--budget"),
+        cube=_integer(args.cube, "--cube", 0, MAX_CUBE) if args.cube is not None else (
             OWN_CUBE[int(args.dim)] if args.own else None),
         progress=not args.quiet,
+        domain=domain,
+        tie_sizes=tie_search.OWN_SIZES if args.own else tie_search.DEFAULT_SIZES,
     )
 
 
-def _write_json(path: Path | None, data: Any) -> None:
-    if path is None:
-        return
+def _outputs(args: argparse.Namespace) -> dict[str, Any]:
+    """The report files, checked before any work (one line, exit 2, if not writable)."""
+    from voxline.files import writable_target
+
+    found = {}
+    for option, value in (("--json", args.json), ("--junit", args.junit)):
+        if value is not None:
+            found[option] = writable_target(value, option=option)
+    return found
+
+
+def _write(outputs: dict[str, Any], json_data: Any, junit_text: Any) -> None:
+    from voxline.files import write_atomic
+
+    if "--json" in outputs:
+        write_atomic(outputs["--json"], json.dumps(json_data, indent=1) + "\n")
+    if "--junit" in outputs:
+        write_atomic(outputs["--junit"], junit_text())
+
+
+def _print(text: str) -> None:
+    """Print the report; a closed stdout loses the text, never the exit status."""
     try:
-        path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
-    except OSError as exc:
-        raise UsageError(f"--json: cannot write {path}: {exc.strerror}") from None
+        print(text, flush=True)
+    except BrokenPipeError:
+        with contextlib.suppress(OSError):  # so the interpreter's final flush is silent
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 def run_one(args: argparse.Namespace) -> int:
-    from voxline.conformance import report
+    from voxline.conformance import junit, report
     from voxline.conformance.checker import Check
     from voxline.conformance.targets import TargetUnavailable, parse_target
 
     options = options_from(args)
+    outputs = _outputs(args)
     try:
         target = parse_target(args.target, dim=options.dim, timeout=options.timeout)
         check = Check(target, options)
     except (TargetUnavailable, ValueError) as exc:
         raise UsageError(str(exc)) from None
     result = check.run()
-    print(report.text(result))
-    _write_json(args.json, report.as_json(result))
+    _write(outputs, report.as_json(result), lambda: junit.document([result]))
+    _print(report.text(result))
     return EXIT[result.verdict]
 
 
 def run_own(args: argparse.Namespace) -> int:
-    from voxline.conformance import report
+    from voxline.conformance import junit, report
     from voxline.conformance.checker import Check
     from voxline.conformance.targets import own_target
     from voxline.implementations import available
 
     options = options_from(args)
+    outputs = _outputs(args)
     impls = available()
     results = [Check(own_target(name), options).run() for name in impls]
-    print(report.table(results))
-    _write_json(args.json, [report.as_json(r) for r in results])
+    _write(outputs, [report.as_json(r) for r in results], lambda: junit.document(results))
+    _print(report.table(results))
     broken = [r.target for r in results
               if impls[r.target].conforming and r.matching != list(impls[r.target].policies)]
     if broken:
-        print(f"DIFFER from the spec: {', '.join(broken)}", file=sys.stderr)
+        with contextlib.suppress(BrokenPipeError):
+            print(f"DIFFER from the spec: {', '.join(broken)}", file=sys.stderr)
     return 1 if broken else 0
 
 
-def _exit_on_sigterm(signum: int, frame: object) -> None:
-    raise SystemExit(128 + signum)  # unwinds, so the targets' processes are killed
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+
+@contextlib.contextmanager
+def _stop_on_signals() -> Iterator[None]:
+    """While checking, a stop signal asks the checks to stop (and raises
+    :class:`~voxline.conformance.checker.Stopped`, an ``Exception``, so a
+    hypothesis search unwinds without wrapping it); once the targets are
+    closed it becomes ``Terminated`` or ``KeyboardInterrupt``."""
+    from voxline.conformance import checker
+
+    def handler(signum: int, frame: object) -> None:
+        first = not checker.stop_requested()
+        checker.request_stop(signum)
+        if first:
+            raise checker.Stopped(signum)
+
+    checker.clear_stop()
+    previous = {s: signal.signal(s, handler) for s in STOP_SIGNALS}
+    try:
+        yield
+    except BaseException:
+        signum = checker.stop_requested()
+        if not signum:
+            raise
+        if signum == signal.SIGINT:
+            raise KeyboardInterrupt from None
+        raise Terminated(signum) from None
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+        checker.clear_stop()
 
 
 def run(args: argparse.Namespace) -> int:
@@ -155,8 +272,5 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("give exactly one of TARGET or --own")
     if threading.current_thread() is not threading.main_thread():  # no signals there
         return run_own(args) if args.own else run_one(args)
-    previous = signal.signal(signal.SIGTERM, _exit_on_sigterm)
-    try:
+    with _stop_on_signals():
         return run_own(args) if args.own else run_one(args)
-    finally:
-        signal.signal(signal.SIGTERM, previous)

@@ -1,12 +1,20 @@
-"""Judge a target against the spec: the vectors, fuzz and exhaustive drivers, and the verdict.
+"""Judge a target against the spec: the vectors, tie, fuzz and cube drivers, and the verdict.
 
 A :class:`Check` asks the target for lines (each request once: answers are
 cached, so the modes and the policies share them), compares every answer with
-the spec's line under every policy in scope, and keeps for each policy the
-smallest counterexample seen (fewest bits in its largest coordinate, then
-fewest voxels). It also records what the answers show (nearest-voxel,
-endpoints, 26-connected, reversal-invariant, centrally symmetric) and every
-target failure with the request that caused it. It stops asking after :data:`MAX_ERRORS` failures.
+the line of every policy in scope (the spec's six and, for a target that is
+not policy-aware, each of them after ordering the endpoints: see
+:mod:`.policies`), and keeps for each policy the smallest counterexample seen,
+ranked by magnitude first (largest ``|coordinate|``, then fewest voxels). It
+also records what the answers show (nearest-voxel, endpoints, 26-connected,
+reversal-invariant, centrally symmetric, their lengths) and every failure of
+the target (crash, exception, hang, garbage) with the request that caused it.
+
+Only requests inside the domain (:mod:`.domain`) are sent. A failure is a
+failing case, never the end of the check: it is counted, the smallest is kept,
+a dead child is restarted and the check goes on. Only time lost to failures
+(hangs, restarts) is budgeted: past ``Options.budget`` seconds the check stops
+asking and says so.
 """
 
 from __future__ import annotations
@@ -15,21 +23,51 @@ import itertools
 import sys
 import time
 from collections import Counter
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from voxline.conformance import geometry, oracle, vectors
-from voxline.conformance.flags import in_int64
-from voxline.conformance.protocol import DECLINED
+from voxline.conformance import geometry, policies
+from voxline.conformance import ties as tie_search
+from voxline.conformance.domain import DEFAULT, Domain
+from voxline.conformance.protocol import ANY_DIGITS, DECLINED
 from voxline.conformance.targets import Answer, Target, TargetError, TargetUnavailable
 
 Point = tuple[int, ...]
 Line = list[Point]
-MODES = ("vectors", "fuzz", "exhaustive")
+MODES = ("vectors", "ties", "fuzz", "exhaustive")
 #: the half-width of the exhaustive cube [-R, R]^D, by dimension
 DEFAULT_CUBE = {2: 4, 3: 2}
-MAX_ERRORS = 3
+#: the largest --cube accepted (the cube is built lazily; this only bounds the numbers)
+MAX_CUBE = 2**20
+#: failures kept with their message (the smallest one is kept as well)
+KEPT_FAILURES = 5
+#: requests asked at once (child targets compute them while the checker judges)
+BATCH = 256
 ERROR = "error"  # the cached answer of a request that failed
+
+
+class Stopped(Exception):  # noqa: N818 - a request to stop, not an error
+    """The check was asked to stop (a signal): raised from inside any mode."""
+
+
+#: the signal that asked the running checks to stop (0: none)
+_STOP = {"signum": 0}
+
+
+def request_stop(signum: int) -> None:
+    """Ask every running check to stop at its next request (from a signal handler)."""
+    _STOP["signum"] = signum
+
+
+def stop_requested() -> int:
+    """The signal that asked the checks to stop, or 0."""
+    return _STOP["signum"]
+
+
+def clear_stop() -> None:
+    """Forget a stop request (before a new run)."""
+    _STOP["signum"] = 0
 
 
 @dataclass(frozen=True)
@@ -45,11 +83,27 @@ class Options:
     cube: int | None = None
     max_length: int = 100
     progress: bool = False
+    domain: Domain = DEFAULT
+    #: seconds lost to failing requests (hangs, restarts) before the check stops asking
+    budget: float = 30.0
+    #: how far the tie search goes
+    tie_sizes: tie_search.Sizes = tie_search.DEFAULT_SIZES
+
+
+def magnitude(p: Point, q: Point) -> int:
+    """The largest ``|coordinate|`` of the request."""
+    return max(abs(c) for c in (*p, *q))
+
+
+def _size(p: Point, q: Point) -> tuple[Any, ...]:
+    """Smaller is simpler: smaller magnitude, then fewer voxels, then smaller values."""
+    coords = [abs(c) for c in (*p, *q)]
+    return max(coords), geometry.steps(p, q), sum(coords), p, q
 
 
 @dataclass(frozen=True)
 class Mismatch:
-    """A request where the target's line is not the spec's line under ``ties``."""
+    """A request where the target's line is not the line of policy ``ties``."""
 
     ties: str
     p: Point
@@ -59,14 +113,8 @@ class Mismatch:
     index: int
 
     def size(self) -> tuple[Any, ...]:
-        """Smaller is simpler: fewer voxels, then smaller coordinates."""
+        """Smaller is simpler (see :func:`_size`)."""
         return _size(self.p, self.q)
-
-
-def _size(p: Point, q: Point) -> tuple[Any, ...]:
-    """Smaller is simpler: coordinates of fewer bits, then fewer voxels, then smaller values."""
-    coords = [abs(c) for c in (*p, *q)]
-    return max(coords).bit_length(), geometry.steps(p, q), max(coords), sum(coords), p, q
 
 
 @dataclass(frozen=True)
@@ -103,7 +151,7 @@ class Property:
 
 @dataclass(frozen=True)
 class Failure:
-    """The target failed on this request (crash, hang, garbage, exception)."""
+    """The target failed on this request (crash, hang, garbage, exception, decline)."""
 
     p: Point
     q: Point
@@ -115,7 +163,7 @@ PROPERTIES = ("endpoints included", "26-connected", "reversal-invariant", "centr
 
 @dataclass
 class Result:
-    """Everything a check found; :mod:`.report` turns it into text or JSON."""
+    """Everything a check found; :mod:`.report` turns it into text, JSON or JUnit."""
 
     target: str
     options: Options
@@ -128,22 +176,45 @@ class Result:
     nearest: Property = field(default_factory=Property)
     properties: dict[str, Property] = field(
         default_factory=lambda: {name: Property() for name in PROPERTIES})
+    #: the first failures, then the smallest one (at most KEPT_FAILURES + 1)
     errors: list[Failure] = field(default_factory=list)
-    declined: int = 0
+    failed: int = 0
+    smallest_failure: Failure | None = None
+    answered: int = 0
+    #: answers whose length is not n + 1, and those among them that are 6-connected walks
+    wrong_length: int = 0
+    axis_steps: int = 0
+    outside: int = 0
     cases: Counter[str] = field(default_factory=Counter)
     notes: list[str] = field(default_factory=list)
+    stopped: str = ""
+    unavailable: str = ""
     seconds: float = 0.0
 
     @property
     def matching(self) -> list[str]:
-        """The policies in scope that every compared answer matched."""
+        """The policies in scope that every compared answer matched (none if one failed).
+
+        A variant (``start (from the smaller endpoint)``) is listed only when
+        its plain policy does not match as well.
+        """
+        if self.failed or self.unavailable:
+            return []
+        return _without_redundant(self.answers_match)
+
+    @property
+    def answers_match(self) -> list[str]:
+        """The policies every answer matched, failures aside."""
         return [t for t in self.scope if self.mismatches[t] is None and self.compared[t]]
 
     @property
     def verdict(self) -> str:
-        """``error``, ``conforms`` or ``nonconforming``, as the issue defines them."""
-        if self.errors:
+        """``error`` (the target could not be run or never answered), ``conforms`` or
+        ``nonconforming``."""
+        if self.unavailable or (self.failed and not self.answered):
             return "error"
+        if self.failed:
+            return "nonconforming"
         if self.options.ties == "auto":
             return "conforms" if self.matching else "nonconforming"
         return "conforms" if self.options.ties in self.matching else "nonconforming"
@@ -158,6 +229,39 @@ class Result:
         found = [m for m in self.mismatches.values() if m is not None]
         return min(found, key=Mismatch.size) if found else None
 
+    @property
+    def different_object(self) -> str | None:
+        """What the answers are when most have the wrong length (not lines at all)."""
+        if not self.answered or 2 * self.wrong_length <= self.answered:
+            return None
+        counted = f"lengths differ on {self.wrong_length} of {self.answered} requests"
+        if 10 * self.axis_steps >= 9 * self.wrong_length:
+            walk = "4-connected" if self.options.dim == 2 else "6-connected"
+            lines = "8-connected" if self.options.dim == 2 else "26-connected"
+            return f"answers are {walk} traversals, not {lines} lines: {counted}"
+        return f"answers are not nearest-voxel lines of n + 1 voxels: {counted}"
+
+    def breaks(self) -> tuple[str, int, int] | None:
+        """(policy, K, magnitude): the policy that held longest held for every request
+        with ``|coordinate| < 2**K``; its first failure was at ``magnitude``."""
+        failure = magnitude(self.smallest_failure.p, self.smallest_failure.q) if (
+            self.smallest_failure) else None
+        best: tuple[str, int, int] | None = None
+        for t in self.scope:
+            m = self.mismatches[t]
+            first = [v for v in (failure, m and magnitude(m.p, m.q)) if v is not None]
+            if not first or not self.compared[t]:
+                continue
+            low = min(first)
+            if low >= 8 and (best is None or low > best[2]):
+                best = (t, low.bit_length() - 1, low)
+        return best
+
+
+def _without_redundant(names: list[str]) -> list[str]:
+    plain = {n for n in names if n not in policies.VARIANTS}
+    return [n for n in names if n in plain or policies.VARIANTS[n][0] not in plain]
+
 
 class Check:
     """One run of the checker on one target; :meth:`run` returns the :class:`Result`."""
@@ -166,74 +270,125 @@ class Check:
         self.target = target
         self.options = options
         if options.ties == "auto":
-            scope = target.policies
-        elif options.ties in target.policies:
+            scope = target.policies + (() if target.policy_aware else policies.all_variants())
+        elif options.ties in target.policies or (
+                options.ties in policies.VARIANTS and not target.policy_aware):
             scope = (options.ties,)
         else:
             raise ValueError(f"{target.label} does not support ties={options.ties!r}; "
                              f"it supports {', '.join(target.policies)}")
+        self.domain = options.domain
+        if target.int64_only and (self.domain.bound is None or self.domain.bound > 2**63 - 1):
+            self.domain = Domain("int64", 2**63 - 1)
+        if hasattr(target, "max_digits") and options.domain.bound is None:
+            target.max_digits = ANY_DIGITS
         self.result = Result(target.label, options, scope, dict.fromkeys(scope),
                              policy_aware=target.policy_aware)
+        if self.domain is not options.domain:
+            self.result.notes.append("lib: targets take int64 coordinates: domain int64")
         self._answers: dict[tuple[Point, Point, str | None], Answer | str] = {}
         self._outcomes: dict[tuple[Point, Point], dict[str, bool | None]] = {}
+        #: the size of each policy's smallest counterexample so far
+        self._best: dict[str, tuple[Any, ...]] = {}
+        self._lost = 0.0
+        self._mode = ""
         self._stopped = False
+        self._last_progress = time.monotonic()
 
     # -- asking the target -------------------------------------------------------------
     def _fail(self, p: Point, q: Point, message: str) -> None:
-        self.result.errors.append(Failure(p, q, message))
-        if len(self.result.errors) >= MAX_ERRORS:
-            self._stopped = True
+        r = self.result
+        found = Failure(p, q, message)
+        r.failed += 1
+        if r.smallest_failure is None or _size(p, q) < _size(r.smallest_failure.p,
+                                                              r.smallest_failure.q):
+            r.smallest_failure = found
+        if len(r.errors) < KEPT_FAILURES:
+            r.errors.append(found)
 
-    def _ask(self, p: Point, q: Point, ties: str) -> Answer | str:
-        if self._stopped:
-            return ERROR
-        if self.target.int64_only and not in_int64(p, q):
-            self.result.declined += 1
-            return DECLINED
-        try:
-            answer = self.target.line(p, q, ties)
-        except TargetError as exc:
-            self._fail(p, q, str(exc))
-            return ERROR
-        except TargetUnavailable as exc:
-            self._fail(p, q, f"the target cannot be run: {exc}")
-            self._stopped = True
+    def _judge(self, p: Point, q: Point, answer: Answer | TargetError) -> Answer | str:
+        if isinstance(answer, TargetError):
+            self._fail(p, q, str(answer))
             return ERROR
         if answer is DECLINED:
-            if in_int64(p, q):
-                self._fail(p, q, "declined ('overflow') a request inside the int64 range")
-                return ERROR
-            self.result.declined += 1
+            self._fail(p, q, "declined ('overflow') a request inside the domain "
+                       f"{self.domain.name}")
+            return ERROR
+        self.result.answered += 1
         return answer
+
+    def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str) -> list[Answer | str]:
+        """The target's answers to ``requests`` under ``ties``, failures judged.
+
+        After a failure the time lost is counted against the budget before
+        the next request; past it, the rest are not asked (and not counted).
+        """
+        judged: list[Answer | str] = []
+        while len(judged) < len(requests):
+            if stop_requested():
+                raise Stopped(stop_requested())
+            if self._stopped:
+                return judged + [ERROR] * (len(requests) - len(judged))
+            rest = requests[len(judged):]
+            start, failed = time.monotonic(), self.result.failed
+            try:
+                raw = self.target.lines(rest, ties)
+            except TargetUnavailable as exc:
+                if not self.result.answered:
+                    self.result.unavailable = str(exc)
+                p, q = rest[0]
+                self._fail(p, q, f"the target cannot be run: {exc}")
+                self._stop("the target could not be (re)started")
+                continue
+            judged.extend(self._judge(p, q, a) for (p, q), a in zip(rest, raw, strict=False))
+            if self.result.failed > failed:
+                self._lost += time.monotonic() - start
+                if self._lost > self.options.budget:
+                    self._stop(f"{self._lost:.0f} s lost to failing requests (hangs, "
+                               f"restarts) passed the budget of {self.options.budget:g} s "
+                               "(--budget)")
+        return judged
+
+    def _stop(self, why: str) -> None:
+        if not self._stopped:
+            self._stopped = True
+            self.result.stopped = why
 
     def answer(self, p: Point, q: Point, ties: str, expected: dict[str, Line]) -> Answer | str:
         """The target's (cached) answer; what it shows is recorded on first sight."""
         key = (p, q, ties if self.target.policy_aware else None)
         if key not in self._answers:
-            self._answers[key] = got = self._ask(p, q, ties)
-            if isinstance(got, list):
-                self._inspect(p, q, key[2], got, expected)
+            self._store(key, self._fetch([(p, q)], ties)[0], expected)
         return self._answers[key]
+
+    def _store(self, key: tuple[Point, Point, str | None], got: Answer | str,
+               expected: dict[str, Line]) -> None:
+        self._answers[key] = got
+        if isinstance(got, list):
+            self._inspect(key[0], key[1], key[2], got, expected)
 
     def _inspect(self, p: Point, q: Point, ties: str | None, got: Line,
                  expected: dict[str, Line]) -> None:
         """Record whether ``got`` is nearest and, for the properties, what it shows.
 
-        A line equal to the spec's under some policy is nearest by the
-        definition, so only the others are measured. The properties of a
-        policy-aware target are those of its lines under the first policy in scope.
+        A line equal to the line of some policy is nearest by the definition,
+        so only the others are measured. The properties of a policy-aware
+        target are those of its lines under the first policy in scope.
         """
         r = self.result
 
         def at(index: int, line: Line = got) -> Violation:
             return Violation(p, q, index, line, ties)
 
+        if len(got) != geometry.steps(p, q) + 1:
+            r.wrong_length += 1
+            r.axis_steps += geometry.not_6_connected(got) is None
         if any(got == line for line in expected.values()):
             r.nearest.see(None, at)
         else:
             r.nearest.see(geometry.far_from_segment(p, q, got), at)
-        if ties is not None and ties != r.scope[0]:
-            return
+        if (ties is not None and ties != r.scope[0]) or self._mode == "ties":
+            return  # (the tie search is too large to measure the properties on)
         r.properties["endpoints included"].see(geometry.missing_endpoint(p, q, got), at)
         r.properties["26-connected"].see(geometry.not_26_connected(got), at)
         r.properties["centrally symmetric"].see(geometry.not_centrally_symmetric(p, q, got), at)
@@ -241,94 +396,213 @@ class Check:
         if isinstance(back, list) and p != q:
             r.properties["reversal-invariant"].see(geometry.not_reversal_of(got, back), at)
 
-    # -- judging one segment -----------------------------------------------------------
+    # -- judging segments --------------------------------------------------------------
+    def _wanted(self, p: Point, q: Point) -> bool:
+        if (p, q) in self._outcomes:
+            return False
+        if not self.domain.contains(p, q):
+            self.result.outside += 1
+            return False
+        return True
+
     def evaluate(self, p: Point, q: Point, mode: str,
                  expected: dict[str, Line] | None = None) -> dict[str, bool | None]:
         """Per policy in scope: True (matches), False (differs), None (no answer)."""
         if (p, q) in self._outcomes:
             return self._outcomes[(p, q)]
-        scope = self.result.scope
-        want = expected if expected is not None else oracle.expected_lines(p, q, scope)
+        if not self._wanted(p, q):
+            return {}
+        self._mode = mode
+        return self._judge_segment(p, q, mode, expected)
+
+    def evaluate_many(self, segments: Iterable[tuple[Point, Point]], mode: str,
+                      given: dict[tuple[Point, Point], dict[str, Line]] | None = None) -> None:
+        """:meth:`evaluate` every segment, asking the target in batches."""
+        self._mode = mode
+        batch: list[tuple[Point, Point]] = []
+        for segment in segments:
+            if self._stopped:
+                return
+            if self._wanted(*segment) and segment not in batch:
+                batch.append(segment)
+            if len(batch) >= BATCH:
+                self._evaluate_batch(batch, mode, given)
+                batch = []
+        if batch:
+            self._evaluate_batch(batch, mode, given)
+
+    def _evaluate_batch(self, batch: list[tuple[Point, Point]], mode: str,
+                        given: dict[tuple[Point, Point], dict[str, Line]] | None) -> None:
+        names = (None,) if not self.target.policy_aware else self.result.scope
+        wants = {s: self._expected(*s, given) for s in batch}
+        for ties_ in names:
+            todo = [s for s in batch if (*s, ties_) not in self._answers]
+            if not todo:
+                continue
+            answers = self._fetch(todo, ties_ or self.result.scope[0])
+            for (p, q), got in zip(todo, answers, strict=True):
+                self._store((p, q, ties_), got, wants[(p, q)])
+        for p, q in batch:
+            self._judge_segment(p, q, mode, wants[(p, q)])
+        self._progress(mode)
+
+    def _expected(self, p: Point, q: Point,
+                  given: dict[tuple[Point, Point], dict[str, Line]] | None) -> dict[str, Line]:
+        known = given.get((p, q)) if given else None
+        if known is not None and all(t in known for t in self.result.scope):
+            return known
+        return policies.expected(p, q, self.result.scope)
+
+    def _judge_segment(self, p: Point, q: Point, mode: str,
+                       expected: dict[str, Line] | None) -> dict[str, bool | None]:
+        r = self.result
+        want = expected if expected is not None and all(t in expected for t in r.scope) else (
+            policies.expected(p, q, r.scope))
         outcome: dict[str, bool | None] = {}
-        for t in scope:
-            got = self.answer(p, q, t, want)
+        size = None
+        shared = None if self.target.policy_aware else self.answer(p, q, r.scope[0], want)
+        for t in r.scope:
+            got = shared if shared is not None else self.answer(p, q, t, want)
             if not isinstance(got, list):
                 outcome[t] = None
                 continue
-            self.result.compared[t] += 1
-            index = geometry.first_difference(want[t], got)
-            outcome[t] = index is None
-            if index is not None:
-                self.result.differing[t] += 1
-                self._keep(Mismatch(t, p, q, want[t], got, index))
+            r.compared[t] += 1
+            outcome[t] = matches = got == want[t]
+            if matches:
+                continue
+            r.differing[t] += 1
+            size = size or _size(p, q)
+            if t not in self._best or size < self._best[t]:
+                self._best[t] = size
+                index = geometry.first_difference(want[t], got)
+                r.mismatches[t] = Mismatch(t, p, q, want[t], got, index or 0)
         self._outcomes[(p, q)] = outcome
-        self.result.cases[mode] += 1
+        r.cases[mode] += 1
         return outcome
-
-    def _keep(self, found: Mismatch) -> None:
-        best = self.result.mismatches[found.ties]
-        if best is None or found.size() < best.size():
-            self.result.mismatches[found.ties] = found
 
     # -- the modes ---------------------------------------------------------------------
     def _say(self, text: str) -> None:
         if self.options.progress:
             print(f"voxline check: {self.target.label}: {text}", file=sys.stderr, flush=True)
 
+    def _progress(self, mode: str) -> None:
+        now = time.monotonic()
+        if now - self._last_progress >= 5.0:
+            self._last_progress = now
+            self._say(f"{mode}: {self.result.cases[mode]} segments so far, "
+                      f"{self.result.failed} failed requests")
+
     def run_vectors(self) -> None:
-        """Every valid vector of the dimension, each segment asked once."""
+        """Every valid vector of the dimension inside the domain, each segment asked once."""
+        from voxline.conformance import vectors
+
         grouped: dict[tuple[Point, Point], dict[str, Line]] = {}
-        for ties, test in vectors.valid_tests(self.options.dim):
+        for ties_, test in vectors.valid_tests(self.options.dim):
             key = (tuple(test["p"]), tuple(test["q"]))
-            grouped.setdefault(key, {})[ties] = [tuple(v) for v in test["voxels"]]
+            grouped.setdefault(key, {})[ties_] = [tuple(v) for v in test["voxels"]]
         self._say(f"vectors: {len(grouped)} segments")
-        for (p, q), expected in grouped.items():
-            self.evaluate(p, q, "vectors", expected)
+        self.evaluate_many(grouped, "vectors", grouped)
+
+    def run_ties(self) -> None:
+        """Every line shape with a tie up to a size, in every octant (:mod:`.ties`)."""
+        z = self.options.tie_sizes
+        top = z.max_2d if self.options.dim == 2 else z.max_3d
+        self._say(f"ties: every tie shape up to n = {top}"
+                  f"{f' (planar up to {z.max_2d})' if self.options.dim == 3 else ''}, every "
+                  f"octant, from the origin (and 3 offsets up to n = {z.max_offset_n})")
+        self.evaluate_many(self._tie_requests(), "ties")
+
+    def _tie_requests(self) -> Iterator[tuple[Point, Point]]:
+        """The tie search, ended early once it cannot find anything smaller.
+
+        Requests come in increasing ``n`` and their magnitude is at least
+        ``n - SMALL_OFFSET``, so once every policy in scope has a counterexample
+        and ``n`` passes the largest of their magnitudes by that much, no later
+        request can be a smaller counterexample (nor move where it breaks).
+        """
+        r = self.result
+        for p, q in tie_search.requests(self.options.dim, self.options.tie_sizes):
+            if all(r.mismatches[t] for t in r.scope):
+                worst = max(magnitude(m.p, m.q) for m in r.mismatches.values() if m)
+                if geometry.steps(p, q) > worst + tie_search.SMALL_OFFSET:
+                    r.notes.append(f"ties: ended at n = {geometry.steps(p, q)}: every policy "
+                                   "already had a smaller counterexample")
+                    return
+            yield p, q
+
+    def _unrefuted(self) -> list[str]:
+        return [t for t in self.result.scope if self.result.mismatches[t] is None]
 
     def run_fuzz(self) -> None:
-        """Hypothesis search per policy; a failure is shrunk to a minimal segment."""
+        """Hypothesis search for a segment that refutes a policy still standing.
+
+        One search per round, until every policy in scope is refuted or a
+        search of ``examples`` segments finds nothing; each hit is shrunk.
+        """
         try:
-            from voxline import testing
+            from voxline.conformance import fuzz
         except ImportError:
             self.result.notes.append(
                 "fuzz skipped: it needs hypothesis (pip install 'voxline[test]')")
             return
         o = self.options
-        self._say(f"fuzz: up to {o.examples} segments for each of "
-                  f"{len(self.result.scope)} policies")
-        for t in self.result.scope:
-            if self._stopped:
-                break
-            testing.minimal_failure(
-                lambda s, t=t: self.evaluate(s[0], s[1], "fuzz").get(t) is False,
-                dim=o.dim, max_coord=o.max_coord, max_length=o.max_length,
-                examples=o.examples,
-            )
+        max_coord = self.domain.clip(o.max_coord)
+        length = min(o.max_length, max_coord)
+        self._say(f"fuzz: up to {o.examples} segments per round, |coordinate| <= {max_coord}")
+        rounds = 0
+        while self._unrefuted() and not self._stopped and rounds < len(self.result.scope):
+            standing = self._unrefuted()
+            rounds += 1
 
-    def run_exhaustive(self) -> None:
-        """Every segment with both endpoints in the cube ``[-R, R]^D``."""
+            def refutes(s: tuple[Point, Point], standing: list[str] = standing) -> bool:
+                outcome = self.evaluate(s[0], s[1], "fuzz")
+                return any(outcome.get(t) is False for t in standing)
+
+            if fuzz.minimal_failure(refutes, dim=o.dim, max_coord=max_coord,
+                                    max_length=length, examples=o.examples) is None:
+                break
+
+    def _cube(self) -> tuple[int, Iterator[tuple[Point, Point]]]:
         radius = self.options.cube if self.options.cube is not None else (
             DEFAULT_CUBE.get(self.options.dim, 1))
-        points = list(itertools.product(range(-radius, radius + 1), repeat=self.options.dim))
-        self._say(f"exhaustive: {len(points) ** 2} segments in [-{radius}, {radius}]^"
-                  f"{self.options.dim}")
-        for p in points:
-            for q in points:
-                if self._stopped:
-                    return
-                self.evaluate(p, q, "exhaustive")
+        side = range(-radius, radius + 1)
+        dim = self.options.dim
+
+        def pairs() -> Iterator[tuple[Point, Point]]:
+            for p in itertools.product(side, repeat=dim):
+                for q in itertools.product(side, repeat=dim):
+                    yield p, q
+        return radius, pairs()
+
+    def run_exhaustive(self) -> None:
+        """Every segment with both endpoints in the cube ``[-R, R]^D`` (built lazily)."""
+        radius, pairs = self._cube()
+        count = (2 * radius + 1) ** (2 * self.options.dim)
+        self._say(f"exhaustive: {count} segments in [-{radius}, {radius}]^{self.options.dim}")
+        self.evaluate_many(pairs, "exhaustive")
 
     def run(self) -> Result:
-        """Run the modes in order (vectors, fuzz, exhaustive), then release the target."""
+        """Run the modes in order (vectors, ties, fuzz, exhaustive), then release the target.
+
+        Raises :class:`Stopped` when a signal asked the check to stop (after
+        the target's processes are gone).
+        """
         start = time.perf_counter()
         try:
             for mode in MODES:
                 if mode in self.options.modes and not self._stopped:
                     getattr(self, f"run_{mode}")()
+        except BaseException:
+            if stop_requested():
+                raise Stopped(stop_requested()) from None
+            raise
         finally:
             self.target.close()
             self.result.seconds = time.perf_counter() - start
-        if self._stopped:
-            self.result.notes.append(f"stopped asking after {len(self.result.errors)} "
-                                     "target failures")
+        if stop_requested():
+            raise Stopped(stop_requested())
+        if self.result.outside:
+            self.result.notes.append(f"{self.result.outside} requests outside the domain "
+                                     f"{self.domain.name} were not sent")
         return self.result
+

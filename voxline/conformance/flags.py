@@ -1,8 +1,9 @@
 """The flags of the test vectors: what makes a segment hard, decided from ``(p, q)`` alone.
 
-Every flag but ``Octant`` is computed here from the endpoints, so a vector's
-flags are true by construction; ``Octant`` marks the systematic sweep over every
-sign and axis order. :data:`NOTES` is what the vector files say each flag means.
+Every flag but ``Octant`` and ``FloatTrap`` is computed here from the
+endpoints, so a vector's flags are true by construction; ``Octant`` marks the
+systematic sweep over every sign and axis order, ``FloatTrap`` the segments
+found by :mod:`.floattrap`. :data:`NOTES` is what the vector files say each flag means.
 """
 
 from __future__ import annotations
@@ -35,6 +36,10 @@ NOTES: dict[str, str] = {
     "BeyondInt64": "some coordinate outside the signed 64-bit range: an implementation "
     "limited to int64 may decline these (see voxline check)",
     "Negative": "every coordinate of p and q is negative",
+    "FloatTrap": "|coordinate| <= 100, and a usual float formulation of the line (linspace, "
+    "a+(b-a)*(i/n), in float64 or float32, rounded half to even or as floor(x+0.5)) rounds "
+    "some tie to the other side than the exact value does (found by search: "
+    "voxline.conformance.floattrap)",
 }
 
 

@@ -60,8 +60,21 @@ def not_26_connected(voxels: Sequence[Point]) -> int | None:
     return None
 
 
+def not_6_connected(voxels: Sequence[Point]) -> int | None:
+    """The first ``i`` such that voxels ``i`` and ``i + 1`` are not face neighbours
+    (differ by 1 in exactly one coordinate): a 6-connected (4-connected in 2D) walk."""
+    for i in range(len(voxels) - 1):
+        if sorted(abs(x - y) for x, y in zip(voxels[i], voxels[i + 1], strict=True))[-2:] != [
+                0, 1]:
+            return i
+    return None
+
+
 def not_centrally_symmetric(p: Point, q: Point, voxels: Sequence[Point]) -> int | None:
-    """The first ``i`` with ``V(i) + V(m - i) != p + q`` (``m`` the last index)."""
+    """The first ``i`` with ``V(i) + V(m - i) != p + q`` (``m`` the last index); 0 for
+    an empty line."""
+    if not voxels:
+        return 0
     last = len(voxels) - 1
     target = tuple(a + b for a, b in zip(p, q, strict=True))
     for i in range(len(voxels) // 2 + 1):

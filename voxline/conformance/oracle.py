@@ -2,8 +2,8 @@
 
 The checker compares each received line with up to six expected lines (one per
 policy). Calling ``spec.line`` six times costs six times its ``Fraction``
-arithmetic; here ``c_k(i) = (n * p_k + i * d_k) / n`` is kept as an integer
-numerator over ``n``, rounded once, and only a tie asks the spec's own
+arithmetic; here ``c_k(i) = (n * p_k + i * d_k) / n`` is rounded half up in
+integers for every step at once, and only a tie step asks the spec's own
 :func:`~voxline.spec.line.tie_goes_down` per policy. The result is
 ``{t: spec.line(p, q, ties=t) for t in policies}``; ``tests/test_check.py``
 holds it to that on every octant, every policy and huge coordinates.
@@ -14,19 +14,28 @@ from __future__ import annotations
 from collections.abc import Iterable
 from functools import lru_cache
 
-from voxline.spec.inputs import TIES, Point, as_points, chebyshev_length
+from voxline.spec.inputs import TIES, Point, as_points
 from voxline.spec.line import tie_goes_down
 
 Line = list[Point]
 
 
-def _round_all(a: int, b: int, i: int, n: int, policies: tuple[str, ...]) -> list[int]:
-    """``V_k(i)`` under each policy, for the coordinate running from ``a`` to ``b``."""
-    lower, excess = divmod(n * a + i * (b - a), n)  # c = lower + excess / n, 0 <= excess < n
-    if 2 * excess != n:  # no tie: every policy rounds alike
-        value = lower if 2 * excess < n else lower + 1
-        return [value] * len(policies)
-    return [lower if tie_goes_down(t, i, n, a, b, lower) else lower + 1 for t in policies]
+def _column(a: int, b: int, n: int) -> tuple[list[int], list[int]]:
+    """The coordinate from ``a`` to ``b`` rounded half up at every step, and the tie steps.
+
+    ``V(i) = floor((2 * (n * a + i * d) + n) / (2 * n))`` rounds ``c(i)`` half
+    up; step ``i`` is a tie iff that numerator is a multiple of ``2 * n``.
+    """
+    d2, n2, start = 2 * (b - a), 2 * n, 2 * n * a + n
+    values = [(start + i * d2) // n2 for i in range(n + 1)]
+    ties = [i for i in range(n + 1) if (start + i * d2) % n2 == 0] if _can_tie(b - a, n) else []
+    return values, ties
+
+
+def _can_tie(d: int, n: int) -> bool:
+    """Whether ``d`` moves over ``n`` steps are ever exactly half-way (see :mod:`.ties`)."""
+    e = abs(d)
+    return n % 2 == 0 and e != 0 and (e & -e) < (n & -n)
 
 
 def expected_lines(
@@ -38,18 +47,43 @@ def expected_lines(
     size; validates ``p`` and ``q`` with the spec's input rules. The result is
     cached and shared: do not modify it.
     """
-    return _expected(tuple(p), tuple(q), tuple(policies))
+    p_, q_ = as_points(tuple(p), tuple(q))
+    return _expected(p_, q_, tuple(policies))
 
 
-@lru_cache(maxsize=1 << 16)
+def lines_of(p: Point, q: Point, policies: tuple[str, ...]) -> dict[str, Line]:
+    """:func:`expected_lines` for points already known to be tuples of ``int`` of one
+    dimension (the checker's own requests): no validation."""
+    return _expected(p, q, policies)
+
+
+@lru_cache(maxsize=1 << 14)
 def _expected(p: tuple[int, ...], q: tuple[int, ...], names: tuple[str, ...]) -> dict[str, Line]:
-    p_, q_ = as_points(p, q)
-    n = chebyshev_length(p_, q_)
+    n = max(abs(b - a) for a, b in zip(p, q, strict=True))
     if n == 0:
-        return {t: [p_] for t in names}
-    lines: dict[str, Line] = {t: [] for t in names}
-    for i in range(n + 1):
-        columns = [_round_all(a, b, i, n, names) for a, b in zip(p_, q_, strict=True)]
-        for index, t in enumerate(names):
-            lines[t].append(tuple(col[index] for col in columns))
+        return {t: [p] for t in names}
+    columns = [_column(a, b, n) for a, b in zip(p, q, strict=True)]
+    base = list(zip(*(values for values, _ in columns), strict=True))  # every tie rounded up
+    steps = sorted({i for _, ties in columns for i in ties})
+    if not steps:
+        return dict.fromkeys(names, base)
+    tied = [(k, a, b, set(ties)) for k, ((_, ties), a, b) in
+            enumerate(zip(columns, p, q, strict=True)) if ties]
+    lines: dict[str, Line] = {}
+    shared: dict[tuple[Point, ...], Line] = {}
+    for t in names:
+        patch = []
+        for i in steps:
+            voxel = list(base[i])
+            for k, a, b, at in tied:
+                if i in at and tie_goes_down(t, i, n, a, b, voxel[k] - 1):
+                    voxel[k] -= 1
+            patch.append(tuple(voxel))
+        key = tuple(patch)
+        if key not in shared:
+            line = list(base)
+            for i, voxel in zip(steps, patch, strict=True):
+                line[i] = voxel
+            shared[key] = line
+        lines[t] = shared[key]
     return lines

@@ -1,27 +1,48 @@
 """A child process spoken to one line at a time, with deadlines, that never outlives us.
 
-The child runs in its own session (``start_new_session=True``), so killing its
-process group also kills anything it started. Reads and writes are
-non-blocking and wait with :mod:`selectors` until a deadline, so a child that
-hangs, stops reading, or floods its output cannot hang the checker. Every live
-child is killed at interpreter exit (:mod:`atexit`) if it was not closed before,
-and on Linux the kernel kills it if the checker dies without exiting.
+Guarantees (Linux; see docs/conformance.md for other systems):
+
+- The child runs in its own session (``start_new_session=True``) and carries
+  a private marker in its environment; the checker is a child subreaper
+  (``prctl(PR_SET_CHILD_SUBREAPER)``), so a descendant that escapes with
+  ``setsid``/``setpgid`` and a double fork is re-parented to the checker, not
+  to init. When the child ends (:meth:`Child.close`, after a failure, at exit)
+  every descendant is killed: the child's process group, every process whose
+  parent chain leads to the child, every process carrying the marker, and
+  every new child of the checker that no other live target owns; repeated
+  until none is left, each one reaped.
+- The kernel kills the child (``PR_SET_PDEATHSIG``) if the checker dies
+  without running its exit handlers.
+- Reads and writes are non-blocking and wait with :mod:`selectors` until a
+  deadline, so a child that hangs, stops reading, or floods its output cannot
+  hang the checker. Its stderr is read through a pipe and only the last
+  :data:`STDERR_KEPT` bytes are kept: a child writing stderr at full speed
+  costs neither disk nor memory.
+
+Elsewhere (no ``/proc``, no ``prctl``) only the child's process group is killed.
 """
 
 from __future__ import annotations
 
 import atexit
+import contextlib
 import os
+import secrets
 import selectors
 import signal
 import subprocess
 import sys
-import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from pathlib import Path
 from typing import Any
 
 _LIVE: set[Child] = set()
+#: the bytes of the child's stderr kept for error messages
+STDERR_KEPT = 4096
+#: the environment variable that marks every process started for a target
+MARKER = "VOXLINE_CHECK_TARGET"
+_PROC = Path("/proc")
 
 
 class ChildError(Exception):
@@ -36,20 +57,39 @@ def _kill_all() -> None:
 atexit.register(_kill_all)
 
 
-def _parent_death_signal() -> Any:
-    """On Linux, a function for the child to call before exec: SIGKILL it when we die.
-
-    This covers the one case ``atexit`` cannot: the checker itself killed by a
-    signal it cannot catch. ``prctl`` is looked up here, in the parent, so the
-    child runs no import between fork and exec. None elsewhere.
-    """
+def _linux_prctl() -> Any:
     if not sys.platform.startswith("linux"):
         return None
     import ctypes
 
-    prctl = ctypes.CDLL(None, use_errno=True).prctl
-    pr_set_pdeathsig = 1
-    return lambda: prctl(pr_set_pdeathsig, signal.SIGKILL, 0, 0, 0)
+    try:
+        return ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+
+_PRCTL = _linux_prctl()
+PR_SET_PDEATHSIG, PR_SET_CHILD_SUBREAPER = 1, 36
+_SUBREAPER = {"set": False}
+
+
+def become_subreaper() -> bool:
+    """Make this process a child subreaper (Linux); whether it is one."""
+    if not _SUBREAPER["set"] and _PRCTL is not None:
+        _SUBREAPER["set"] = _PRCTL(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) == 0
+    return _SUBREAPER["set"]
+
+
+def _parent_death_signal() -> Any:
+    """A function for the child to call before exec: SIGKILL it when we die (Linux).
+
+    ``prctl`` is looked up here, in the parent, so the child runs no import
+    between fork and exec. None elsewhere.
+    """
+    if _PRCTL is None:
+        return None
+    prctl = _PRCTL
+    return lambda: prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
 
 
 _PREEXEC = _parent_death_signal()
@@ -66,35 +106,125 @@ def describe_exit(status: int) -> str:
     return f"exited with status {status}"
 
 
+def _processes() -> Iterator[tuple[int, int]]:
+    """(pid, ppid) of every process visible in ``/proc`` (nothing elsewhere)."""
+    try:
+        entries = list(_PROC.iterdir())
+    except OSError:
+        return
+    for entry in entries:
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+        except OSError:
+            continue
+        fields = stat.rsplit(")", 1)[-1].split()
+        if len(fields) > 1 and fields[0] not in ("Z", "X"):
+            yield int(entry.name), int(fields[1])
+
+
+def _marked(pid: int, marker: bytes) -> bool:
+    try:
+        return marker in (_PROC / str(pid) / "environ").read_bytes().split(b"\0")
+    except OSError:
+        return False
+
+
+def _descendants(roots: set[int], table: list[tuple[int, int]]) -> set[int]:
+    children: dict[int, list[int]] = {}
+    for pid, ppid in table:
+        children.setdefault(ppid, []).append(pid)
+    found, todo = set(), list(roots)
+    while todo:
+        for pid in children.get(todo.pop(), []):
+            if pid not in found:
+                found.add(pid)
+                todo.append(pid)
+    return found
+
+
+def _reap(pids: set[int]) -> None:
+    me = os.getpid()
+    for pid in pids:
+        with contextlib.suppress(ChildProcessError, OSError):
+            if _parent_of(pid) == me:
+                os.waitpid(pid, os.WNOHANG)
+
+
+def _parent_of(pid: int) -> int | None:
+    try:
+        return int((_PROC / str(pid) / "stat").read_text().rsplit(")", 1)[-1].split()[1])
+    except (OSError, IndexError, ValueError):
+        return None
+
+
 class Child:
     """One running program: :meth:`exchange` sends a line and returns its answer line."""
 
     def __init__(self, argv: Sequence[str], *, env: dict[str, str] | None = None) -> None:
         self.argv = list(argv)
-        self._stderr = tempfile.TemporaryFile()
+        become_subreaper()
+        self._marker = f"{MARKER}={secrets.token_hex(8)}"
+        environment = dict(os.environ if env is None else env)
+        environment[MARKER] = self._marker.partition("=")[2]
+        self._before = self._own_children()
         try:
             self._proc = subprocess.Popen(
                 self.argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                stderr=self._stderr, start_new_session=True, bufsize=0, env=env,
+                stderr=subprocess.PIPE, start_new_session=True, bufsize=0, env=environment,
                 preexec_fn=_PREEXEC,  # noqa: PLW1509 - one C call; the checker runs no threads
             )
-        except OSError as exc:
-            self._stderr.close()
-            raise ChildError(f"cannot start {self.argv[0]!r}: {exc.strerror or exc}") from None
+        except (OSError, ValueError) as exc:
+            reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+            raise ChildError(f"cannot start {self.argv[0]!r}: {reason}") from None
         _LIVE.add(self)
-        assert self._proc.stdin is not None and self._proc.stdout is not None
+        assert self._proc.stdin and self._proc.stdout and self._proc.stderr
         self._in, self._out = self._proc.stdin.fileno(), self._proc.stdout.fileno()
-        os.set_blocking(self._in, False)
-        os.set_blocking(self._out, False)
+        self._err = self._proc.stderr.fileno()
+        for fd in (self._in, self._out, self._err):
+            os.set_blocking(fd, False)
         self._buffer = bytearray()
+        self._stderr = bytearray()
+        self._selector = selectors.DefaultSelector()
 
+    @staticmethod
+    def _own_children() -> set[int]:
+        me = os.getpid()
+        return {pid for pid, ppid in _processes() if ppid == me}
+
+    # -- waiting ---------------------------------------------------------------------
     def _wait(self, fd: int, event: int, deadline: float) -> bool:
-        remaining = deadline - time.monotonic()
-        if remaining <= 0:
-            return False
-        with selectors.DefaultSelector() as selector:
-            selector.register(fd, event)
-            return bool(selector.select(remaining))
+        """Wait for ``fd`` (reading stderr meanwhile); False at the deadline."""
+        while True:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return False
+            self._selector.register(fd, event)
+            if self._err >= 0:
+                self._selector.register(self._err, selectors.EVENT_READ)
+            try:
+                ready = {key.fd for key, _ in self._selector.select(remaining)}
+            finally:
+                for key in list(self._selector.get_map().values()):
+                    self._selector.unregister(key.fd)
+            if self._err in ready:
+                self._read_stderr()
+            if fd in ready:
+                return True
+
+    def _read_stderr(self) -> None:
+        try:
+            chunk = os.read(self._err, 1 << 16)
+        except BlockingIOError:
+            return
+        except OSError:
+            chunk = b""
+        if not chunk:
+            self._err = -1  # closed: stop watching it
+            return
+        self._stderr += chunk
+        del self._stderr[:-STDERR_KEPT]
 
     def _died(self, doing: str) -> ChildError:
         try:
@@ -107,11 +237,12 @@ class Child:
 
     def stderr_tail(self, limit: int = 300) -> str:
         """The end of what the child wrote to stderr, on one line."""
-        self._stderr.seek(0, os.SEEK_END)
-        size = self._stderr.tell()
-        self._stderr.seek(max(0, size - limit))
-        return " | ".join(self._stderr.read().decode("utf-8", "replace").split("\n")).strip(" |")
+        if self._err >= 0:
+            self._read_stderr()
+        text = bytes(self._stderr[-limit:]).decode("utf-8", "replace")
+        return " | ".join(text.split("\n")).strip(" |")
 
+    # -- talking ---------------------------------------------------------------------
     def _send(self, data: bytes, deadline: float) -> None:
         view = memoryview(data)
         while view:
@@ -158,6 +289,23 @@ class Child:
             self.close(grace=0.0)
             raise
 
+    def send_all(self, requests: Sequence[bytes], timeout: float) -> None:
+        """Send several requests at once (their answers are read with :meth:`receive`)."""
+        try:
+            self._stale_output()
+            self._send(b"".join(requests), time.monotonic() + timeout)
+        except ChildError:
+            self.close(grace=0.0)
+            raise
+
+    def receive(self, timeout: float, limit: int) -> bytes:
+        """The next answer line, within ``timeout`` s and ``limit`` bytes (see :meth:`exchange`)."""
+        try:
+            return self._receive(time.monotonic() + timeout, limit, timeout)
+        except ChildError:
+            self.close(grace=0.0)
+            raise
+
     def _receive(self, deadline: float, limit: int, timeout: float) -> bytes:
         while True:
             end = self._buffer.find(b"\n")
@@ -167,39 +315,54 @@ class Child:
                 return line
             if len(self._buffer) > limit:
                 raise ChildError(f"printed more than {limit} bytes without ending the line")
-            if not self._wait(self._out, selectors.EVENT_READ, deadline):
-                raise ChildError(f"did not answer within {timeout:g} s (hung?)")
             chunk = self._drain()
             if chunk is None:
+                if not self._wait(self._out, selectors.EVENT_READ, deadline):
+                    raise ChildError(f"did not answer within {timeout:g} s (hung?)")
                 continue
             if not chunk:
                 raise self._died("before answering")
             self._buffer += chunk
 
+    # -- ending ----------------------------------------------------------------------
     def close(self, grace: float = 1.0) -> None:
-        """End the child: close its input, wait up to ``grace`` s, kill its process group."""
+        """End the child: close its input, wait up to ``grace`` s, kill it and every
+        descendant (see the module's guarantees)."""
         if self not in _LIVE:
             return
         _LIVE.discard(self)
-        for stream in (self._proc.stdin, self._proc.stdout):
-            try:
+        for stream in (self._proc.stdin, self._proc.stdout, self._proc.stderr):
+            with contextlib.suppress(OSError):
                 if stream is not None:
                     stream.close()
-            except OSError:
-                pass
-        try:
+        with contextlib.suppress(subprocess.TimeoutExpired):
             self._proc.wait(timeout=grace)
-        except subprocess.TimeoutExpired:
-            pass
-        try:
-            os.killpg(self._proc.pid, signal.SIGKILL)
-        except (ProcessLookupError, PermissionError):
-            pass
-        try:
+        self._kill_descendants()
+        with contextlib.suppress(subprocess.TimeoutExpired):
             self._proc.wait(timeout=5.0)
-        except subprocess.TimeoutExpired:
-            pass
-        self._stderr.close()
+        self._selector.close()
+
+    def _kill_descendants(self) -> None:
+        with contextlib.suppress(ProcessLookupError, PermissionError):
+            os.killpg(self._proc.pid, signal.SIGKILL)
+        marker = self._marker.encode()
+        others = {child.pid for child in _LIVE}
+        me = os.getpid()
+        for _ in range(50):
+            table = list(_processes())
+            mine = {pid for pid, ppid in table if ppid == me}
+            alive = {pid for pid, _ in table}
+            roots = ({self._proc.pid} & alive) | (mine - self._before - others)
+            targets = roots | _descendants(roots, table)
+            targets |= {pid for pid, _ in table if pid != me and _marked(pid, marker)}
+            targets -= others | _descendants(others, table) | {me}
+            if not targets:
+                return
+            for pid in targets:
+                with contextlib.suppress(ProcessLookupError, PermissionError):
+                    os.kill(pid, signal.SIGKILL)
+            time.sleep(0.005)
+            _reap(targets - {self._proc.pid})
 
     @property
     def pid(self) -> int:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from functools import lru_cache
 
 Point = tuple[int, ...]
 
@@ -46,14 +47,31 @@ def _shorten(raw: bytes, limit: int = 60) -> str:
     return text if len(text) <= limit else text[:limit] + "..."
 
 
-def parse_answer(raw: bytes, dim: int) -> list[Point] | Declined:
+#: the most digits of an answer token: int64 needs 19 (and a sign)
+INT64_DIGITS = 20
+#: the most digits in ``--domain any`` (Python's own limit for ``int()``)
+ANY_DIGITS = 4300
+
+
+@lru_cache(maxsize=4)
+def _well_formed(max_digits: int) -> re.Pattern[bytes]:
+    """Whitespace-separated integers of at most ``max_digits`` digits."""
+    return re.compile(rb"[ \t\r]*(?:[-+]?[0-9]{1,%d}(?:[ \t\r]+|\Z))*" % max_digits)
+
+
+def parse_answer(raw: bytes, dim: int, max_digits: int = INT64_DIGITS) -> list[Point] | Declined:
     """The voxels of one answer line (without its newline), or :data:`DECLINED`.
 
     Raises :class:`ProtocolError` for a reported ``error``, a token that is not
-    an integer, or a count of integers that is not a multiple of ``dim``. A
+    an integer or has more than ``max_digits`` digits (no valid answer inside
+    the domain needs more), or a count of integers that is not a multiple of ``dim``. A
     well-formed line with the wrong number of voxels is returned as it is: that
     is a wrong answer, judged by the checker, not a protocol failure.
     """
+    if _well_formed(max_digits).fullmatch(raw):  # the common case: one C-level check
+        values = [int(t) for t in raw.split()]
+        if len(values) % dim == 0:
+            return [tuple(values[i : i + dim]) for i in range(0, len(values), dim)]
     tokens = raw.split()
     if tokens == [b"overflow"]:
         return DECLINED
@@ -64,6 +82,11 @@ def parse_answer(raw: bytes, dim: int) -> list[Point] | Declined:
             raise ProtocolError(
                 f"printed garbage: token {k + 1} is {_shorten(token)!r}, not an integer "
                 f"(answer {_shorten(raw)!r})"
+            )
+        if len(token.lstrip(b"+-")) > max_digits:
+            raise ProtocolError(
+                f"printed garbage: token {k + 1} has {len(token.lstrip(b'+-'))} digits, more "
+                f"than any coordinate in the domain needs ({max_digits})"
             )
     if len(tokens) % dim:
         raise ProtocolError(

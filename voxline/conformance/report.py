@@ -82,32 +82,68 @@ def _property_text(prop: Property) -> str:
 def _cases_text(r: Result) -> str:
     parts = [f"{mode} {r.cases[mode]}" for mode in MODES if mode in r.options.modes]
     return (f"{sum(r.cases.values())} segments ({', '.join(parts)}); "
-            f"{r.declined} requests declined (outside int64); {r.seconds:.1f} s")
+            f"{r.failed} failed requests; {r.seconds:.1f} s")
+
+
+def _domain_text(r: Result) -> str:
+    return r.options.domain.describe()
 
 
 def verdict_text(r: Result) -> str:
-    """One line: the verdict and the policies it concerns."""
+    """One line: the verdict and the policies it concerns (in the domain checked)."""
+    where = f" (domain {r.options.domain.name})"
     if r.verdict == "error":
-        return f"ERROR: the target failed on {len(r.errors)} request(s)"
+        if r.unavailable:
+            return f"ERROR: the target cannot be run: {r.unavailable}"
+        return f"ERROR: the target never answered ({r.failed} requests failed)"
+    failed = f": the target failed on {r.failed} request(s)" if r.failed else ""
     if r.options.ties == "auto":
         if r.matching:
-            return "CONFORMS to " + ", ".join(r.matching)
-        return "DOES NOT CONFORM to any tie policy"
+            return "CONFORMS to " + ", ".join(r.matching) + where
+        return "DOES NOT CONFORM to any tie policy" + where + failed
     if r.verdict == "conforms":
-        return f"CONFORMS to {r.options.ties}"
-    return f"DOES NOT CONFORM to {r.options.ties}"
+        return f"CONFORMS to {r.options.ties}" + where
+    return f"DOES NOT CONFORM to {r.options.ties}" + where + failed
+
+
+def _failure_lines(r: Result) -> list[str]:
+    shown = list(r.errors)
+    if r.smallest_failure is not None and r.smallest_failure not in shown:
+        shown.append(r.smallest_failure)
+    out = [f"  p {_point(f.p)} q {_point(f.q)}: {f.message}" for f in shown]
+    if r.failed > len(shown):
+        out.append(f"  ... {r.failed - len(shown)} more failed requests "
+                   "(the first and the smallest are shown)")
+    return out
+
+
+def breaks_text(r: Result) -> str | None:
+    """``conforms to even for |coord| < 2**26; first failure at 94906264`` or None."""
+    found = r.breaks()
+    if found is None or r.verdict == "conforms":
+        return None
+    policy, k, first = found
+    return (f"{policy} held for every request with |coord| < 2**{k}; "
+            f"first failure at |coord| = {first}")
 
 
 def text(r: Result) -> str:
     """The one-screen report of :class:`Result` ``r``."""
     o = r.options
     out = [f"voxline check {r.target}  (dimension {o.dim}, ties {o.ties})",
+           f"domain      {_domain_text(r)}",
            f"cases       {_cases_text(r)}",
            f"verdict     {verdict_text(r)}"]
-    for failure in r.errors:
-        out.append(f"  p {_point(failure.p)} q {_point(failure.q)}: {failure.message}")
+    out.extend(_failure_lines(r))
+    if r.different_object:
+        out.append(f"what        {r.different_object}")
+    broke = breaks_text(r)
+    if broke:
+        out.append(f"breaks      {broke}")
+    if r.stopped:
+        out.append(f"stopped     {r.stopped}")
     out.append("")
-    for t in r.scope:
+    for t in _shown_policies(r):
         m = r.mismatches[t]
         status = "conforms" if m is None and r.compared[t] else (
             "no line compared" if m is None else "does not conform")
@@ -116,23 +152,39 @@ def text(r: Result) -> str:
         if m is not None:
             out.extend(mismatch_lines(m, indent=" " * 12))
     out.append("")
-    out.append(f"{'nearest':<21} {_nearest_text(r.nearest)}")
+    if r.different_object:
+        out.append(f"{'nearest':<21} not judged: {r.different_object}")
+    else:
+        out.append(f"{'nearest':<21} {_nearest_text(r.nearest)}")
     if r.policy_aware:
         out.append(f"properties of its ties={r.scope[0]} lines:")
     for name, prop in r.properties.items():
+        if r.different_object and name == "26-connected":
+            continue
         out.append(f"{name:<21} {_property_text(prop)}")
     out.extend(f"note: {note}" for note in r.notes)
     return "\n".join(out)
 
 
+def _shown_policies(r: Result) -> list[str]:
+    """The spec's policies, and the variants that matched or are asked for."""
+    from voxline.conformance.policies import VARIANTS
+
+    keep = set(r.matching) | set(r.answers_match) | {r.options.ties}
+    return [t for t in r.scope if t not in VARIANTS or t in keep]
+
+
 def describe_failure(r: Result) -> str:
     """The failure of a non-conforming result, for an ``AssertionError`` message."""
     lines = [f"{r.target} {verdict_text(r)} (dimension {r.options.dim})"]
-    lines.extend(f"p {_point(f.p)} q {_point(f.q)}: {f.message}" for f in r.errors)
+    lines.extend(_failure_lines(r))
     m = r.counterexample
     if m is not None:
-        lines.append(f"minimal counterexample for ties={m.ties}:")
+        lines.append(f"smallest counterexample found for ties={m.ties}:")
         lines.extend(mismatch_lines(m, indent="  "))
+    broke = breaks_text(r)
+    if broke:
+        lines.append(broke)
     lines.append(f"nearest: {_nearest_text(r.nearest)}")
     return "\n".join(lines)
 
@@ -163,7 +215,13 @@ def as_json(r: Result) -> dict[str, Any]:
         "target": r.target,
         "dimension": r.options.dim,
         "ties": r.options.ties,
+        "domain": {"name": r.options.domain.name, "bound": r.options.domain.bound},
         "verdict": r.verdict,
+        "what": r.different_object,
+        "breaks": None if r.breaks() is None else dict(zip(
+            ("policy", "conforms_below_power_of_two", "first_failure_magnitude"),
+            r.breaks() or (), strict=True)),
+        "stopped": r.stopped or None,
         "matching_policies": r.matching,
         "policies": {t: {"conforms": (r.mismatches[t] is None) if r.compared[t] else None,
                          "compared": r.compared[t],
@@ -172,8 +230,11 @@ def as_json(r: Result) -> dict[str, Any]:
         "properties": {name: _property_json(p) for name, p in r.properties.items()},
         "counterexample": _mismatch_json(r.counterexample),
         "cases": {"total": sum(r.cases.values()), **{m: r.cases[m] for m in MODES},
-                  "declined": r.declined},
+                  "failed": r.failed, "outside_domain": r.outside},
         "errors": [{"p": list(f.p), "q": list(f.q), "message": f.message} for f in r.errors],
+        "smallest_failure": None if r.smallest_failure is None else {
+            "p": list(r.smallest_failure.p), "q": list(r.smallest_failure.q),
+            "message": r.smallest_failure.message},
         "notes": r.notes,
         "seconds": round(r.seconds, 3),
     }
@@ -197,7 +258,5 @@ def table(results: Sequence[Result]) -> str:
         if r.verdict != "conforms" and m is not None:
             out.append(f"{r.target}: smallest counterexample (ties={m.ties}):")
             out.extend(mismatch_lines(m, indent="  "))
-        for failure in r.errors:
-            out.append(f"{r.target}: p {_point(failure.p)} q {_point(failure.q)}: "
-                       f"{failure.message}")
+        out.extend(f"{r.target}:{line}" for line in _failure_lines(r))
     return "\n".join(out)

@@ -22,6 +22,7 @@ from typing import Any
 from voxline.conformance.process import Child, ChildError
 from voxline.conformance.protocol import (
     DECLINED,
+    INT64_DIGITS,
     Declined,
     ProtocolError,
     parse_answer,
@@ -58,6 +59,18 @@ class Target:
         """The target's line from ``p`` to ``q`` (``ties`` only for policy-aware targets)."""
         raise NotImplementedError
 
+    def lines(self, requests: Sequence[tuple[Point, Point]],
+              ties: str) -> list[Answer | TargetError]:
+        """The answers to the first requests, in order (at least one; a target may stop
+        early after a failure); a failed one is its :class:`TargetError`."""
+        answers: list[Answer | TargetError] = []
+        for p, q in requests:
+            try:
+                answers.append(self.line(p, q, ties))
+            except TargetError as exc:
+                answers.append(exc)
+        return answers
+
     def close(self) -> None:
         """Release whatever the target holds (child processes)."""
 
@@ -90,7 +103,8 @@ def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
     """A returned line as a list of integer tuples (NumPy arrays included).
 
     Floats are refused, even integral ones: a line of floats is not a line of
-    voxels. At most ``limit`` voxels are read (an endless generator is an error).
+    voxels. At most ``limit`` voxels are read: a longer (or endless) answer is
+    cut there, so it reaches the checker as the wrong answer it is.
     """
     if hasattr(result, "tolist"):
         result = result.tolist()
@@ -101,7 +115,7 @@ def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
     voxels: list[Point] = []
     for i, voxel in enumerate(items):
         if limit is not None and i >= limit:
-            raise TargetError(f"returned more than {limit} voxels")
+            break
         try:
             voxels.append(tuple(operator.index(c) for c in voxel))
         except TypeError:
@@ -110,7 +124,15 @@ def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
 
 
 class ChildTarget(Target):
-    """A program speaking the line protocol, restarted after each failure."""
+    """A program speaking the line protocol, restarted after each failure.
+
+    :meth:`lines` sends up to :data:`WINDOW` requests before reading their
+    answers (the program answers them in order), so the program computes while
+    the checker judges; a failure is blamed on the first unanswered request.
+    """
+
+    #: requests in flight at once (their bytes stay far below a pipe's buffer)
+    WINDOW = 32
 
     def __init__(self, argv: Sequence[str], label: str, dim: int, timeout: float, *,
                  handshake: bool = False) -> None:
@@ -120,6 +142,10 @@ class ChildTarget(Target):
         self._timeout = timeout
         self._handshake = handshake
         self._child: Child | None = None
+        #: the most digits an answer token may have (see :mod:`.protocol`)
+        self.max_digits = INT64_DIGITS
+        #: how many times the program was started
+        self.starts = 0
 
     def _started(self) -> Child:
         if self._child is None:
@@ -134,20 +160,52 @@ class ChildTarget(Target):
                 raise TargetUnavailable(hello.decode("ascii", "replace").removeprefix(
                     "error ") or "the worker did not start")
             self._child = child
+            self.starts += 1
         return self._child
 
-    def line(self, p: Point, q: Point, ties: str) -> Answer:
+    def _limit(self, p: Point, q: Point) -> int:
         n = max(abs(b - a) for a, b in zip(p, q, strict=True))
         width = max(len(str(c)) for c in (*p, *q)) + 2
-        limit = 4 * (n + 1) * self._dim * width + 4096
+        return 4 * (n + 1) * self._dim * width + 4096
+
+    def _parse(self, raw: bytes) -> Answer:
         try:
-            raw = self._started().exchange(request_line(p, q), self._timeout, limit)
-            return parse_answer(raw, self._dim)
+            return parse_answer(raw, self._dim, self.max_digits)
+        except ProtocolError as exc:
+            raise TargetError(str(exc)) from None
+
+    def line(self, p: Point, q: Point, ties: str) -> Answer:
+        try:
+            raw = self._started().exchange(request_line(p, q), self._timeout, self._limit(p, q))
         except ChildError as exc:
             self._child = None
             raise TargetError(str(exc)) from None
-        except ProtocolError as exc:
-            raise TargetError(str(exc)) from None
+        return self._parse(raw)
+
+    def lines(self, requests: Sequence[tuple[Point, Point]],
+              ties: str) -> list[Answer | TargetError]:
+        answers: list[Answer | TargetError] = []
+        while len(answers) < len(requests):
+            window = requests[len(answers): len(answers) + self.WINDOW]
+            try:
+                child = self._started()
+                child.send_all([request_line(p, q) for p, q in window], self._timeout)
+            except ChildError as exc:
+                self._child = None
+                answers.append(TargetError(str(exc)))
+                return answers
+            for p, q in window:
+                try:
+                    raw = child.receive(self._timeout, self._limit(p, q))
+                except ChildError as exc:
+                    self._child = None
+                    answers.append(TargetError(str(exc)))
+                    return answers  # the caller decides whether to go on (its budget)
+                try:
+                    answers.append(self._parse(raw))
+                except TargetError as exc:
+                    answers.append(exc)
+        return answers
 
     def close(self) -> None:
         if self._child is not None:
@@ -193,10 +251,8 @@ def parse_target(text: str, *, dim: int, timeout: float) -> Target:
             raise TargetUnavailable(f"lib: needs PATH.so:SYMBOL, got {rest!r}")
         if not Path(path).is_file():
             raise TargetUnavailable(f"lib: no such file {path!r}")
-        if dim != 3:
-            raise TargetUnavailable(f"lib: targets use the 3D ABI; --dim must be 3, got {dim}")
-        target = ChildTarget(_worker("lib", str(Path(path).resolve()), symbol), text, dim,
-                             timeout, handshake=True)
+        target = ChildTarget(_worker("lib", str(Path(path).resolve()), symbol, str(dim)),
+                             text, dim, timeout, handshake=True)
         target.int64_only = True
         return target
     return own_target(text)

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from voxline import spec
+from voxline.conformance import floattrap
 from voxline.conformance.flags import NOTES, segment_flags
 
 Point = tuple[int, ...]
@@ -123,6 +124,13 @@ def segments(dim: int) -> list[Segment]:
     for p, q, comment, extra in _templates(dim):
         add(p, q, comment, extra)
         add(q, p, f"{comment}, reversed", extra)
+    traps: dict[tuple[Point, Point], list[str]] = {}
+    for p, q, formulation in floattrap.search(dim):
+        traps.setdefault((p, q), []).append(formulation)
+    for (p, q), names in traps.items():
+        comment = "float trap for " + "; ".join(names)
+        add(p, q, comment, ["FloatTrap"])
+        add(q, p, f"{comment}, reversed", ["FloatTrap"])
     for p, q in LONG:
         add(p[:dim], q[:dim], "long line", [])
     return found
@@ -271,12 +279,19 @@ def dumps(document: dict[str, Any]) -> str:
 
 
 def generate(out: Path) -> list[Path]:
-    """Write every vector file into the directory ``out`` (created); return the paths."""
-    out.mkdir(parents=True, exist_ok=True)
+    """Write every vector file into the directory ``out``; return the paths.
+
+    ``out`` is checked (created when missing) before the vectors are computed,
+    and every file is written atomically (:mod:`voxline.files`): on failure
+    the old file is intact and :class:`~voxline.files.OutputError` says why.
+    """
+    from voxline.files import writable_directory, write_atomic
+
+    folder = writable_directory(out, option="--out")
     written = []
     for name, document in documents().items():
-        path = out / name
-        path.write_text(dumps(document), encoding="utf-8")
+        path = folder / name
+        write_atomic(path, dumps(document))
         written.append(path)
     return written
 

@@ -1,7 +1,7 @@
 """The checker's worker: runs a ``python:`` or ``lib:`` target behind the line protocol.
 
 ``python -m voxline.conformance.worker python MODULE:FUNCTION`` (or
-``path/to/file.py:FUNCTION``) and ``... lib PATH.so SYMBOL`` load the target,
+``path/to/file.py:FUNCTION``) and ``... lib PATH.so SYMBOL 2|3`` load the target,
 print ``ready`` and then answer one request per line (see :mod:`.protocol`).
 The checker talks to this process like to any ``cmd:`` target, so a target
 that crashes (a segfault in a shared library), hangs or prints to stdout takes
@@ -76,14 +76,23 @@ def python_answerer(spec: str) -> Answer:
         for i, voxel in enumerate(voxels):
             if len(voxel) != len(p):
                 raise TargetFault(f"voxel {i} has {len(voxel)} coordinates, expected {len(p)}")
-        return answer_line(voxels)
+        try:
+            return answer_line(voxels)
+        except ValueError:  # an integer beyond Python's str() digit limit
+            raise TargetFault("returned an integer of more than 4300 digits") from None
 
     return answer
 
 
-def lib_answerer(path: str, symbol: str) -> Answer:
-    """Answers from ``int64_t SYMBOL(const int64_t p[3], const int64_t q[3], int64_t *out,
-    int64_t capacity)`` in the shared library ``path``."""
+def lib_answerer(path: str, symbol: str, dim: int = 3) -> Answer:
+    """Answers from ``int64_t SYMBOL(const int64_t p[D], const int64_t q[D], int64_t *out,
+    int64_t capacity)`` in the shared library ``path`` (``D = dim``, 2 or 3).
+
+    The function writes at most ``capacity`` voxels of ``D`` coordinates into
+    ``out`` and returns how many the line has (negative: it declines). An
+    answer of more than ``capacity`` voxels is read again with the room it
+    asked for, up to :data:`SLACK` more; beyond that it is cut there (a wrong
+    answer, judged by the checker)."""
     try:
         library = ctypes.CDLL(path)
         func = getattr(library, symbol)
@@ -94,18 +103,18 @@ def lib_answerer(path: str, symbol: str) -> Answer:
     func.restype = ctypes.c_int64
 
     def call(p: Point, q: Point, capacity: int) -> tuple[int, list[int]]:
-        out = (ctypes.c_int64 * (3 * (capacity + SLACK)))()
+        out = (ctypes.c_int64 * (dim * (capacity + SLACK)))()
         sentinel = ctypes.c_int64(SENTINEL).value
-        for k in range(3 * capacity, len(out)):
+        for k in range(dim * capacity, len(out)):
             out[k] = sentinel
-        count = func((ctypes.c_int64 * 3)(*p), (ctypes.c_int64 * 3)(*q), out, capacity)
-        if any(out[k] != sentinel for k in range(3 * capacity, len(out))):
+        count = func((ctypes.c_int64 * dim)(*p), (ctypes.c_int64 * dim)(*q), out, capacity)
+        if any(out[k] != sentinel for k in range(dim * capacity, len(out))):
             raise TargetFault(f"wrote past the capacity of {capacity} voxels it was given")
-        return count, list(out[: 3 * min(max(count, 0), capacity)])
+        return count, list(out[: dim * min(max(count, 0), capacity)])
 
     def answer(p: Point, q: Point) -> bytes:
-        if len(p) != 3:
-            raise TargetFault(f"the lib: ABI is 3D, got a {len(p)}D request")
+        if len(p) != dim:
+            raise TargetFault(f"the lib: ABI here is {dim}D, got a {len(p)}D request")
         if not in_int64(p, q):
             return b"overflow\n"
         capacity = _steps(p, q) + 1
@@ -113,10 +122,8 @@ def lib_answerer(path: str, symbol: str) -> Answer:
         if count < 0:
             return b"overflow\n"
         if count > capacity:
-            if count > capacity + SLACK:
-                raise TargetFault(f"returned {count} voxels for a line of {capacity}")
-            count, values = call(p, q, count)
-        return answer_line([tuple(values[i : i + 3]) for i in range(0, len(values), 3)])
+            count, values = call(p, q, min(count, capacity + SLACK))
+        return answer_line([tuple(values[i : i + dim]) for i in range(0, len(values), dim)])
 
     return answer
 
@@ -148,10 +155,10 @@ def main(argv: list[str]) -> int:
     try:
         if argv[:1] == ["python"] and len(argv) == 2:
             answer = python_answerer(argv[1])
-        elif argv[:1] == ["lib"] and len(argv) == 3:
-            answer = lib_answerer(argv[1], argv[2])
+        elif argv[:1] == ["lib"] and len(argv) == 4 and argv[3] in ("2", "3"):
+            answer = lib_answerer(argv[1], argv[2], int(argv[3]))
         else:
-            raise TargetFault("usage: worker python MODULE:FUNCTION | lib PATH SYMBOL")
+            raise TargetFault("usage: worker python MODULE:FUNCTION | lib PATH SYMBOL 2|3")
     except TargetFault as exc:
         answers.write(f"error {exc}\n".encode("ascii", "replace"))
         return 2

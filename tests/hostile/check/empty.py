@@ -1,0 +1,5 @@
+"""A python: target that returns an empty line."""
+
+
+def line(p, q):
+    return []
