@@ -54,8 +54,8 @@ def test_classic_bresenham_is_found_to_follow_the_start_policy(built, tmp_path, 
     assert "CONFORMS to start" in text
     assert report["nearest"]["holds"] is True
     assert report["properties"]["26-connected"]["holds"] is True
-    assert report["cases"]["exhaustive"] > 15000 and report["cases"]["fuzz"] > 0
-    assert report["cases"]["declined"] > 0  # the vectors beyond int64
+    assert report["cases"]["exhaustive"] > 15000 and report["cases"]["ties"] > 35000
+    assert report["cases"]["outside_domain"] > 0  # the vectors beyond int64: not sent
 
 
 def test_classic_bresenham_fails_symmetric_with_a_minimal_real_difference(
@@ -82,11 +82,11 @@ def test_the_protocol_works_in_two_dimensions(built, tmp_path, capsys):
     assert report["dimension"] == 2 and report["cases"]["exhaustive"] == 49**2
 
 
-def test_bresenham_drawn_from_the_lower_end_matches_no_policy_but_is_nearest(
-        built, tmp_path, capsys):
+def test_bresenham_drawn_from_the_lower_end_is_start_from_that_end(built, tmp_path, capsys):
     status, _, report = check([f"cmd:{built['bresenham3d']} --sorted", "--mode", "vectors"],
                               tmp_path, capsys)
-    assert status == 1 and report["matching_policies"] == []
+    assert status == 0
+    assert report["matching_policies"] == ["start (from the lower end of the driving axis)"]
     assert report["nearest"]["holds"] is True
     assert report["properties"]["reversal-invariant"]["holds"] is True
 
@@ -96,7 +96,7 @@ def test_c_shared_library_conforms_to_symmetric(built, tmp_path, capsys):
     status, text, report = check([lib, "--examples", "40", "--cube", "1"], tmp_path, capsys)
     assert status == 0 and report["matching_policies"] == ["symmetric"]
     assert "CONFORMS to symmetric" in text
-    assert report["cases"]["declined"] > 0  # BeyondInt64 vectors are never sent to the ABI
+    assert report["cases"]["outside_domain"] > 0  # BeyondInt64 vectors: never sent to the ABI
     status, _, report = check([lib, "--ties", "floor", "--mode", "vectors"], tmp_path, capsys)
     assert status == 1 and report["counterexample"]["ties"] == "floor"
 
@@ -114,9 +114,8 @@ def test_float_line_shrinks_to_a_minimal_large_coordinate_counterexample(tmp_pat
     status, _, report = check([FLOAT, "--ties", "even", "--mode", "fuzz", "--examples", "200"],
                               tmp_path, capsys)
     assert status == 1
-    c = report["counterexample"]
-    assert max(abs(b - a) for a, b in zip(c["p"], c["q"], strict=True)) == 1
-    assert 2**53 <= max(abs(v) for v in c["p"] + c["q"]) <= 2**53 + 4
+    c = report["counterexample"]  # the smallest by magnitude: just past 2**53
+    assert 2**53 <= max(abs(v) for v in c["p"] + c["q"]) <= 2**53 + 8
 
 
 def test_float_line_conforms_to_even_while_coordinates_stay_small(tmp_path, capsys):

@@ -72,10 +72,7 @@ def script(tmp_path: Path, name: str, body: str) -> str:
 @pytest.mark.parametrize(("name", "says"), [
     ("crash", "was killed by signal SIGSEGV"),
     ("exits", "exited with status 3"),
-    ("garbage", "printed garbage: token 1 is 'hello'"),
-    ("odd_count", "printed 2 integers, not a multiple of the dimension 3"),
     ("flood", "without ending the line"),
-    ("declines", "declined ('overflow') a request inside the domain int64"),
 ])
 def test_a_program_that_never_answers_is_an_error_with_its_requests(name, says, tmp_path,
                                                                     capsys):
@@ -85,6 +82,18 @@ def test_a_program_that_never_answers_is_an_error_with_its_requests(name, says, 
     assert report["cases"]["failed"] > 3  # restarted after each failure, not stopped at 3
     assert "p" in report["errors"][0] and "q" in report["errors"][0]
     assert "ERROR: the target never answered" in text and says in text
+
+
+@pytest.mark.parametrize(("name", "says"), [
+    ("garbage", "printed garbage: token 1 is 'hello'"),
+    ("odd_count", "printed 2 integers, not a multiple of the dimension 3"),
+    ("declines", "declined ('overflow') a request inside the domain int64"),
+])
+def test_a_program_answering_garbage_does_not_conform(name, says, tmp_path, capsys):
+    status, text, report = run_check(script(tmp_path, name, PROGRAMS[name]), tmp_path, capsys)
+    assert status == 1 and report["verdict"] == "nonconforming"
+    assert says in report["errors"][0]["message"] and says in text
+    assert report["cases"]["failed"] == report["cases"]["vectors"] > 300  # all asked
 
 
 def test_extra_output_is_a_failure_of_a_target_that_also_answers(tmp_path, capsys):
@@ -145,11 +154,11 @@ def test_python_targets_failures_are_reported(tmp_path, capsys):
             return [1, 2, 3]
     """))
     status, _, report = run_check(f"python:{module}:raises", tmp_path, capsys)
-    assert status == 2 and "raised ZeroDivisionError" in report["errors"][0]["message"]
+    assert status == 1 and "raised ZeroDivisionError" in report["errors"][0]["message"]
     status, _, report = run_check(f"python:{module}:noisy", tmp_path, capsys)
     assert status == 0 and report["matching_policies"] == ["symmetric"]
     status, _, report = run_check(f"python:{module}:flat", tmp_path, capsys)
-    assert status == 2 and "voxel 0 is not a sequence of integers" in (
+    assert status == 1 and "voxel 0 is not a sequence of integers" in (
         report["errors"][0]["message"])
     status, _, report = run_check(f"python:{module}:missing", tmp_path, capsys)
     assert status == 2 and "has no function 'missing'" in report["errors"][0]["message"]
@@ -188,7 +197,7 @@ def test_a_crashing_shared_library_does_not_crash_the_checker(bad_lib, tmp_path,
 
 def test_a_library_writing_past_its_capacity_is_caught(bad_lib, tmp_path, capsys):
     status, _, report = run_check(f"lib:{bad_lib}:overruns", tmp_path, capsys)
-    assert status == 2 and "wrote past the capacity" in report["errors"][0]["message"]
+    assert status == 1 and "wrote past the capacity" in report["errors"][0]["message"]
 
 
 def test_a_missing_symbol_cannot_be_run(bad_lib, tmp_path, capsys):

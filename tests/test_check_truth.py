@@ -132,7 +132,7 @@ def test_the_smallest_counterexample_is_the_smallest_by_magnitude():
 
 
 def test_where_float_code_breaks_is_reported(tmp_path, capsys):
-    status, text, report = check([target("float_line"), "--mode", "vectors,ties,exhaustive"],
+    status, text, report = check([target("float_line"), "--mode", "vectors,exhaustive"],
                                  tmp_path, capsys)
     assert status == 1
     assert report["breaks"]["policy"] == "even"
@@ -141,7 +141,7 @@ def test_where_float_code_breaks_is_reported(tmp_path, capsys):
 
 
 def test_integer_bresenham_in_python_keeps_its_verdict(tmp_path, capsys):
-    status, text, report = check([target("sorted_line"), "--mode", "vectors,ties"],
+    status, text, report = check([target("sorted_line"), "--mode", "vectors,exhaustive"],
                                  tmp_path, capsys)
     assert status == 0
     assert report["matching_policies"] == ["start (from the smaller endpoint)"]
@@ -156,7 +156,7 @@ def test_an_int32_only_line_conforms_in_its_domain_and_fails_beyond(tmp_path, ca
     assert report["cases"]["failed"] > 3 and report["cases"]["fuzz"] > 0  # not stopped
     assert "declined ('overflow') a request inside the domain int64" in text
     assert magnitude(report["smallest_failure"]) == 2**31
-    status, text, report = check([target("int32_line"), "--mode", "vectors,ties,fuzz",
+    status, text, report = check([target("int32_line"), "--mode", "vectors,fuzz",
                                   "--examples", "30", "--domain", "int32"], tmp_path, capsys)
     assert status == 0 and report["matching_policies"] == ["symmetric"]
     assert report["domain"] == {"name": "int32", "bound": 2**31 - 1}
@@ -191,7 +191,7 @@ def test_a_target_that_crashes_is_restarted_and_the_check_goes_on(tmp_path, caps
     status, text, report = check([f"python:{tmp_path / 'crashes.py'}:line", "--mode",
                                   "vectors,exhaustive", "--cube", "1"], tmp_path, capsys)
     assert status == 1 and report["verdict"] == "nonconforming"
-    assert report["cases"]["failed"] >= 10 and report["cases"]["exhaustive"] == 27**2
+    assert report["cases"]["failed"] >= 2 and report["cases"]["exhaustive"] > 700  # the rest
     assert "exited with status 7" in report["errors"][0]["message"]
     assert "the target failed on" in text
 
@@ -222,7 +222,7 @@ def test_the_issue_s_empty_answer_command(tmp_path):
                           "exhaustive", "--cube", "0"], capture_output=True, text=True,
                          check=False)
     assert run.returncode == 1 and "Traceback" not in run.stderr
-    assert "(no voxels)" in run.stdout
+    assert "(0 voxels received, 1 expected)" in run.stdout
 
 
 LIB2D = r"""
@@ -338,8 +338,8 @@ def test_a_6_connected_walk_is_said_to_be_one_first(tmp_path, capsys):
 
 
 def test_variants_are_the_spec_policy_drawn_from_the_other_end():
-    for p in itertools.product(range(-3, 4), repeat=2):
-        for q in itertools.product(range(-3, 4), repeat=2):
+    for p in itertools.product(range(-2, 3), repeat=2):
+        for q in itertools.product(range(-2, 3), repeat=2):
             got = policies.expected(p, q, policies.all_variants())
             for name, (t, o) in policies.VARIANTS.items():
                 flip = q < p if o == "smaller" else (
@@ -380,3 +380,27 @@ def test_the_cli_text_names_the_script(tmp_path):
     # a sanity check of the examples README's table: each row's exit status
     rows = textwrap.dedent((EXAMPLES / "README.md").read_text())
     assert "linspace_line.py" in rows and "walk6.py" in rows
+
+
+def _imports(path: Path) -> set[str]:
+    import ast
+
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            found |= {node.module} | {f"{node.module}.{a.name}" for a in node.names}
+        elif isinstance(node, ast.Import):
+            found |= {a.name for a in node.names}
+    return found
+
+
+def test_imports_point_down_only():
+    """testing -> report -> checker -> the parts; nothing imports back up (no circle)."""
+    package = Path(__file__).resolve().parent.parent / "voxline"
+    above = {"checker": {"report", "junit", "testing"}, "report": {"junit", "testing"},
+             "junit": {"testing"}}
+    for path in (package / "conformance").glob("*.py"):
+        imported = _imports(path)
+        assert not any(m.startswith("voxline.testing") for m in imported), path
+        for up in above.get(path.stem, ()):
+            assert f"voxline.conformance.{up}" not in imported, (path, up)

@@ -77,7 +77,8 @@ def test_the_float_line_rounds_ties_to_even_so_it_fails_symmetric_on_small_lines
         assert_conforms(float_line(), ties="symmetric", examples=50, max_coord=2**40,
                         tie_search=16)
     message = str(failure.value)
-    counterexample = message.split("smallest counterexample found")[1].split("nearest:")[0]
+    counterexample = message.split("smallest counterexample found")[1]
+    counterexample = counterexample.split("nearest:", maxsplit=1)[0]
     assert " n 2 " in counterexample and "9007199254" not in counterexample
 
 

@@ -1,4 +1,10 @@
-"""``voxline vectors [--out DIR]``: regenerate the test vectors from the spec."""
+"""``voxline vectors [--out DIR]``: regenerate the test vectors from the spec.
+
+``DIR`` is checked (created when missing) before any work; a path that cannot
+be a directory of files (an existing file, a path under a file, ``/proc/x``) is
+one line and exit status 2. Every file is written atomically
+(:mod:`voxline.files`): on failure the old one is intact.
+"""
 
 from __future__ import annotations
 
@@ -22,8 +28,10 @@ def run(args: argparse.Namespace) -> int:
     from importlib import resources
 
     from voxline.conformance import vectors
+    from voxline.files import writable_directory
 
     out = args.out or Path(str(resources.files("voxline.spec").joinpath("vectors")))
+    out = writable_directory(out, option="--out")
     print(f"voxline vectors: generating into {out} ...", file=sys.stderr)
     for path in vectors.generate(out):
         print(path)

@@ -180,7 +180,9 @@ class Result:
     errors: list[Failure] = field(default_factory=list)
     failed: int = 0
     smallest_failure: Failure | None = None
+    #: requests that got an answer line (a valid one or not), and lines received
     answered: int = 0
+    received: int = 0
     #: answers whose length is not n + 1, and those among them that are 6-connected walks
     wrong_length: int = 0
     axis_steps: int = 0
@@ -232,9 +234,10 @@ class Result:
     @property
     def different_object(self) -> str | None:
         """What the answers are when most have the wrong length (not lines at all)."""
-        if not self.answered or 2 * self.wrong_length <= self.answered:
+        lines = self.received
+        if lines <= 0 or 2 * self.wrong_length <= lines:
             return None
-        counted = f"lengths differ on {self.wrong_length} of {self.answered} requests"
+        counted = f"lengths differ on {self.wrong_length} of {lines} requests"
         if 10 * self.axis_steps >= 9 * self.wrong_length:
             walk = "4-connected" if self.options.dim == 2 else "6-connected"
             lines = "8-connected" if self.options.dim == 2 else "26-connected"
@@ -308,13 +311,14 @@ class Check:
 
     def _judge(self, p: Point, q: Point, answer: Answer | TargetError) -> Answer | str:
         if isinstance(answer, TargetError):
+            self.result.answered += answer.answered
             self._fail(p, q, str(answer))
             return ERROR
+        self.result.answered += 1
         if answer is DECLINED:
             self._fail(p, q, "declined ('overflow') a request inside the domain "
                        f"{self.domain.name}")
             return ERROR
-        self.result.answered += 1
         return answer
 
     def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str) -> list[Answer | str]:
@@ -380,6 +384,7 @@ class Check:
         def at(index: int, line: Line = got) -> Violation:
             return Violation(p, q, index, line, ties)
 
+        r.received += 1
         if len(got) != geometry.steps(p, q) + 1:
             r.wrong_length += 1
             r.axis_steps += geometry.not_6_connected(got) is None

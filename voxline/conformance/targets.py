@@ -36,7 +36,16 @@ KINDS = "python:MODULE:FUNCTION, cmd:'PROGRAM ARGS', lib:PATH.so:SYMBOL"
 
 
 class TargetError(Exception):
-    """The target failed on one request (crash, hang, garbage, exception)."""
+    """The target failed on one request (crash, hang, garbage, exception).
+
+    ``answered`` is True when the target did answer, badly (garbage, an
+    exception, a malformed line), False when it gave no answer at all (a
+    crash, a hang, a flood without a line end).
+    """
+
+    def __init__(self, message: str, *, answered: bool = False) -> None:
+        super().__init__(message)
+        self.answered = answered
 
 
 class TargetUnavailable(Exception):
@@ -91,12 +100,12 @@ class FunctionTarget(Target):
         try:
             result = self._func(p, q, ties) if self.policy_aware else self._func(p, q)
             return result if self._normalized else as_voxels(result)  # type: ignore[no-any-return]
-        except TargetError:
-            raise
+        except TargetError as exc:
+            raise TargetError(str(exc), answered=True) from None
         except OverflowError:
             return DECLINED
         except Exception as exc:  # the implementation's failure, reported with the request
-            raise TargetError(f"raised {type(exc).__name__}: {exc}") from None
+            raise TargetError(f"raised {type(exc).__name__}: {exc}", answered=True) from None
 
 
 def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
@@ -172,7 +181,7 @@ class ChildTarget(Target):
         try:
             return parse_answer(raw, self._dim, self.max_digits)
         except ProtocolError as exc:
-            raise TargetError(str(exc)) from None
+            raise TargetError(str(exc), answered=True) from None
 
     def line(self, p: Point, q: Point, ties: str) -> Answer:
         try:

@@ -61,7 +61,7 @@ def test_a_4400_digit_token_is_garbage_with_a_clear_message(tmp_path):
     run = voxline("check", f"cmd:{sys.executable} {HERE / 'digits.py'}", "--mode", "vectors",
                   "--quiet", "--json", str(report), "--budget", "5")
     assert "Traceback" not in run.stderr
-    assert run.returncode == 2  # it never gave one valid answer
+    assert run.returncode == 1  # an answer, but garbage: a failing case
     message = json.loads(report.read_text())["errors"][0]["message"]
     assert "has 4400 digits" in message
 
