@@ -175,7 +175,7 @@ class ChildTarget(Target):
     def _limit(self, p: Point, q: Point) -> int:
         n = max(abs(b - a) for a, b in zip(p, q, strict=True))
         width = max(len(str(c)) for c in (*p, *q)) + 2
-        return 4 * (n + 1) * self._dim * width + 4096
+        return 4 * (n + 1) * self._dim * width + 16384  # room for one overlong token
 
     def _parse(self, raw: bytes) -> Answer:
         try:
