@@ -295,6 +295,7 @@ class Check:
         self._best: dict[str, tuple[Any, ...]] = {}
         self._lost = 0.0
         self._mode = ""
+        self._mute = False
         self._stopped = False
         self._last_progress = time.monotonic()
 
@@ -487,8 +488,13 @@ class Check:
 
     # -- the modes ---------------------------------------------------------------------
     def _say(self, text: str) -> None:
-        if self.options.progress:
-            print(f"voxline check: {self.target.label}: {text}", file=sys.stderr, flush=True)
+        """A progress line on stderr; a closed stderr ends the progress, not the check."""
+        if self.options.progress and not self._mute:
+            try:
+                print(f"voxline check: {self.target.label}: {text}", file=sys.stderr,
+                      flush=True)
+            except (BrokenPipeError, ValueError, OSError):
+                self._mute = True
 
     def _progress(self, mode: str) -> None:
         now = time.monotonic()

@@ -192,3 +192,11 @@ def test_a_hanging_target_stops_at_the_budget(tmp_path):
     assert run.returncode == 2 and time.monotonic() - start < 60
     data = json.loads(report.read_text())
     assert "budget" in data["stopped"]
+
+
+def test_a_closed_pipe_for_both_streams_keeps_the_status(tmp_path):
+    command = (f"{sys.executable} -m voxline check paper --mode vectors,exhaustive --cube 1 "
+               "2>&1 | head -c 1 > /dev/null; echo ${PIPESTATUS[0]}")
+    out = subprocess.run(["bash", "-c", command], capture_output=True, text=True, timeout=120,
+                         check=False)
+    assert out.stdout.strip() == "1"
