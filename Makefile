@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.voxline-installed
 HYPOTHESIS_PROFILE ?= ci
 export HYPOTHESIS_PROFILE
 
-.PHONY: run test test-sanitize lint clean bench prove
+.PHONY: run test test-sanitize test-coq lint clean bench prove
 
 # Re-install when the packaging or the C sources change.
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
@@ -32,6 +32,12 @@ test: $(STAMP)
 	VOXLINE_REQUIRE_NATIVE=1 $(PY) -m pytest -q
 	$(VENV)/bin/ruff check .
 	$(MAKE) --no-print-directory test-sanitize
+	$(MAKE) --no-print-directory test-coq
+
+# The Coq proof of central symmetry and the middle voxel (proofs/coq): coqc, installed
+# when missing and possible (root + apt-get), else a visible warning and this step skipped.
+test-coq:
+	bash proofs/coq/check.sh
 
 # The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
 # copy of the package built into build/sanitize (-fno-wrapv: signed overflow is

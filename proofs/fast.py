@@ -31,10 +31,10 @@ import z3
 from voxline.fast import spans
 from voxline.spec import TIES
 
-from .lemma import Lemma, Query, negate
-from .model import Axis, axis, frame, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, Axis, axis, frame, frame_y
 
-CODE = "code: voxline.fast.spans functions evaluated on z3 terms"
+CODE = "code: voxline.fast.spans functions evaluated on z3 terms, against " + FRAME
 
 
 def increments(ax: Axis) -> tuple[spans.Increments, list[z3.BoolRef]]:
@@ -60,8 +60,8 @@ def invariant(q: z3.ArithRef, rem: z3.ArithRef, y: z3.ArithRef, ax: Axis) -> z3.
 def is_change_point(tag: str, policy: str, c: z3.ArithRef, y: z3.ArithRef, ax: Axis
                     ) -> tuple[z3.BoolRef, list[z3.BoolRef]]:
     """``(claim, definitions)``: ``c`` is the spec's change point of increment ``y``."""
-    before, def_before = spec_y(f"{tag}_before", policy, c - 1, ax)
-    at, def_at = spec_y(f"{tag}_at", policy, c, ax)
+    before, def_before = frame_y(f"{tag}_before", policy, c - 1, ax)
+    at, def_at = frame_y(f"{tag}_at", policy, c, ax)
     claim = z3.And(1 <= c, c <= ax.u, before == y, at == y + 1)
     return claim, [*def_before, *def_at]
 
@@ -90,7 +90,7 @@ def span_step(policy: str, bound: int | None) -> Query:
     q0, rem0 = first_state(ax)
     claim = z3.And(invariant(q0, rem0, z3.IntVal(0), ax), right_point,
                    invariant(q_next, rem_next, y + 1, ax))
-    return Query([*facts, *quotients, *definitions, negate(claim)],
+    return Query([*facts, *quotients, *definitions], claim,
                  {"u": ax.u, "v": ax.v, "y": y, "q": q, "rem": rem, "c": c,
                   "reflected": ax.reflected, "p_odd": ax.p_odd})
 
@@ -102,7 +102,7 @@ def double_step(bound: int | None) -> Query:
     inc, quotients = increments(ax)
     q1, rem1, q2, rem2 = spans.double_step(q, rem, inc)
     claim = z3.And(invariant(q1, rem1, y + 1, ax), invariant(q2, rem2, y + 2, ax))
-    return Query([*facts, *quotients, negate(claim)],
+    return Query([*facts, *quotients], claim,
                  {"u": ax.u, "v": ax.v, "y": y, "q": q, "rem": rem})
 
 
@@ -114,7 +114,7 @@ def mirror(policy: str, bound: int | None) -> Query:
     c = spans.change_point(q, rem, up_here)
     c_mirror = spans.mirror(c, ax.u, rem == 0, up_here, up_there)
     right_point, definitions = is_change_point("m", policy, c_mirror, ax.v - 1 - y, ax)
-    return Query([*facts, y < ax.v / 2, *definitions, negate(right_point)],
+    return Query([*facts, y < ax.v / 2, *definitions], right_point,
                  {"u": ax.u, "v": ax.v, "y": y, "q": q, "rem": rem, "c": c,
                   "mirrored c": c_mirror, "reflected": ax.reflected, "p_odd": ax.p_odd})
 

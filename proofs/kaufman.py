@@ -21,8 +21,8 @@ import z3
 from voxline.reference import kaufman
 from voxline.spec import TIES
 
-from .lemma import Lemma, Query, negate
-from .model import axis, frame, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, axis, frame, frame_y
 
 
 def step_query(policy: str, bound: int | None) -> Query:
@@ -30,9 +30,9 @@ def step_query(policy: str, bound: int | None) -> Query:
     ax = axis()
     u, v = ax.u, ax.v
     j, y, err = z3.Int("j"), z3.Int("y"), z3.Int("err")
-    y_prev, def_prev = spec_y("prev", policy, j - 1, ax)
-    y_now, def_now = spec_y("now", policy, j, ax)
-    y_zero, def_zero = spec_y("zero", policy, z3.IntVal(0), ax)
+    y_prev, def_prev = frame_y("prev", policy, j - 1, ax)
+    y_now, def_now = frame_y("now", policy, j, ax)
+    y_zero, def_zero = frame_y("zero", policy, z3.IntVal(0), ax)
     invariant = [y == y_prev, err == 2 * j * v - (2 * y + 1) * u]
     # reference._walk: world value p_k + s*y is odd iff p_k odd xor y odd
     odd_here = z3.Xor(ax.p_odd, y % 2 == 1)
@@ -45,7 +45,7 @@ def step_query(policy: str, bound: int | None) -> Query:
     )
     facts = [*frame(ax, bound), j >= 1, j <= u, *def_prev, *def_now, *def_zero, *invariant]
     return Query(
-        [*facts, negate(claim)],
+        [*facts], claim,
         {"u": u, "v": v, "j": j, "y": y, "err": err, "reflected": ax.reflected,
          "p_odd": ax.p_odd, "Y(j)": y_now, "emitted y": y_next, "err after": err_next},
     )
@@ -65,7 +65,8 @@ def _lemma(policy: str) -> Lemma:
         world="reference._walk applies this step to every minor axis in world coordinates "
         "(p_k + s*y, reflected = s < 0, odd_here from the world voxel), which is the frame "
         "argument of voxline.proofs.model.",
-        ties_to="code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms",
+        ties_to="code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms, "
+        "against the " + FRAME,
     )
 
 

@@ -9,19 +9,19 @@ from __future__ import annotations
 import z3
 from voxline.spec import TIES
 
-from .lemma import Lemma, Query, negate
-from .model import axis, frame, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, axis, frame, frame_y
 
 
 def nearest(policy: str, bound: int | None) -> Query:
     """Counterexamples to ``|2u*Y(i) - 2i*v| <= u``."""
     ax = axis()
     i = z3.Int("i")
-    y, definition = spec_y("i", policy, i, ax)
+    y, definition = frame_y("i", policy, i, ax)
     gap = 2 * ax.u * y - 2 * i * ax.v
     facts = [*frame(ax, bound), i >= 0, i <= ax.u, *definition]
     return Query(
-        [*facts, negate(z3.And(-ax.u <= gap, gap <= ax.u))],
+        [*facts], z3.And(-ax.u <= gap, gap <= ax.u),
         {"u": ax.u, "v": ax.v, "i": i, "Y(i)": y},
     )
 
@@ -30,11 +30,11 @@ def connected(policy: str, bound: int | None) -> Query:
     """Counterexamples to ``Y(i+1) - Y(i) in {0, 1}``."""
     ax = axis()
     i = z3.Int("i")
-    y0, def0 = spec_y("i", policy, i, ax)
-    y1, def1 = spec_y("next", policy, i + 1, ax)
+    y0, def0 = frame_y("i", policy, i, ax)
+    y1, def1 = frame_y("next", policy, i + 1, ax)
     facts = [*frame(ax, bound), i >= 0, i < ax.u, *def0, *def1]
     return Query(
-        [*facts, negate(z3.Or(y1 - y0 == 0, y1 - y0 == 1))],
+        [*facts], z3.Or(y1 - y0 == 0, y1 - y0 == 1),
         {"u": ax.u, "v": ax.v, "i": i, "Y(i)": y0, "Y(i+1)": y1},
     )
 
@@ -53,7 +53,7 @@ def _lemmas(policy: str) -> tuple[Lemma, Lemma]:
             statement=f"{policy} policy: Y(i) is within 1/2 of i*v/u",
             formula="forall 0 <= i <= u: |2u*Y(i) - 2i*v| <= u",
             policy=policy, expected="unsat",
-            build=lambda bound: nearest(policy, bound), world=WORLD,
+            build=lambda bound: nearest(policy, bound), world=WORLD, ties_to=FRAME,
         ),
         Lemma(
             name=f"connected-{policy}",
@@ -61,7 +61,7 @@ def _lemmas(policy: str) -> tuple[Lemma, Lemma]:
             statement=f"{policy} policy: Y(i+1) - Y(i) is 0 or 1",
             formula="forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}",
             policy=policy, expected="unsat",
-            build=lambda bound: connected(policy, bound), world=WORLD,
+            build=lambda bound: connected(policy, bound), world=WORLD, ties_to=FRAME,
         ),
     )
 

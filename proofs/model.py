@@ -1,41 +1,45 @@
-"""The spec's minor coordinate ``Y(i)`` as z3 terms, in the normalized frame.
+"""The spec's own rounding on z3 terms, read in the normalized frame of one axis.
 
-Normalized frame of one axis. A line of ``u = n >= 1`` steps moves one axis by
-``v = |q_k - p_k|`` (``0 <= v <= u``). With ``s = sign(q_k - p_k)`` the spec's
-world coordinate at step ``i`` is ``p_k + s * Y(i)``, where ``Y(i)`` is
-``i * v / u`` rounded to the nearest integer. Reflection (``s = -1``) preserves
-distances, so it only changes which way a tie goes: the world's "lower" is the
-frame's "up". Two facts about the world are therefore kept as free Booleans:
+Every ``Y(i)`` of a query is computed by :mod:`voxline.spec.line` itself:
+:func:`~voxline.spec.line.numerator`, :func:`~voxline.spec.line.rounded` (and
+through it :func:`~voxline.spec.line.nearest` and
+:func:`~voxline.spec.line.tie_goes_down`) run on z3 terms. What cannot be
+shared is restated here, and only that:
 
-- ``reflected``: ``s = -1`` (the axis runs downward);
-- ``p_odd``: ``p_k`` is odd (so the world value at frame value ``y`` is odd
-  exactly when ``p_odd xor (y odd)``; only the ``even`` policy reads it).
+- the division: the spec takes ``lower, rem = divmod(numerator, n)``; a query
+  introduces ``lower`` and ``rem`` with their definition
+  ``numerator == n*lower + rem, 0 <= rem < n`` (the Euclidean quotient, which is
+  Python's for ``n >= 1``; unique, see the lemma ``divmod-unique``);
+- the frame. One axis of a line of ``u = n >= 1`` steps runs from
+  ``a = p_k`` to ``b = a + s*v`` (``0 <= v <= u``, ``s = -1`` when
+  ``reflected``), and ``Y(i) = s*(V_k(i) - a)``. The start is
+  ``a = 1`` when ``p_odd`` and ``a = 0`` otherwise; every other start follows
+  by the translation lemmas (``translation-*``: shifting ``p_k`` and ``q_k``
+  by ``t``, even ``t`` for ``even``, shifts ``V_k`` by ``t``), and the
+  world-coordinate lemmas (:mod:`.world`) take ``a`` and ``b`` free.
 
 The driving axis (``v = u``) and a constant axis (``v = 0``) are the two ends of
 the same frame, so a claim proved for every ``0 <= v <= u`` covers every
-coordinate of a voxel. Permuting axes changes nothing: the spec rounds each
-coordinate on its own.
-
-``Y(i)`` is defined by its division inequalities, never by a table::
-
-    2*u*Yup <= 2*i*v + u < 2*u*Yup + 2*u      # Yup = floor(i*v/u + 1/2)
-    tie    <=> 2*u*Yup == 2*i*v + u           # i*v/u == Yup - 1/2
-    Y      == Yup - 1  if tie and the policy sends the tie down, else Yup
-
-The products ``u*Yup`` and ``i*v`` make the queries nonlinear (QF_NIA).
+coordinate of a voxel; the spec rounds each coordinate on its own.
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from typing import NamedTuple
 
 import z3
 from voxline.spec import TIES
 
-#: ``rule(policy, i, lower, axis)``: whether a tie between ``lower`` and
-#: ``lower + 1`` at step ``i`` goes to ``lower`` (a z3 Boolean).
-TieRule = Callable[[str, z3.ArithRef, z3.ArithRef, "Axis"], z3.BoolRef]
+#: ``voxline.spec.line`` the module (the package ``voxline.spec`` exports a function
+#: of the same name).
+spec_line = importlib.import_module("voxline.spec.line")
+
+SPEC = ("spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) "
+        "evaluated on z3 terms; divmod restated by its definition")
+FRAME = ("spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's "
+         "own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>")
 
 
 class Axis(NamedTuple):
@@ -68,6 +72,63 @@ def frame(ax: Axis, bound: int | None) -> list[z3.BoolRef]:
     return facts
 
 
+def division(tag: str, numerator: z3.ArithRef, n: z3.ArithRef
+             ) -> tuple[z3.ArithRef, z3.ArithRef, list[z3.BoolRef]]:
+    """``(lower, rem, definition)``: ``divmod(numerator, n)`` for ``n >= 1``, as facts."""
+    lower, rem = z3.Int(f"lower_{tag}"), z3.Int(f"rem_{tag}")
+    return lower, rem, [numerator == n * lower + rem, 0 <= rem, rem < n]
+
+
+def coordinate(tag: str, a: z3.ArithRef, b: z3.ArithRef, i: z3.ArithRef, n: z3.ArithRef,
+               ties: str) -> tuple[z3.ArithRef, list[z3.BoolRef]]:
+    """``(V_k(i), definition)``: ``spec.line.coordinate(a, b, i, n, ties)`` on z3 terms."""
+    lower, rem, definition = division(tag, spec_line.numerator(a, b, i, n), n)
+    return spec_line.rounded(lower, rem, a, b, i, n, ties), definition
+
+
+def start(ax: Axis, policy: str) -> z3.ArithRef:
+    """``p_k`` of the frame: for ``even``, 1 if ``p_odd`` else 0; 0 for the others.
+
+    Only ``even`` reads the parity of ``p_k``; for the other policies the
+    lemmas ``translation-*`` shift ``p_k`` to any integer.
+    """
+    if policy != "even":
+        return z3.IntVal(0)
+    return z3.If(ax.p_odd, z3.IntVal(1), z3.IntVal(0))
+
+
+def spec_y(tag: str, policy: str, i: z3.ArithRef, ax: Axis
+           ) -> tuple[z3.ArithRef, list[z3.BoolRef]]:
+    """``(Y(i), definition)``: the spec's value at step ``i`` read in the frame.
+
+    ``Y(i) = s*(V_k(i) - a)`` with ``V_k`` computed by the spec's functions on
+    the axis from ``a = start(ax)`` to ``b = a + s*v``; ``s*x`` is written as
+    ``If(reflected, -x, x)`` (z3 decides products with a sign term far slower).
+    ``tag`` keeps the names of the introduced ``lower_<tag>``, ``rem_<tag>``
+    distinct and deterministic.
+    """
+    a, b = _ends(ax, policy)
+    value, definition = coordinate(tag, a, b, i, ax.u, policy)
+    return z3.If(ax.reflected, a - value, value - a), [ends_definition(ax, policy), *definition]
+
+
+def _ends(ax: Axis, policy: str) -> tuple[z3.ArithRef, z3.ArithRef]:
+    """``(a, b)``: the axis runs from ``a = start(ax, policy)`` to ``b = a + s*v``."""
+    a = start(ax, policy)
+    return a, z3.Int("q_k")
+
+
+def ends_definition(ax: Axis, policy: str) -> z3.BoolRef:
+    """``q_k == a + s*v``: the name ``q_k`` keeps the products of the numerator plain."""
+    a = start(ax, policy)
+    return z3.Int("q_k") == z3.If(ax.reflected, a - ax.v, a + ax.v)
+
+
+#: ``rule(policy, i, lower, axis)``: whether a tie between ``lower`` and
+#: ``lower + 1`` at step ``i`` goes to ``lower`` (a z3 Boolean).
+TieRule = Callable[[str, z3.ArithRef, z3.ArithRef, Axis], z3.BoolRef]
+
+
 def tie_down(policy: str, i: z3.ArithRef, lower: z3.ArithRef, ax: Axis) -> z3.BoolRef:
     """The spec's tie rule in the frame: does a tie at step ``i`` go to ``lower``?
 
@@ -91,13 +152,16 @@ def tie_down(policy: str, i: z3.ArithRef, lower: z3.ArithRef, ax: Axis) -> z3.Bo
     raise ValueError(f"policy must be one of {', '.join(TIES)}, got {policy!r}")
 
 
-def spec_y(
+def frame_y(
     tag: str, policy: str, i: z3.ArithRef, ax: Axis, rule: TieRule = tie_down
 ) -> tuple[z3.ArithRef, list[z3.BoolRef]]:
-    """``(Y(i), definition)``: the spec's value at step ``i`` and the facts defining it.
+    """``(Y(i), definition)``: the frame transcription of the spec's value at step ``i``.
 
-    Introduces the integer ``yup_<tag>``; ``tag`` keeps names distinct and
-    deterministic. ``rule`` exists so a test can break the tie rule on purpose.
+    One division, ``Yup = floor((2iv + u) / 2u)``, stated by its inequalities,
+    then the tie rule :func:`tie_down`. The lemmas ``frame-is-spec-*`` prove it
+    equal to :func:`spec_y` (the spec's own functions) for every policy.
+    Introduces the integer ``yup_<tag>``; ``rule`` exists so a test can break
+    the tie rule on purpose.
     """
     yup = z3.Int(f"yup_{tag}")
     numerator = 2 * i * ax.v + ax.u

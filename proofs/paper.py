@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import z3
 
-from .lemma import Lemma, Query, negate
-from .model import Axis, frame, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, Axis, frame, frame_y
 
 
 def not_nearest(bound: int | None) -> Query:
@@ -31,10 +31,10 @@ def not_nearest(bound: int | None) -> Query:
     domain = [*frame(ax, bound), v >= 2, t >= 1, t <= v,
               a * u + b * v == 1, c * v + d * t == 1]
     paper_y = z3.IntVal(0)  # span 1 is S = 0^m 1: voxels 0..m keep y = 0
-    spec_value, definition = spec_y("m", "symmetric", m, ax)
+    spec_value, definition = frame_y("m", "symmetric", m, ax)
     within_half = z3.And(-u <= 2 * u * paper_y - 2 * m * v, 2 * u * paper_y - 2 * m * v <= u)
     return Query(
-        [*domain, *definition, negate(within_half)],
+        [*domain, *definition], within_half,
         {"u": u, "v": v, "t": t, "m": m, "paper y at step m": paper_y,
          "spec Y(m), symmetric": spec_value},
     )
@@ -54,7 +54,8 @@ LEMMAS = (
         build=not_nearest,
         world="The segment (0,0,0)-(u,v,t) is already in the normalized frame (driving "
         "axis x, u >= v >= t >= 0), so the model is a world counterexample as it stands.",
-        ties_to="model of reference.paper's prologue (span 1 = S); the tests run "
+        ties_to="model of reference.paper's prologue (span 1 = S), against the " + FRAME
+        + "; the tests run "
         "reference.paper.line and spec.line on the model",
     ),
 )

@@ -6,12 +6,13 @@ live in :mod:`.fast` and :mod:`.paper`; the others in one module each.
 
 from __future__ import annotations
 
-from . import bitvec, fast, kaufman, local, paper, reversal, spans, symmetry
+from . import fast, kaufman, link, local, paper, reversal, spans, symmetry, world
 from .lemma import Lemma
 
 LEMMAS: tuple[Lemma, ...] = (
+    *world.LEMMAS,
+    *link.LEMMAS,
     *symmetry.LEMMAS,
-    *bitvec.LEMMAS,
     *reversal.LEMMAS,
     *local.LEMMAS,
     *spans.LEMMAS,
@@ -22,6 +23,10 @@ LEMMAS: tuple[Lemma, ...] = (
 
 #: One lemma or two per group, a few seconds in all: what ``make run`` prints.
 QUICK: tuple[str, ...] = (
+    "world-symmetry",
+    "world-middle",
+    "world-reversal-symmetric",
+    "frame-is-spec-symmetric",
     "symmetry",
     "symmetry-middle",
     "reversal-symmetric",

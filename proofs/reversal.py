@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import z3
 
-from .lemma import Lemma, Query, negate
-from .model import axis, frame, reversed_axis, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, axis, frame, frame_y, reversed_axis
 
 WORLD = (
     "Per axis the forward value is p_k + s*Y(i) and the reverse value at n-i is "
@@ -33,11 +33,11 @@ def reversal(forward: str, backward: str, bound: int | None) -> Query:
     ax = axis()
     back = reversed_axis(ax)
     i = z3.Int("i")
-    y_f, def_f = spec_y("forward", forward, i, ax)
-    y_b, def_b = spec_y("backward", backward, ax.u - i, back)
+    y_f, def_f = frame_y("forward", forward, i, ax)
+    y_b, def_b = frame_y("backward", backward, ax.u - i, back)
     facts = [*frame(ax, bound), i >= 0, i <= ax.u, *def_f, *def_b]
     return Query(
-        [*facts, negate(y_f + y_b == ax.v)],
+        [*facts], y_f + y_b == ax.v,
         {"u": ax.u, "v": ax.v, "i": i, "reflected": ax.reflected, "p_odd": ax.p_odd,
          "Y(i)": y_f, "Y'(u-i)": y_b},
     )
@@ -58,7 +58,7 @@ def _lemma(forward: str, backward: str) -> Lemma:
         policy=forward if same else f"{backward} reversed = {forward}",
         expected="unsat",
         build=lambda bound: reversal(forward, backward, bound),
-        world=WORLD,
+        world=WORLD, ties_to=FRAME,
     )
 
 

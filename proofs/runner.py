@@ -24,7 +24,7 @@ import z3
 
 from .lemma import Lemma, Query
 
-SCHEMA = "voxline-proof-record/1"
+SCHEMA = "voxline-proof-record/2"
 
 
 @contextmanager
@@ -54,7 +54,11 @@ def smt2_text(lemma: Lemma, bound: int | None) -> str:
 
 
 def render(lemma: Lemma, bound: int | None, query: Query) -> str:
-    """The SMT-LIB2 text of ``query``: a comment header naming the lemma, then the query."""
+    """The SMT-LIB2 text of ``query``: a comment header, ``(set-logic ...)``, the query.
+
+    The last assertion is always ``(not claim)`` (:attr:`Query.assertions`);
+    the header's ``goal`` line is that claim printed by z3, from the same term.
+    """
     solver = z3.Solver()
     solver.add(*query.assertions)
     header = [
@@ -64,11 +68,17 @@ def render(lemma: Lemma, bound: int | None, query: Query) -> str:
         f"; bound: {bound_text(bound)}",
         f"; world coordinates: {lemma.world}",
         f"; ties to: {lemma.ties_to}",
+        f"; goal (the last assertion is its negation): {goal_text(query)}",
         f"; expected: {lemma.expected}"
         + (" (no counterexample: the claim holds)" if lemma.expected == "unsat"
            else " (a model is a counterexample: the claim is false)"),
     ]
-    return "\n".join(header) + "\n" + solver.to_smt2()
+    return "\n".join(header) + f"\n(set-logic {lemma.logic})\n" + solver.to_smt2()
+
+
+def goal_text(query: Query) -> str:
+    """The claim as one line of SMT-LIB (what the record's ``goal`` field holds)."""
+    return " ".join(query.claim.sexpr().split())
 
 
 def sha256(text: str) -> str:
@@ -85,13 +95,26 @@ def _value(term: z3.ExprRef, model: z3.ModelRef) -> Any:
     return str(value)
 
 
-def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float
-           ) -> tuple[str, dict[str, Any] | None, str]:
+def z3_solver(tactic: str | None) -> z3.Solver:
+    """z3's default solver, or the solver of ``tactic`` (the record names which)."""
+    return z3.Tactic(tactic).solver() if tactic else z3.Solver()
+
+
+def z3_config(tactic: str | None) -> str:
+    """How the record names the z3 configuration (and how to repeat it with the binary)."""
+    if tactic:
+        return (f"z3 {z3.get_full_version()} (z3.Tactic({tactic!r}).solver(); binary: "
+                f"z3 tactic.default_tactic={tactic} FILE)")
+    return f"z3 {z3.get_full_version()} (z3.Solver(), default tactic; binary: z3 FILE)"
+
+
+def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float,
+           tactic: str | None = None) -> tuple[str, dict[str, Any] | None, str]:
     """``(verdict, counterexample or None, reason if unknown)`` for ``text``.
 
     The counterexample gives the value of every term in ``shown`` in the model.
     """
-    solver = z3.Solver()
+    solver = z3_solver(tactic)
     solver.set("timeout", int(timeout_s * 1000))
     solver.from_string(text)
     verdict = str(solver.check())
@@ -101,16 +124,43 @@ def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float
     return verdict, None, solver.reason_unknown() if verdict == "unknown" else ""
 
 
-def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None
-          ) -> tuple[dict[str, Any], str]:
-    """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text."""
+def witness(text: str, timeout_s: float) -> dict[str, Any] | None:
+    """A model of the hypotheses alone (``text`` without its last assertion), or None.
+
+    Stored in each ``unsat`` record: the hypotheses are satisfiable, so the
+    ``unsat`` is not vacuous. The tests re-check it.
+    """
+    solver = z3.Solver()
+    solver.set("timeout", int(timeout_s * 1000))
+    solver.from_string(text)
+    hypotheses = list(solver.assertions())[:-1]
+    solver = z3.Solver()
+    solver.set("timeout", int(timeout_s * 1000))
+    solver.add(*hypotheses)
+    if solver.check() != z3.sat:
+        return None
+    model = solver.model()
+    return {str(d): _value(d(), model) for d in sorted(model.decls(), key=str)
+            if d.arity() == 0}
+
+
+def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
+          solvers: tuple[str, ...] = ("z3",)) -> tuple[dict[str, Any], str]:
+    """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text.
+
+    ``solvers`` may add ``"cvc5"``: its verdict is recorded beside z3's
+    (:mod:`.cvc5_check`). The record holds no timing, so it is reproducible
+    byte for byte; ``record["seconds"]`` is set on the returned dict only.
+    """
     timeout = lemma.timeout_s if timeout_s is None else timeout_s
     with fresh_context():
         query = lemma.build(bound)
         text = render(lemma, bound, query)
+        goal = goal_text(query)
         start = time.perf_counter()
-        verdict, counterexample, reason = decide(text, query.shown, timeout)
+        verdict, counterexample, reason = decide(text, query.shown, timeout, lemma.tactic)
         seconds = time.perf_counter() - start
+        vacuity = witness(text, timeout) if verdict == "unsat" else None
     record: dict[str, Any] = {
         "schema": SCHEMA,
         "lemma": lemma.name,
@@ -123,10 +173,13 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None
         "expected": lemma.expected,
         "verdict": verdict,
         "agrees": verdict == lemma.expected,
-        "seconds": round(seconds, 3),
         "timeout_seconds": timeout,
-        "solver": f"z3 {z3.get_full_version()} (z3.Solver(), default tactic)",
+        "solver": z3_config(lemma.tactic),
         "z3_version": z3.get_full_version(),
+        "z3_tactic": lemma.tactic,
+        "logic": lemma.logic,
+        "goal": goal,
+        "vacuity_witness": vacuity,
         "smt2": f"{lemma.name}.smt2",
         "smt2_sha256": sha256(text),
         "counterexample": counterexample,
@@ -137,12 +190,36 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None
         + ("" if bound is None else f" --bound {bound}")
         + f"   (or: z3 {lemma.name}.smt2)",
     }
-    return record, text
+    if lemma.cvc5 != "no" and "cvc5" in solvers:
+        from . import cvc5_check
+        record["cvc5"] = cvc5_check.run(text)
+    else:
+        record["cvc5"] = {"version": None, "rlimit_per": None, "verdict": "not run",
+                          "reason": "cvc5 runs on the lemmas marked for it (the group 1w/2w "
+                          "world lemmas); see proofs/README.md" if lemma.cvc5 == "no"
+                          else "cvc5 not requested"}
+    record["cvc5_required"] = lemma.cvc5
+    record_seconds = dict(record)
+    record_seconds["seconds"] = round(seconds, 3)
+    return record_seconds, text
+
+
+def stored(record: dict[str, Any]) -> dict[str, Any]:
+    """The record as written: without the run's ``seconds`` (timings vary run to run)."""
+    return {k: v for k, v in record.items() if k != "seconds"}
+
+
+def record_text(record: dict[str, Any]) -> str:
+    """The JSON text of a record as written (no timing: reproducible byte for byte)."""
+    return json.dumps(stored(record), indent=2, sort_keys=False) + "\n"
 
 
 def write(record: dict[str, Any], text: str, out: Path) -> None:
-    """Write ``NAME.smt2`` and ``NAME.json`` into ``out`` (created if missing)."""
-    out.mkdir(parents=True, exist_ok=True)
-    (out / record["smt2"]).write_text(text, encoding="utf-8")
-    path = out / f"{record['lemma']}.json"
-    path.write_text(json.dumps(record, indent=2, sort_keys=False) + "\n", encoding="utf-8")
+    """Write ``NAME.smt2`` and ``NAME.json`` into the existing directory ``out``, atomically.
+
+    Each file goes through :func:`voxline.files.write_atomic` (temporary file,
+    fsync, rename): a failed write leaves the old file intact.
+    """
+    from voxline.files import write_atomic
+    write_atomic(out / record["smt2"], text.encode("utf-8"))
+    write_atomic(out / f"{record['lemma']}.json", record_text(record).encode("utf-8"))

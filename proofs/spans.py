@@ -27,8 +27,8 @@ from collections.abc import Callable
 import z3
 from voxline.spec import TIES
 
-from .lemma import Lemma, Query, negate
-from .model import Axis, axis, frame, spec_y
+from .lemma import Lemma, Query
+from .model import FRAME, Axis, axis, frame, frame_y
 
 GROUP = "4 span structure"
 WORLD = ("Runs are counted along the driving axis; in world coordinates the run of "
@@ -39,8 +39,8 @@ WORLD = ("Runs are counted along the driving axis; in world coordinates the run 
 def change_point(tag: str, policy: str, c: z3.ArithRef, k: z3.ArithRef, ax: Axis
                  ) -> list[z3.BoolRef]:
     """Facts saying ``c`` is the change point ``c_k``: ``Y(c-1) = k-1``, ``Y(c) = k``."""
-    before, def_before = spec_y(f"{tag}_before", policy, c - 1, ax)
-    at, def_at = spec_y(f"{tag}_at", policy, c, ax)
+    before, def_before = frame_y(f"{tag}_before", policy, c - 1, ax)
+    at, def_at = frame_y(f"{tag}_at", policy, c, ax)
     return [c >= 1, c <= ax.u, *def_before, *def_at, before == k - 1, at == k]
 
 
@@ -69,7 +69,7 @@ def interior(policy: str, claim: Claim, bound: int | None) -> Query:
              *change_point("next", policy, c2, k + 1, ax)]
     length = c2 - c1
     return Query(
-        [*facts, negate(claim(length, f, g, c1, c2, ax))],
+        [*facts], claim(length, f, g, c1, c2, ax),
         {"u": ax.u, "v": ax.v, "reflected": ax.reflected, "p_odd": ax.p_odd, "k": k,
          "c_k": c1, "c_(k+1)": c2, "run length": length, "floor(u/v)": f, "ceil(u/v)": g},
     )
@@ -108,7 +108,7 @@ def one_short_run(bound: int | None) -> Query:
                   *change_point(f"{run}_next", "symmetric", c2, k + 1, ax)]
         starts.append((k, c1))
     (ka, ca), (kb, cb) = starts
-    return Query([*facts, negate(ka == kb)],
+    return Query([*facts], ka == kb,
                  {"u": ax.u, "v": ax.v, "k_a": ka, "c_a": ca, "k_b": kb, "c_b": cb})
 
 
@@ -125,7 +125,7 @@ def end_runs(policy: str, bound: int | None) -> Query:
 
     first_len, last_len = first, ax.u + 1 - last
     return Query(
-        [*facts, negate(z3.And(bounded(first_len), bounded(last_len)))],
+        [*facts], z3.And(bounded(first_len), bounded(last_len)),
         {"u": ax.u, "v": ax.v, "reflected": ax.reflected, "p_odd": ax.p_odd,
          "first run": first_len, "last run": last_len},
     )
@@ -135,7 +135,7 @@ def _interior_lemma(policy: str, name: str, claim: Claim, expected: str,
                     statement: str, formula: str) -> Lemma:
     return Lemma(name=name, group=GROUP, statement=statement, formula=formula,
                  policy=policy, expected=expected,
-                 build=lambda bound: interior(policy, claim, bound), world=WORLD)
+                 build=lambda bound: interior(policy, claim, bound), world=WORLD, ties_to=FRAME)
 
 
 NAIVE = "interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)}"
@@ -159,7 +159,7 @@ LEMMAS = (
           statement="symmetric policy: at most one interior run has length u/v - 1 "
           "(when v divides u)",
           formula="v | u and runs k_a, k_b both of length u/v - 1 => k_a = k_b",
-          policy="symmetric", expected="unsat", build=one_short_run, world=WORLD),
+          policy="symmetric", expected="unsat", build=one_short_run, world=WORLD, ties_to=FRAME),
     _interior_lemma("even", "spans-naive-even", naive, "sat",
                     "REFUTED (kept as a record): even policy: every interior run has "
                     "length floor(u/v) or ceil(u/v)",
@@ -173,6 +173,6 @@ LEMMAS = (
             "u <= 2v*F <= u + 2v",
             formula="F in {c_1, u + 1 - c_v}: u/(2v) <= F <= u/(2v) + 1",
             policy=p, expected="unsat",
-            build=lambda bound, p=p: end_runs(p, bound), world=WORLD)
+            build=lambda bound, p=p: end_runs(p, bound), world=WORLD, ties_to=FRAME)
       for p in TIES),
 )

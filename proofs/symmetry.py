@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import z3
 
-from .lemma import Lemma, Query, negate
-from .model import TieRule, axis, frame, spec_y, tie_down
+from .lemma import Lemma, Query
+from .model import FRAME, TieRule, axis, frame, frame_y, tie_down
 
 WORLD = (
     "World voxel i is p + s*Y(i) per coordinate, s = sign(q - p); Y(i) + Y(n-i) == v "
@@ -24,11 +24,11 @@ def halves(bound: int | None, rule: TieRule = tie_down) -> Query:
     """Counterexamples to ``Y(i) + Y(u-i) == v`` with ``2i != u``."""
     ax = axis()
     i = z3.Int("i")
-    y_i, def_i = spec_y("i", "symmetric", i, ax, rule)
-    y_m, def_m = spec_y("mirror", "symmetric", ax.u - i, ax, rule)
+    y_i, def_i = frame_y("i", "symmetric", i, ax, rule)
+    y_m, def_m = frame_y("mirror", "symmetric", ax.u - i, ax, rule)
     facts = [*frame(ax, bound), i >= 0, i <= ax.u, 2 * i != ax.u, *def_i, *def_m]
     return Query(
-        [*facts, negate(y_i + y_m == ax.v)],
+        [*facts], y_i + y_m == ax.v,
         {"u": ax.u, "v": ax.v, "i": i, "reflected": ax.reflected,
          "Y(i)": y_i, "Y(u-i)": y_m},
     )
@@ -38,11 +38,11 @@ def middle(bound: int | None, rule: TieRule = tie_down) -> Query:
     """Counterexamples to ``Y(u/2) == (ceil if reflected else floor)(v/2)``."""
     ax = axis()
     i = z3.Int("i")
-    y_i, def_i = spec_y("i", "symmetric", i, ax, rule)
+    y_i, def_i = frame_y("i", "symmetric", i, ax, rule)
     world_lower = z3.If(ax.reflected, (ax.v + 1) / 2, ax.v / 2)
     facts = [*frame(ax, bound), 2 * i == ax.u, *def_i]
     return Query(
-        [*facts, negate(y_i == world_lower)],
+        [*facts], y_i == world_lower,
         {"u": ax.u, "v": ax.v, "i": i, "reflected": ax.reflected, "Y(i)": y_i},
     )
 
@@ -56,7 +56,7 @@ LEMMAS = (
         policy="symmetric",
         expected="unsat",
         build=halves,
-        world=WORLD,
+        world=WORLD, ties_to=FRAME,
     ),
     Lemma(
         name="symmetry-middle",
@@ -69,5 +69,6 @@ LEMMAS = (
         build=middle,
         world="Reflected means s = -1: world value p - Y, so ceil(v/2) in the frame is the "
         "lower world integer, as the spec's rule for 2i == n demands.",
+        ties_to=FRAME,
     ),
 )

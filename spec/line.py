@@ -17,16 +17,20 @@ way between two integers (a *tie*) the policy ``ties`` decides:
 ``even``       to the even integer
 ============  ==============================================================
 
-Only integers and ``fractions.Fraction`` are used: no floating point, no built-in rounding.
-This module is the truth the other implementations are judged by; nothing in it
-is written for speed.
+Only integer arithmetic is used (``c_k(i) = numerator / n`` is kept as the
+integer pair ``divmod(numerator, n)``): no floating point, no built-in rounding.
+The rounding and the tie rule are written with integer operations and
+:func:`~voxline.spec._select.select` only, so ``proofs/`` evaluates these very
+functions on z3 terms. This module is the truth the other implementations are
+judged by; nothing in it is written for speed.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
-from fractions import Fraction
+from typing import Any
 
+from ._select import select
 from .box import as_box, as_endpoint, inside
 from .inputs import (
     Point,
@@ -37,21 +41,19 @@ from .inputs import (
     chebyshev_length,
 )
 
-HALF = Fraction(1, 2)
 
-
-def tie_goes_down(ties: str, i: int, n: int, start: int, end: int, lower: int) -> bool:
+def tie_goes_down(ties: str, i: Any, n: Any, start: Any, end: Any, lower: Any) -> Any:
     """Whether a tie between ``lower`` and ``lower + 1`` at step ``i`` goes to ``lower``.
 
     ``start`` and ``end`` are the coordinate's values at ``p`` and ``q``. A tie
     only happens strictly between them, so "toward ``start``" means "down"
-    exactly when ``start < end``.
+    exactly when ``start <= lower`` (and "toward ``end``" when ``end <= lower``).
+    Comparisons, ``%`` and :func:`select` only: the proofs evaluate this very
+    function on z3 terms.
     """
     if ties == "symmetric":
-        if 2 * i == n:
-            return True
-        toward = start if 2 * i < n else end
-        return toward <= lower
+        toward = select(2 * i < n, start, end)
+        return select(2 * i == n, True, toward <= lower)
     if ties == "start":
         return start < end
     if ties == "end":
@@ -63,28 +65,48 @@ def tie_goes_down(ties: str, i: int, n: int, start: int, end: int, lower: int) -
     return lower % 2 == 0  # "even"
 
 
-def nearest(c: Fraction, goes_down: bool) -> int:
-    """The integer nearest to ``c``; at a tie, the lower one iff ``goes_down``."""
-    lower = c.numerator // c.denominator  # floor of a Fraction, exact
-    excess = c - lower  # 0 <= excess < 1
-    if excess < HALF:
-        return lower
-    if excess > HALF:
-        return lower + 1
-    return lower if goes_down else lower + 1
+def numerator(a: Any, b: Any, i: Any, n: Any) -> Any:
+    """``n * c_k(i)`` for a coordinate running from ``a`` (at p) to ``b`` (at q).
+
+    ``c_k(i) = a + i*(b - a)/n = numerator / n``, so with ``lower, rem =
+    divmod(numerator, n)`` the exact point is ``lower + rem/n``, ``0 <= rem < n``.
+    """
+    return a * n + i * (b - a)
 
 
-def _coordinate(a: int, b: int, i: int, n: int, ties: str) -> int:
-    """``V_k(i)`` for one coordinate running from ``a`` (at p) to ``b`` (at q)."""
-    c = a + Fraction(i * (b - a), n)
-    lower = c.numerator // c.denominator
-    return nearest(c, tie_goes_down(ties, i, n, a, b, lower))
+def nearest(lower: Any, rem: Any, n: Any, goes_down: Any) -> Any:
+    """The integer nearest to ``lower + rem/n`` (``0 <= rem < n``); at a tie
+    (``2*rem == n``) the lower one iff ``goes_down``."""
+    twice = 2 * rem
+    at_tie = select(goes_down, lower, lower + 1)
+    return select(twice < n, lower, select(twice > n, lower + 1, at_tie))
+
+
+def rounded(lower: Any, rem: Any, a: Any, b: Any, i: Any, n: Any, ties: str) -> Any:
+    """``V_k(i)`` from ``divmod(numerator(a, b, i, n), n) == (lower, rem)``.
+
+    Integer arithmetic and :func:`select` only, so the proofs run it on z3
+    terms; only the division itself (``divmod``) is restated there, by its
+    definition ``numerator == n*lower + rem, 0 <= rem < n``.
+    """
+    return nearest(lower, rem, n, tie_goes_down(ties, i, n, a, b, lower))
+
+
+def coordinate(a: int, b: int, i: int, n: int, ties: str) -> int:
+    """``V_k(i)`` for one coordinate running from ``a`` (at p) to ``b`` (at q), ``n >= 1``."""
+    lower, rem = divmod(numerator(a, b, i, n), n)
+    return rounded(lower, rem, a, b, i, n, ties)
+
+
+def rounded_voxel(p: Point, q: Point, i: int, n: int, ties: str) -> Point:
+    """``V(i)`` for ``n >= 1``: every coordinate rounded on its own."""
+    return tuple(coordinate(a, b, i, n, ties) for a, b in zip(p, q, strict=True))
 
 
 def _voxel(p: Point, q: Point, i: int, n: int, ties: str) -> Point:
     if n == 0:
         return p
-    return tuple(_coordinate(a, b, i, n, ties) for a, b in zip(p, q, strict=True))
+    return rounded_voxel(p, q, i, n, ties)
 
 
 def voxel(p: PointLike, q: PointLike, i: int, *, ties: str = "symmetric") -> Point:

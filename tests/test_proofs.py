@@ -1,8 +1,10 @@
 """The z3 lemmas: every verdict as expected, and the committed artifacts re-check.
 
-``make test`` reruns every lemma at a small bound and at its committed bound
-(most are unbounded and take well under a second), checks that each committed
-``.smt2`` hashes to its record, and that regenerating it gives the same text.
+``make test`` reruns every lemma at its committed bound (all are unbounded;
+most take well under a second), checks that each committed ``.smt2`` hashes
+to its record and that regenerating it gives the same text, that its last
+assertion is the negated goal, that each ``unsat`` record's vacuity witness
+satisfies the hypotheses, and that cvc5 still proves the lemmas it must.
 """
 
 from __future__ import annotations
@@ -15,24 +17,18 @@ import pytest
 pytest.importorskip("z3", reason="the proofs need z3-solver (the proofs extra)")
 
 import z3  # noqa: E402
-from voxline.proofs import registry, runner  # noqa: E402
+from voxline.proofs import cvc5_check, registry, runner, verify  # noqa: E402
 
 from voxline import spec  # noqa: E402
 
 ARTIFACTS = Path(registry.__file__).parent / "artifacts"
-SMALL_BOUND = 12
 NAMES = [lemma.name for lemma in registry.LEMMAS]
-GROUPS = ("1", "2", "3", "4", "5a", "5b", "5c", "6")
+GROUPS = ("0", "1w", "2w", "1", "2", "3", "4", "5a", "5b", "5c", "6")
+CVC5_REQUIRED = [lemma.name for lemma in registry.LEMMAS if lemma.cvc5 == "required"]
 
 
 def committed(name: str) -> dict:
     return json.loads((ARTIFACTS / f"{name}.json").read_text(encoding="utf-8"))
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_lemma_holds_at_a_small_bound(name):
-    record, _ = runner.check(registry.BY_NAME[name], SMALL_BOUND)
-    assert record["verdict"] == record["expected"], record
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -51,6 +47,38 @@ def test_committed_smt2_is_what_the_record_hashes_and_what_regenerates(name):
     text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
     assert runner.sha256(text) == old["smt2_sha256"]
     assert runner.smt2_text(registry.BY_NAME[name], old["bound"]) == text
+    assert verify._text_problems(registry.BY_NAME[name], old, text) == []
+
+
+@pytest.mark.parametrize("name", [n for n in NAMES if registry.BY_NAME[n].expected == "unsat"])
+def test_each_unsat_record_holds_a_vacuity_witness_that_satisfies_its_hypotheses(name):
+    old = committed(name)
+    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+    assert old["vacuity_witness"], f"{name}: no witness"
+    assert verify.witness_holds(text, old["vacuity_witness"])
+
+
+def test_a_wrong_witness_is_caught():
+    old = committed("world-symmetry")
+    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+    bad = dict(old["vacuity_witness"], n=0)  # the hypotheses need n >= 1
+    assert not verify.witness_holds(text, bad)
+
+
+@pytest.mark.skipif(cvc5_check.version() is None, reason="cvc5 not installed (proofs extra)")
+@pytest.mark.parametrize("name", CVC5_REQUIRED)
+def test_cvc5_gives_the_expected_verdict_on_the_committed_file(name):
+    old = committed(name)
+    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+    assert old["cvc5"]["verdict"] == old["expected"]
+    assert cvc5_check.run(text, old["cvc5"]["rlimit_per"])["verdict"] == old["expected"]
+
+
+def test_the_group_1_and_2_world_lemmas_are_required_of_cvc5():
+    for name in ("divmod-unique", "world-symmetry", "world-middle", "world-reversal-symmetric",
+                 "world-reversal-floor", "world-reversal-ceil", "world-reversal-even",
+                 "world-reversal-start-is-end"):
+        assert registry.BY_NAME[name].cvc5 == "required"
 
 
 def test_regenerating_twice_in_one_process_gives_the_same_text():
@@ -72,6 +100,10 @@ def test_every_committed_record_says_what_a_citation_needs():
         assert record["agrees"] is True
         assert (record["counterexample"] is not None) == (record["expected"] == "sat")
         assert record["world"], f"{name}: no world-coordinate argument"
+        assert "spec" in record["ties_to"], f"{name}: ties to no spec function"
+        assert "seconds" not in record  # timings vary: the record must reproduce
+        text = (ARTIFACTS / record["smt2"]).read_text(encoding="utf-8")
+        assert f"(set-logic {record['logic']})" in text
 
 
 def test_every_committed_record_matches_the_record_schema():
@@ -87,7 +119,7 @@ def test_each_of_the_six_groups_has_an_artifact():
 
 
 def test_the_symmetry_artifact_says_it_is_unbounded():
-    for name in ("symmetry", "symmetry-middle"):
+    for name in ("symmetry", "symmetry-middle", "world-symmetry", "world-middle"):
         record = committed(name)
         assert record["bound"] is None and record["bounds"] == "unbounded"
         assert record["verdict"] == "unsat"

@@ -8,21 +8,20 @@ import pytest
 
 pytest.importorskip("z3", reason="the proofs need z3-solver (the proofs extra)")
 
-from voxline.proofs import registry, runner, symmetry  # noqa: E402
+import z3  # noqa: E402
+from voxline.proofs import model, registry, runner, world  # noqa: E402
 from voxline.proofs.lemma import Lemma  # noqa: E402
 
 from voxline.cli import main  # noqa: E402
-
-from .test_proofs_model import ties_toward_q_in_the_first_half  # noqa: E402
 
 
 def test_prove_prints_a_row_per_lemma_and_writes_both_files(tmp_path, capsys):
     assert main(["prove", "symmetry", "paper-not-nearest", "--out", str(tmp_path)]) == 0
     captured = capsys.readouterr()
     rows = captured.out.splitlines()
-    assert rows[0].split() == ["lemma", "bound", "verdict", "expected", "seconds"]
-    assert rows[1].split()[:4] == ["symmetry", "unbounded", "unsat", "unsat"]
-    assert rows[2].split()[:4] == ["paper-not-nearest", "unbounded", "sat", "sat"]
+    assert rows[0].split() == ["lemma", "bound", "z3", "cvc5", "expected", "seconds"]
+    assert rows[1].split()[:5] == ["symmetry", "unbounded", "unsat", "not", "run"]
+    assert rows[2].split()[:5] == ["paper-not-nearest", "unbounded", "sat", "not", "run"]
     assert "every verdict as expected" in rows[-1]
     assert "[1/2] symmetry" in captured.err  # progress goes to stderr
     record = json.loads((tmp_path / "symmetry.json").read_text())
@@ -45,10 +44,15 @@ def test_quick_runs_the_quick_subset(tmp_path, capsys):
     assert sorted(p.stem for p in tmp_path.glob("*.json")) == sorted(registry.QUICK)
 
 
+def _goes_up(ties, i, n, start, end, lower):
+    return z3.BoolVal(False)  # wrong on purpose: every tie goes up
+
+
 def test_a_verdict_that_differs_from_its_expectation_exits_1(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(model.spec_line, "tie_goes_down", _goes_up)
     mutant = Lemma(name="mutant-symmetry", group="test", statement="a wrong tie rule",
                    formula="-", policy="symmetric", expected="unsat",
-                   build=lambda b: symmetry.halves(b, ties_toward_q_in_the_first_half))
+                   build=lambda b: world.symmetry("symmetric", b), ties_to="spec (mutated)")
     monkeypatch.setitem(registry.BY_NAME, mutant.name, mutant)
     assert main(["prove", "mutant-symmetry", "--out", str(tmp_path)]) == 1
     out = capsys.readouterr().out
@@ -62,7 +66,10 @@ def test_a_verdict_that_differs_from_its_expectation_exits_1(tmp_path, capsys, m
     [
         (["no-such-lemma"], "unknown lemma 'no-such-lemma'"),
         (["--bound", "0"], "--bound must be a positive integer, got 0"),
-        (["--timeout", "-1"], "--timeout must be a positive number of seconds"),
+        (["--timeout", "-1"], "--timeout must be a positive, finite number of seconds"),
+        (["--timeout", "inf"], "--timeout must be a positive, finite number of seconds, got inf"),
+        (["--timeout", "nan"], "--timeout must be a positive, finite number of seconds, got nan"),
+        (["--verify", "/nonexistent-dir"], "--verify: /nonexistent-dir is not a directory"),
         (["--quick", "symmetry"], "give lemma names or --quick, not both"),
     ],
 )
@@ -76,4 +83,40 @@ def test_list_names_every_lemma_with_its_bound(capsys):
     assert main(["prove", "--list"]) == 0
     rows = capsys.readouterr().out.splitlines()
     assert [r.split()[0] for r in rows] == [lemma.name for lemma in registry.LEMMAS]
-    assert any(r.split()[1:4] == ["u", "<=", "31"] for r in rows)
+    assert all(r.split()[1] == "unbounded" for r in rows)
+
+
+@pytest.mark.parametrize("target", ["file", "file/sub", "/proc/x"])
+def test_out_that_cannot_be_a_directory_is_one_line_and_exit_2_before_any_solving(
+        tmp_path, capsys, monkeypatch, target):
+    (tmp_path / "file").write_text("x")
+    path = target if target.startswith("/") else str(tmp_path / target)
+    monkeypatch.setattr(runner, "check", lambda *a, **k: pytest.fail("solved before the check"))
+    assert main(["prove", "symmetry", "--out", path]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--out" in err
+
+
+def test_a_failed_write_keeps_the_old_record_intact(tmp_path, capsys, monkeypatch):
+    assert main(["prove", "world-middle", "--no-cvc5", "--out", str(tmp_path)]) == 0
+    before = (tmp_path / "world-middle.json").read_bytes()
+
+    def full(fd):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("os.fsync", full)
+    assert main(["prove", "world-middle", "--no-cvc5", "--out", str(tmp_path)]) == 2
+    assert "No space left" in capsys.readouterr().err
+    assert (tmp_path / "world-middle.json").read_bytes() == before
+
+
+def test_verify_rechecks_committed_records_without_writing(tmp_path, capsys):
+    assert main(["prove", "world-middle", "divmod-unique", "--out", str(tmp_path)]) == 0
+    stamp = {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()}
+    assert main(["prove", "world-middle", "divmod-unique", "--verify", str(tmp_path)]) == 0
+    assert "every one re-checks" in capsys.readouterr().out
+    assert {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()} == stamp
+    smt2 = tmp_path / "world-middle.smt2"
+    smt2.write_text(smt2.read_text().replace("(>= i 0)", "(>= i 1)"))
+    assert main(["prove", "world-middle", "--verify", str(tmp_path)]) == 1
+    assert "smt2_sha256" in capsys.readouterr().out

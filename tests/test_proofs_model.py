@@ -1,6 +1,6 @@
-"""The z3 model is the spec, and the proofs can fail.
+"""The frame transcription is the spec (tested here, proved by ``frame-is-spec-*``).
 
-- ``spec_y`` on concrete values equals ``spec.voxel`` read in the normalized
+- ``frame_y`` on concrete values equals ``spec.voxel`` read in the normalized
   frame, for every policy, both orientations and both parities of ``p_k``: the
   world-to-frame argument of ``voxline.proofs.model``, checked on the code.
 - A deliberately wrong tie rule (in the model, or in ``reference``'s
@@ -32,7 +32,7 @@ def model_y(policy: str, u: int, v: int, i: int, reflected: bool, p_odd: bool,
             rule: model.TieRule = model.tie_down) -> int:
     """``Y(i)`` of the z3 model at concrete values, and a check that ``yup`` is unique."""
     ax = model.axis()
-    y, definition = model.spec_y("t", policy, z3.IntVal(i), ax, rule)
+    y, definition = model.frame_y("t", policy, z3.IntVal(i), ax, rule)
     values = [(ax.u, z3.IntVal(u)), (ax.v, z3.IntVal(v)),
               (ax.reflected, z3.BoolVal(reflected)), (ax.p_odd, z3.BoolVal(p_odd))]
     fits = [c for c in range(-1, v + 2)
@@ -85,7 +85,7 @@ def middle_goes_up(policy, i, lower, ax):
 
 def _mutant(name, build) -> Lemma:
     return Lemma(name=name, group="test", statement="mutant", formula="-", policy="symmetric",
-                 expected="unsat", build=build)
+                 expected="unsat", build=build, ties_to="the frame transcription (mutated)")
 
 
 def test_a_wrong_tie_rule_makes_the_symmetry_query_sat():

@@ -3,8 +3,10 @@
 ; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
 ; bound: unbounded
 ; world coordinates: The world coordinate is p_k + s*Y(i) and the exact one p_k + s*i*v/u, so their distance is |Y(i) - i*v/u| and a world step is |Y(i+1) - Y(i)|, on every axis: each voxel is within 1/2 of the exact point per coordinate and the line is 26-connected (the driving axis moves by exactly 1).
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (* (* 2 u) yup_next) (+ (* 2 (+ i 1) v) u))) (a!2 (and (= (* (* 2 u) yup_i) (+ (* 2 i v) u)) (not reflected)))) (let ((a!3 (- (ite (and a!1 (not reflected)) (- yup_next 1) yup_next) (ite a!2 (- yup_i 1) yup_i)))) (or (= a!3 0) (= a!3 1))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -52,5 +54,6 @@
 (let ((?x31 (* ?x15 yup_next)))
 (let ((?x38 (ite (and (= ?x31 ?x30) $x23) (- yup_next 1) yup_next)))
 (let ((?x45 (- ?x38 ?x25)))
-(not (or (= ?x45 0) (= ?x45 1))))))))))))
+(let (($x48 (or (= ?x45 0) (= ?x45 1))))
+(not $x48)))))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: forall 0 <= i < u: Y(i+1) - Y(i) in {0, 1}
 ; bound: unbounded
 ; world coordinates: The world coordinate is p_k + s*Y(i) and the exact one p_k + s*i*v/u, so their distance is |Y(i) - i*v/u| and a world step is |Y(i+1) - Y(i)|, on every axis: each voxel is within 1/2 of the exact point per coordinate and the line is 26-connected (the driving axis moves by exactly 1).
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (+ (* (* 2 (+ i 1)) v) u)) (a!2 (ite (> (* 2 (+ i 1)) u) false (not reflected))) (a!5 (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u))) (a!6 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected))))) (let ((a!3 (ite (< (* 2 (+ i 1)) u) true a!2))) (let ((a!4 (and (= (* (* 2 u) yup_next) a!1) a!3))) (let ((a!7 (- (ite a!4 (- yup_next 1) yup_next) (ite (and a!5 a!6) (- yup_i 1) yup_i)))) (or (= a!7 0) (= a!7 1))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -53,5 +55,6 @@
 (let ((?x35 (* ?x15 yup_next)))
 (let ((?x46 (ite (and (= ?x35 ?x34) $x44) (- yup_next 1) yup_next)))
 (let ((?x53 (- ?x46 ?x29)))
-(not (or (= ?x53 0) (= ?x53 1)))))))))))))
+(let (($x56 (or (= ?x53 0) (= ?x53 1))))
+(not $x56))))))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q  =>  S(y+1), S(y+2) for double_step(q, rem, increments)
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (ite (>= (+ rem (* 2 r)) (* 2 v)) (+ (+ q a) 1) (+ q a))) (a!2 (* (+ (* 2 (+ y 1)) 1) u)) (a!4 (ite (>= (+ rem (* 2 r)) (* 2 v)) (- (+ rem (* 2 r)) (* 2 v)) (+ rem (* 2 r)))) (a!6 (ite (>= (+ rem (* 2 r2)) (* 2 v)) (+ (+ q a2) 1) (+ q a2))) (a!7 (* (+ (* 2 (+ y 2)) 1) u)) (a!9 (ite (>= (+ rem (* 2 r2)) (* 2 v)) (- (+ rem (* 2 r2)) (* 2 v)) (+ rem (* 2 r2))))) (let ((a!3 (< a!2 (+ (* (* 2 v) a!1) (* 2 v)))) (a!5 (= a!4 (- a!2 (* (* 2 v) a!1)))) (a!8 (< a!7 (+ (* (* 2 v) a!6) (* 2 v)))) (a!10 (= a!9 (- a!7 (* (* 2 v) a!6))))) (and (<= (* (* 2 v) a!1) a!2) a!3 a!5 (<= (* (* 2 v) a!6) a!7) a!8 a!10)))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -63,5 +65,6 @@
 (let ((?x70 (* ?x27 (ite $x53 (+ ?x54 1) ?x54))))
 (let ((?x69 (* (+ (* 2 (+ y 1)) 1) u)))
 (let (($x76 (and (<= ?x70 ?x69) (< ?x69 (+ ?x70 ?x27)) (= (ite $x53 (- ?x52 ?x27) ?x52) (- ?x69 ?x70)))))
-(not (and $x76 $x87))))))))))))))))))
+(let (($x88 (and $x76 $x87)))
+(not $x88))))))))))))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v div 2  =>  c' = mirror(c_y, u, rem = 0, up(y), up(v-1-y)) has Y(c'-1) = v-1-y, Y(c') = v-y
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (- (+ u 1) (ite (= rem 0) (ite (ite reflected false true) q (+ q 1)) (+ q 1))))) (let ((a!2 (- (- (+ a!1 1) (ite (ite reflected false true) 1 0)) (ite (ite reflected false true) 1 0)))) (let ((a!3 (* 2 (- (ite (= rem 0) a!2 a!1) 1) v)) (a!5 (+ (* 2 (ite (= rem 0) a!2 a!1) v) u))) (let ((a!4 (and (= (* (* 2 u) yup_m_before) (+ a!3 u)) reflected)) (a!6 (and (= (* (* 2 u) yup_m_at) a!5) reflected))) (let ((a!7 (= (ite a!6 (- yup_m_at 1) yup_m_at) (+ (- (- v 1) y) 1)))) (and (>= (ite (= rem 0) a!2 a!1) 1) (<= (ite (= rem 0) a!2 a!1) u) (= (ite a!4 (- yup_m_before 1) yup_m_before) (- (- v 1) y)) a!7))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -98,5 +100,6 @@
 (let ((?x52 (+ (* (* 2 (- ?x46 1)) v) u)))
 (let ((?x54 (* ?x53 yup_m_before)))
 (let ((?x61 (ite (and (= ?x54 ?x52) reflected) (- yup_m_before 1) yup_m_before)))
-(not (and (>= ?x46 1) (<= ?x46 u) (= ?x61 ?x47) $x78)))))))))))))))))))
+(let (($x79 (and (>= ?x46 1) (<= ?x46 u) (= ?x61 ?x47) $x78)))
+(not $x79)))))))))))))))))))
 (check-sat)

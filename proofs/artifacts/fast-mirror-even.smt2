@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v div 2  =>  c' = mirror(c_y, u, rem = 0, up(y), up(v-1-y)) has Y(c'-1) = v-1-y, Y(c') = v-y
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (mod (+ (ite p_odd 1 0) y) 2) 1)) (a!3 (mod (+ (ite p_odd 1 0) (- (- v 1) y)) 2)) (a!6 (xor p_odd (= (mod (- yup_m_before 1) 2) 1))) (a!8 (xor p_odd (= (mod (- yup_m_at 1) 2) 1)))) (let ((a!2 (- (+ u 1) (ite (= rem 0) (ite a!1 q (+ q 1)) (+ q 1))))) (let ((a!4 (ite (= rem 0) (- (- (+ a!2 1) (ite a!1 1 0)) (ite (= a!3 1) 1 0)) a!2))) (let ((a!5 (= (* (* 2 u) yup_m_before) (+ (* 2 (- a!4 1) v) u))) (a!9 (and (= (* (* 2 u) yup_m_at) (+ (* 2 a!4 v) u)) (not a!8)))) (let ((a!7 (= (ite (and a!5 (not a!6)) (- yup_m_before 1) yup_m_before) (- (- v 1) y))) (a!10 (= (ite a!9 (- yup_m_at 1) yup_m_at) (+ (- (- v 1) y) 1)))) (and (>= a!4 1) (<= a!4 u) a!7 a!10))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

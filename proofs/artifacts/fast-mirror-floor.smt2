@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v div 2  =>  c' = mirror(c_y, u, rem = 0, up(y), up(v-1-y)) has Y(c'-1) = v-1-y, Y(c') = v-y
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (- (+ u 1) (ite (= rem 0) (ite reflected q (+ q 1)) (+ q 1))))) (let ((a!2 (ite (= rem 0) (- (- (+ a!1 1) (ite reflected 1 0)) (ite reflected 1 0)) a!1))) (let ((a!3 (= (* (* 2 u) yup_m_before) (+ (* 2 (- a!2 1) v) u))) (a!5 (and (= (* (* 2 u) yup_m_at) (+ (* 2 a!2 v) u)) (not reflected)))) (let ((a!4 (= (ite (and a!3 (not reflected)) (- yup_m_before 1) yup_m_before) (- (- v 1) y))) (a!6 (= (ite a!5 (- yup_m_at 1) yup_m_at) (+ (- (- v 1) y) 1)))) (and (>= a!2 1) (<= a!2 u) a!4 a!6)))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -94,5 +96,6 @@
 (let ((?x51 (+ (* (* 2 (- ?x45 1)) v) u)))
 (let ((?x53 (* ?x52 yup_m_before)))
 (let (($x76 (= (ite (and (= ?x53 ?x51) $x59) (- yup_m_before 1) yup_m_before) ?x46)))
-(not (and (>= ?x45 1) (<= ?x45 u) $x76 $x78)))))))))))))))))))
+(let (($x79 (and (>= ?x45 1) (<= ?x45 u) $x76 $x78)))
+(not $x79)))))))))))))))))))
 (check-sat)

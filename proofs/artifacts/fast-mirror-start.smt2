@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v div 2  =>  c' = mirror(c_y, u, rem = 0, up(y), up(v-1-y)) has Y(c'-1) = v-1-y, Y(c') = v-y
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (- (+ u 1) (ite (= rem 0) (+ q 1) (+ q 1))))) (let ((a!2 (ite (= rem 0) (- (- (+ a!1 1) 0) 0) a!1))) (let ((a!3 (= (* (* 2 u) yup_m_before) (+ (* 2 (- a!2 1) v) u))) (a!4 (and (= (* (* 2 u) yup_m_at) (+ (* 2 a!2 v) u)) true))) (let ((a!5 (= (ite a!4 (- yup_m_at 1) yup_m_at) (+ (- (- v 1) y) 1)))) (and (>= a!2 1) (<= a!2 u) (= (ite (and a!3 true) (- yup_m_before 1) yup_m_before) (- (- v 1) y)) a!5)))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -87,5 +89,6 @@
 (let ((?x49 (+ (* (* 2 (- ?x43 1)) v) u)))
 (let ((?x51 (* ?x50 yup_m_before)))
 (let ((?x58 (ite (and (= ?x51 ?x49) true) (- yup_m_before 1) yup_m_before)))
-(not (and (>= ?x43 1) (<= ?x43 u) (= ?x58 ?x44) $x75)))))))))))))))))
+(let (($x76 (and (>= ?x43 1) (<= ?x43 u) (= ?x58 ?x44) $x75)))
+(not $x76)))))))))))))))))
 (check-sat)

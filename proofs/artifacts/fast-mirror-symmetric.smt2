@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v div 2  =>  c' = mirror(c_y, u, rem = 0, up(y), up(v-1-y)) has Y(c'-1) = v-1-y, Y(c') = v-y
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (ite (> (+ (* 2 y) 1) v) true reflected)) (a!4 (+ (* 2 (- (- v 1) y)) 1))) (let ((a!2 (ite (< (+ (* 2 y) 1) v) false a!1)) (a!5 (ite (ite (< a!4 v) false (ite (> a!4 v) true reflected)) 1 0))) (let ((a!3 (- (+ u 1) (ite (= rem 0) (ite a!2 q (+ q 1)) (+ q 1))))) (let ((a!6 (ite (= rem 0) (- (- (+ a!3 1) (ite a!2 1 0)) a!5) a!3))) (let ((a!7 (+ (* (* 2 (- a!6 1)) v) u)) (a!8 (ite (> (* 2 (- a!6 1)) u) false (not reflected))) (a!11 (= (* (* 2 u) yup_m_at) (+ (* (* 2 a!6) v) u))) (a!12 (ite (< (* 2 a!6) u) true (ite (> (* 2 a!6) u) false (not reflected))))) (let ((a!9 (ite (< (* 2 (- a!6 1)) u) true a!8)) (a!13 (= (ite (and a!11 a!12) (- yup_m_at 1) yup_m_at) (+ (- (- v 1) y) 1)))) (let ((a!10 (and (= (* (* 2 u) yup_m_before) a!7) a!9))) (and (>= a!6 1) (<= a!6 u) (= (ite a!10 (- yup_m_before 1) yup_m_before) (- (- v 1) y)) a!13))))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -111,5 +113,6 @@
 (let ((?x63 (* 2 u)))
 (let ((?x64 (* ?x63 yup_m_before)))
 (let (($x95 (= (ite (and (= ?x64 ?x62) $x74) (- yup_m_before 1) yup_m_before) ?x35)))
-(not (and (>= ?x57 1) (<= ?x57 u) $x95 $x97))))))))))))))))))))))
+(let (($x98 (and (>= ?x57 1) (<= ?x57 u) $x95 $x97)))
+(not $x98))))))))))))))))))))))
 (check-sat)

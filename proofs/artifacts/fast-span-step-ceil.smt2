@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v  =>  Y(c-1) = y, Y(c) = y+1 for c = change_point(q, rem, tie_up(y)); S(y+1) for span_step(q, rem, a, b, 2v); S(0) for (u div 2v, u mod 2v)
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (<= (* (* 2 v) (div u (* 2 v))) (* (+ (* 2 0) 1) u))) (a!2 (+ (* (* 2 v) (div u (* 2 v))) (* 2 v))) (a!4 (- (* (+ (* 2 0) 1) u) (* (* 2 v) (div u (* 2 v))))) (a!5 (ite (= rem 0) (ite (ite reflected false true) q (+ q 1)) (+ q 1))) (a!8 (ite (>= (+ rem (* 2 r)) (* 2 v)) (+ (+ q a) 1) (+ q a))) (a!9 (* (+ (* 2 (+ y 1)) 1) u)) (a!11 (ite (>= (+ rem (* 2 r)) (* 2 v)) (- (+ rem (* 2 r)) (* 2 v)) (+ rem (* 2 r))))) (let ((a!3 (< (* (+ (* 2 0) 1) u) a!2)) (a!6 (= (* (* 2 u) yup_c_before) (+ (* 2 (- a!5 1) v) u))) (a!7 (and (= (* (* 2 u) yup_c_at) (+ (* 2 a!5 v) u)) reflected)) (a!10 (< a!9 (+ (* (* 2 v) a!8) (* 2 v)))) (a!12 (= a!11 (- a!9 (* (* 2 v) a!8))))) (and a!1 a!3 (= (mod u (* 2 v)) a!4) (>= a!5 1) (<= a!5 u) (= (ite (and a!6 reflected) (- yup_c_before 1) yup_c_before) y) (= (ite a!7 (- yup_c_at 1) yup_c_at) (+ y 1)) (<= (* (* 2 v) a!8) a!9) a!10 a!12)))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

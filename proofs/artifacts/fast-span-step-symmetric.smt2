@@ -3,8 +3,10 @@
 ; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q, 0 <= y < v  =>  Y(c-1) = y, Y(c) = y+1 for c = change_point(q, rem, tie_up(y)); S(y+1) for span_step(q, rem, a, b, 2v); S(0) for (u div 2v, u mod 2v)
 ; bound: unbounded
 ; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
-; ties to: code: voxline.fast.spans functions evaluated on z3 terms
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (<= (* (* 2 v) (div u (* 2 v))) (* (+ (* 2 0) 1) u))) (a!2 (+ (* (* 2 v) (div u (* 2 v))) (* 2 v))) (a!4 (- (* (+ (* 2 0) 1) u) (* (* 2 v) (div u (* 2 v))))) (a!5 (ite (> (+ (* 2 y) 1) v) true reflected)) (a!14 (ite (>= (+ rem (* 2 r)) (* 2 v)) (+ (+ q a) 1) (+ q a))) (a!15 (* (+ (* 2 (+ y 1)) 1) u)) (a!17 (ite (>= (+ rem (* 2 r)) (* 2 v)) (- (+ rem (* 2 r)) (* 2 v)) (+ rem (* 2 r))))) (let ((a!3 (< (* (+ (* 2 0) 1) u) a!2)) (a!6 (ite (< (+ (* 2 y) 1) v) false a!5)) (a!16 (< a!15 (+ (* (* 2 v) a!14) (* 2 v)))) (a!18 (= a!17 (- a!15 (* (* 2 v) a!14))))) (let ((a!7 (ite (= rem 0) (ite a!6 q (+ q 1)) (+ q 1)))) (let ((a!8 (+ (* (* 2 (- a!7 1)) v) u)) (a!9 (ite (> (* 2 (- a!7 1)) u) false (not reflected))) (a!12 (= (* (* 2 u) yup_c_at) (+ (* (* 2 a!7) v) u))) (a!13 (ite (< (* 2 a!7) u) true (ite (> (* 2 a!7) u) false (not reflected))))) (let ((a!10 (ite (< (* 2 (- a!7 1)) u) true a!9))) (let ((a!11 (and (= (* (* 2 u) yup_c_before) a!8) a!10))) (and a!1 a!3 (= (mod u (* 2 v)) a!4) (>= a!7 1) (<= a!7 u) (= (ite a!11 (- yup_c_before 1) yup_c_before) y) (= (ite (and a!12 a!13) (- yup_c_at 1) yup_c_at) (+ y 1)) (<= (* (* 2 v) a!14) a!15) a!16 a!18)))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -115,5 +117,6 @@
 (let (($x117 (= ?x108 (- (* (+ (* 2 0) 1) u) (* ?x27 (div u ?x27))))))
 (let ((?x111 (* (+ (* 2 0) 1) u)))
 (let (($x118 (and (<= (* ?x27 (div u ?x27)) ?x111) (< ?x111 (+ (* ?x27 (div u ?x27)) ?x27)) $x117)))
-(not (and $x118 $x106 $x128)))))))))))))))))))))))))))))
+(let (($x129 (and $x118 $x106 $x128)))
+(not $x129)))))))))))))))))))))))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: y = Y(j-1), err = 2jv - (2y+1)u, 1 <= j <= u  =>  step(...) = (err', y') with y' = Y(j), err' = 2(j+1)v - (2y'+1)u; and Y(0) = 0
 ; bound: unbounded
 ; world coordinates: reference._walk applies this step to every minor axis in world coordinates (p_k + s*y, reflected = s < 0, odd_here from the world voxel), which is the frame argument of voxline.proofs.model.
-; ties to: code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms
+; ties to: code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms, against the spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (and (= (* (* 2 u) yup_zero) (+ (* 2 0 v) u)) true)) (a!2 (ite (> err 0) true (ite (= err 0) false false))) (a!3 (and (= (* (* 2 u) yup_now) (+ (* 2 j v) u)) true))) (let ((a!4 (ite a!2 (+ err (- (* 2 v) (* 2 u))) (+ err (* 2 v)))) (a!5 (+ (* 2 (ite a!2 (+ y 1) y)) 1))) (let ((a!6 (= a!4 (- (* 2 (+ j 1) v) (* a!5 u))))) (and (= (ite a!1 (- yup_zero 1) yup_zero) 0) (= (ite a!2 (+ y 1) y) (ite a!3 (- yup_now 1) yup_now)) a!6))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

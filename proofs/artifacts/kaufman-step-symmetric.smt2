@@ -3,8 +3,10 @@
 ; formula: y = Y(j-1), err = 2jv - (2y+1)u, 1 <= j <= u  =>  step(...) = (err', y') with y' = Y(j), err' = 2(j+1)v - (2y'+1)u; and Y(0) = 0
 ; bound: unbounded
 ; world coordinates: reference._walk applies this step to every minor axis in world coordinates (p_k + s*y, reflected = s < 0, odd_here from the world voxel), which is the frame argument of voxline.proofs.model.
-; ties to: code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms
+; ties to: code: voxline.reference.kaufman.step and tie_up evaluated on z3 terms, against the spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (* (* 2 u) yup_zero) (+ (* (* 2 0) v) u))) (a!2 (ite (< (* 2 0) u) true (ite (> (* 2 0) u) false (not reflected)))) (a!3 (ite (= j (div u 2)) (ite (= (mod u 2) 1) false reflected) false)) (a!6 (= (* (* 2 u) yup_now) (+ (* (* 2 j) v) u))) (a!7 (ite (< (* 2 j) u) true (ite (> (* 2 j) u) false (not reflected))))) (let ((a!4 (ite (= err 0) (ite (> j (div u 2)) true a!3) false))) (let ((a!5 (ite (ite (> err 0) true a!4) (+ y 1) y)) (a!8 (ite (ite (> err 0) true a!4) (+ err (- (* 2 v) (* 2 u))) (+ err (* 2 v))))) (let ((a!9 (- (* 2 (+ j 1) v) (* (+ (* 2 a!5) 1) u)))) (and (= (ite (and a!1 a!2) (- yup_zero 1) yup_zero) 0) (= a!5 (ite (and a!6 a!7) (- yup_now 1) yup_now)) (= a!8 a!9))))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

@@ -3,8 +3,10 @@
 ; formula: forall 0 <= i <= u: |2u*Y(i) - 2i*v| <= u
 ; bound: unbounded
 ; world coordinates: The world coordinate is p_k + s*Y(i) and the exact one p_k + s*i*v/u, so their distance is |Y(i) - i*v/u| and a world step is |Y(i+1) - Y(i)|, on every axis: each voxel is within 1/2 of the exact point per coordinate and the line is 26-connected (the driving axis moves by exactly 1).
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (xor p_odd (= (mod (- yup_i 1) 2) 1)))) (let ((a!2 (and (= (* (* 2 u) yup_i) (+ (* 2 i v) u)) (not a!1)))) (let ((a!3 (- (* (* 2 u) (ite a!2 (- yup_i 1) yup_i)) (* 2 i v)))) (and (<= (- u) a!3) (<= a!3 u)))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -39,5 +41,6 @@
 (let ((?x28 (ite $x23 ?x22 yup_i)))
 (let ((?x15 (* 2 u)))
 (let ((?x30 (- (* ?x15 ?x28) ?x13)))
-(not (and (<= (- u) ?x30) (<= ?x30 u))))))))))
+(let (($x40 (and (<= (- u) ?x30) (<= ?x30 u))))
+(not $x40)))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: exists u >= v >= 2, v >= t >= 1, gcd(u,v) = gcd(v,t) = 1: |0 - m*v/u| > 1/2, m = floor(u/v)
 ; bound: unbounded
 ; world coordinates: The segment (0,0,0)-(u,v,t) is already in the normalized frame (driving axis x, u >= v >= t >= 0), so the model is a world counterexample as it stands.
-; ties to: model of reference.paper's prologue (span 1 = S); the tests run reference.paper.line and spec.line on the model
+; ties to: model of reference.paper's prologue (span 1 = S), against the spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>; the tests run reference.paper.line and spec.line on the model
+; goal (the last assertion is its negation): (let ((a!1 (- (* 2 u 0) (* 2 (div u v) v)))) (and (<= (- u) a!1) (<= a!1 u)))
 ; expected: sat (a model is a counterexample: the claim is false)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -50,5 +52,6 @@
 (let ((?x31 (* 2 ?x12)))
 (let ((?x32 (* ?x31 v)))
 (let ((?x50 (- (* (* 2 u) 0) ?x32)))
-(not (and (<= (- u) ?x50) (<= ?x50 u))))))))
+(let (($x53 (and (<= (- u) ?x50) (<= ?x50 u))))
+(not $x53)))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: forall u, v, i, reflected, p_odd: Y_end(i) + Y'_start(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
 ; bound: unbounded
 ; world coordinates: Per axis the forward value is p_k + s*Y(i) and the reverse value at n-i is q_k - s*Y'(n-i) = p_k + s*(v - Y'(n-i)); equal iff Y(i) + Y'(n-i) == v. Every coordinate is rounded on its own with the same n, so the voxels are equal.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (and (= (* (* 2 u) yup_forward) (+ (* 2 i v) u)) false)) (a!2 (= (* (* 2 u) yup_backward) (+ (* 2 (- u i) v) u)))) (= (+ (ite a!1 (- yup_forward 1) yup_forward) (ite (and a!2 true) (- yup_backward 1) yup_backward)) v))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -45,5 +47,6 @@
 (let ((?x41 (ite (and (= ?x34 ?x33) true) (- yup_backward 1) yup_backward)))
 (let (($x26 (and (= (* ?x20 yup_forward) (+ (* (* 2 i) v) u)) false)))
 (let ((?x28 (ite $x26 (- yup_forward 1) yup_forward)))
-(not (= (+ ?x28 ?x41) v)))))))))
+(let (($x49 (= (+ ?x28 ?x41) v)))
+(not $x49)))))))))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: forall u, v, i, reflected, p_odd: Y_symmetric(i) + Y'_symmetric(u-i) = v (Y' on the reversed axis: reflected' = not reflected, p_odd' = p_odd xor v odd)
 ; bound: unbounded
 ; world coordinates: Per axis the forward value is p_k + s*Y(i) and the reverse value at n-i is q_k - s*Y'(n-i) = p_k + s*(v - Y'(n-i)); equal iff Y(i) + Y'(n-i) == v. Every coordinate is rounded on its own with the same n, so the voxels are equal.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (* (* 2 u) yup_forward) (+ (* (* 2 i) v) u))) (a!2 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected)))) (a!3 (+ (* (* 2 (- u i)) v) u)) (a!4 (ite (> (* 2 (- u i)) u) false (not (not reflected))))) (let ((a!5 (ite (< (* 2 (- u i)) u) true a!4))) (let ((a!6 (and (= (* (* 2 u) yup_backward) a!3) a!5))) (= (+ (ite (and a!1 a!2) (- yup_forward 1) yup_forward) (ite a!6 (- yup_backward 1) yup_backward)) v))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -47,5 +49,6 @@
 (let ((?x50 (ite (and (= ?x38 ?x37) $x48) (- yup_backward 1) yup_backward)))
 (let (($x30 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected)))))
 (let ((?x32 (ite (and (= (* ?x20 yup_forward) (+ (* (* 2 i) v) u)) $x30) (- yup_forward 1) yup_forward)))
-(not (= (+ ?x32 ?x50) v))))))))))
+(let (($x58 (= (+ ?x32 ?x50) v)))
+(not $x58))))))))))
 (check-sat)

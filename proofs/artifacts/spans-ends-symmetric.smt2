@@ -3,8 +3,10 @@
 ; formula: F in {c_1, u + 1 - c_v}: u/(2v) <= F <= u/(2v) + 1
 ; bound: unbounded
 ; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (<= u (* (* 2 v) (- (+ u 1) c_v)))) (a!2 (<= (* (* 2 v) (- (+ u 1) c_v)) (+ u (* 2 v))))) (and (<= u (* (* 2 v) c_1)) (<= (* (* 2 v) c_1) (+ u (* 2 v))) a!1 a!2))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

@@ -3,8 +3,10 @@
 ; formula: forall 1 <= k <= v-1: interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)}
 ; bound: unbounded
 ; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (or (= (- c_next c_k) f) (= (- c_next c_k) g))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -114,5 +116,6 @@
  (let ((?x82 (* ?x38 yup_next_at)))
  (= (ite (and (= ?x82 ?x81) false) (- yup_next_at 1) yup_next_at) ?x64))))))))
 (assert
- (not (or (= (- c_next c_k) f) (= (- c_next c_k) g))))
+ (let (($x98 (or (= (- c_next c_k) f) (= (- c_next c_k) g))))
+(not $x98)))
 (check-sat)

@@ -3,8 +3,10 @@
 ; formula: interior run length L = c_(k+1) - c_k in {floor(u/v), ceil(u/v)} or (v | u and L in {u/v - 1, u/v + 1})
 ; bound: unbounded
 ; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (and (= (* v f) u) (or (= (- c_next c_k) (- f 1)) (= (- c_next c_k) (+ f 1)))))) (or (= (- c_next c_k) f) (= (- c_next c_k) g) a!1))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)

@@ -3,8 +3,10 @@
 ; formula: v | u and runs k_a, k_b both of length u/v - 1 => k_a = k_b
 ; bound: unbounded
 ; world coordinates: Runs are counted along the driving axis; in world coordinates the run of value k on axis k' is the run of value p + s*k, with the same lengths: the reflection s = -1 renames values and keeps lengths.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (= k_a k_b)
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -214,5 +216,6 @@
  (let ((?x193 (ite (and (= ?x182 ?x181) $x191) (- yup_b_next_at 1) yup_b_next_at)))
  (= ?x193 ?x160))))))))))
 (assert
- (not (= k_a k_b)))
+ (let (($x199 (= k_a k_b)))
+(not $x199)))
 (check-sat)

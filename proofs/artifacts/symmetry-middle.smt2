@@ -3,8 +3,10 @@
 ; formula: forall u = 2i >= 1, 0 <= v <= u: Y(i) = (reflected ? ceil(v/2) : floor(v/2))
 ; bound: unbounded
 ; world coordinates: Reflected means s = -1: world value p - Y, so ceil(v/2) in the frame is the lower world integer, as the spec's rule for 2i == n demands.
-; ties to: model: voxline.proofs.model.spec_y (tested against voxline.spec)
+; ties to: spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (* 2 u yup_i) (+ (* (* 2 i) v) u))) (a!2 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected))))) (= (ite (and a!1 a!2) (- yup_i 1) yup_i) (ite reflected (div (+ v 1) 2) (div v 2))))
 ; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
 ; benchmark generated from python API
 (set-info :status unknown)
 (declare-fun u () Int)
@@ -33,5 +35,6 @@
  (let (($x27 (ite (< (* 2 i) u) true (ite (> (* 2 i) u) false (not reflected)))))
 (let (($x22 (and (= (* (* 2 u) yup_i) (+ (* (* 2 i) v) u)) $x27)))
 (let ((?x29 (ite $x22 (- yup_i 1) yup_i)))
-(not (= ?x29 (ite reflected (div (+ v 1) 2) (div v 2))))))))
+(let (($x39 (= ?x29 (ite reflected (div (+ v 1) 2) (div v 2)))))
+(not $x39))))))
 (check-sat)

@@ -1,19 +1,24 @@
 """``voxline prove [NAME ...]``: check the z3 lemmas, print a table, write the artifacts.
 
 Each lemma is checked on the exact SMT-LIB2 text it writes; the run writes
-``NAME.smt2`` and ``NAME.json`` (the record) per lemma into ``--out``. Exit
-status 1 when a verdict differs from the lemma's expected one (``unknown``
-included), 2 for bad input.
+``NAME.smt2`` and ``NAME.json`` (the record) per lemma into ``--out``
+(checked before any solving, each file written atomically). The lemmas marked
+for it are decided by cvc5 too when it is installed. ``--verify DIR`` writes
+nothing: it re-checks committed records (hashes, the text regenerated, both
+solvers' verdicts, the vacuity witnesses). Exit status 1 when a verdict
+differs from the expected one (``unknown`` included), 2 for bad input.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import Any
 
 from voxline.commands import UsageError
+from voxline.files import writable_directory
 
 NAME = "prove"
 HELP = ("check the z3 proofs of the lemmas the implementations rely on; print lemma, "
@@ -37,6 +42,11 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="per-lemma solver timeout (default: each lemma's own)")
     parser.add_argument("--list", action="store_true",
                         help="list the lemmas with their claims and exit")
+    parser.add_argument("--verify", metavar="DIR", nargs="?", const="proofs/artifacts",
+                        help="re-check the committed records in DIR (default proofs/artifacts) "
+                        "without writing: hashes, regenerated text, verdicts, witnesses")
+    parser.add_argument("--no-cvc5", action="store_true",
+                        help="decide with z3 only (cvc5 is used when installed)")
 
 
 def _load() -> Any:
@@ -65,8 +75,9 @@ def select_lemmas(registry: Any, names: list[str], quick: bool) -> list[Any]:
 def _check_options(args: argparse.Namespace) -> None:
     if args.bound is not None and args.bound < 1:
         raise UsageError(f"--bound must be a positive integer, got {args.bound}")
-    if args.timeout is not None and args.timeout <= 0:
-        raise UsageError(f"--timeout must be a positive number of seconds, got {args.timeout}")
+    if args.timeout is not None and not (math.isfinite(args.timeout) and args.timeout > 0):
+        raise UsageError("--timeout must be a positive, finite number of seconds, "
+                         f"got {args.timeout}")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -78,20 +89,50 @@ def run(args: argparse.Namespace) -> int:
             print(f"{lemma.name:<30} {runner.bound_text(lemma.bound):<10} "
                   f"{lemma.expected:<6} {lemma.statement}")
         return 0
-    out = Path(args.out)
-    print(f"{'lemma':<30}{'bound':<12}{'verdict':<9}{'expected':<10}{'seconds':>8}")
+    if args.verify is not None:
+        return _verify(lemmas, Path(args.verify), not args.no_cvc5)
+    out = writable_directory(args.out, option="--out")  # before any solving
+    solvers = ("z3",) if args.no_cvc5 else ("z3", "cvc5")
+    print(f"{'lemma':<30}{'bound':<12}{'z3':<9}{'cvc5':<9}{'expected':<10}{'seconds':>8}")
     differ = 0
     for n, lemma in enumerate(lemmas, 1):
         bound = lemma.bound if args.bound is None else args.bound
         print(f"[{n}/{len(lemmas)}] {lemma.name} ({runner.bound_text(bound)})",
               file=sys.stderr, flush=True)
-        record, text = runner.check(lemma, bound, args.timeout)
+        record, text = runner.check(lemma, bound, args.timeout, solvers)
         runner.write(record, text, out)
-        differ += not record["agrees"]
-        mark = "" if record["agrees"] else "  DIFFERS"
+        bad = _differs(record, lemma, "cvc5" in solvers)
+        differ += bad
+        mark = "  DIFFERS" if bad else ""
         print(f"{lemma.name:<30}{record['bounds']:<12}{record['verdict']:<9}"
-              f"{lemma.expected:<10}{record['seconds']:>8.2f}{mark}", flush=True)
+              f"{record['cvc5']['verdict']:<9}{lemma.expected:<10}{record['seconds']:>8.2f}"
+              f"{mark}", flush=True)
     print(f"{len(lemmas)} lemmas, " + ("every verdict as expected" if not differ
           else f"{differ} verdicts DIFFER from the expected ones")
           + f"; records in {out}/")
     return 1 if differ else 0
+
+
+def _differs(record: dict[str, Any], lemma: Any, cvc5_asked: bool) -> bool:
+    """z3 disagrees, or cvc5 ran on a lemma it must decide and disagrees."""
+    cvc5 = record["cvc5"]["verdict"]
+    return (not record["agrees"]
+            or (cvc5_asked and lemma.cvc5 == "required"
+                and cvc5 not in ("not run", lemma.expected)))
+
+
+def _verify(lemmas: list[Any], directory: Path, use_cvc5: bool) -> int:
+    """Re-check the records in ``directory``; print one line per lemma; write nothing."""
+    from voxline.proofs import verify
+
+    if not directory.is_dir():
+        raise UsageError(f"--verify: {directory} is not a directory")
+    failures = 0
+    for lemma in lemmas:
+        problems = verify.problems(lemma, directory, use_cvc5)
+        failures += bool(problems)
+        print(f"{lemma.name:<30}" + ("ok" if not problems else "FAILED: " + "; ".join(problems)),
+              flush=True)
+    print(f"{len(lemmas)} records, " + ("every one re-checks" if not failures
+          else f"{failures} FAILED") + f" in {directory}/")
+    return 1 if failures else 0

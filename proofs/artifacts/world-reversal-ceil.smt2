@@ -1,0 +1,47 @@
+; voxline lemma world-reversal-ceil (2w reversal, world)
+; claim: ceil policy: V_k(q, p, n-i) == V_k(p, q, i): the line from q to p is the line from p to q reversed
+; formula: forall n >= 1, |b - a| <= n, 0 <= i <= n: coordinate_ceil(b, a, n-i, n) = coordinate_ceil(a, b, i, n)
+; bound: unbounded
+; world coordinates: Stated in world coordinates: p_k, q_k any integers with |q_k - p_k| <= n, so every coordinate of every line (driving, minor, constant), any sign, any p_k.
+; ties to: spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) evaluated on z3 terms; divmod restated by its definition; the reverse walk's division equals the forward one (in the claim)
+; goal (the last assertion is its negation): (let ((a!1 (= (+ (* b n) (* (- n i) (- a b))) (+ (* n lower_i) rem_i))) (a!2 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) (+ lower_i 1) (+ lower_i 1))))) (and a!1 (>= rem_i 0) (< rem_i n) (= a!2 a!2)))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun n () Int)
+(declare-fun a () Int)
+(declare-fun b () Int)
+(declare-fun i () Int)
+(declare-fun rem_i () Int)
+(declare-fun lower_i () Int)
+(assert
+ (>= n 1))
+(assert
+ (let ((?x10 (- b a)))
+ (<= ?x10 n)))
+(assert
+ (let ((?x31 (- a b)))
+ (<= ?x31 n)))
+(assert
+ (>= i 0))
+(assert
+ (<= i n))
+(assert
+ (let ((?x15 (* n lower_i)))
+ (let ((?x16 (+ ?x15 rem_i)))
+ (= (+ (* a n) (* i (- b a))) ?x16))))
+(assert
+ (>= rem_i 0))
+(assert
+ (< rem_i n))
+(assert
+ (let ((?x24 (+ lower_i 1)))
+(let ((?x28 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) ?x24 ?x24))))
+(let (($x20 (< rem_i n)))
+(let (($x19 (>= rem_i 0)))
+(let ((?x15 (* n lower_i)))
+(let ((?x16 (+ ?x15 rem_i)))
+(let (($x36 (and (= (+ (* b n) (* (- n i) (- a b))) ?x16) $x19 $x20 (= ?x28 ?x28))))
+(not $x36)))))))))
+(check-sat)

@@ -1,0 +1,48 @@
+; voxline lemma world-reversal-even (2w reversal, world)
+; claim: even policy: V_k(q, p, n-i) == V_k(p, q, i): the line from q to p is the line from p to q reversed
+; formula: forall n >= 1, |b - a| <= n, 0 <= i <= n: coordinate_even(b, a, n-i, n) = coordinate_even(a, b, i, n)
+; bound: unbounded
+; world coordinates: Stated in world coordinates: p_k, q_k any integers with |q_k - p_k| <= n, so every coordinate of every line (driving, minor, constant), any sign, any p_k.
+; ties to: spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) evaluated on z3 terms; divmod restated by its definition; the reverse walk's division equals the forward one (in the claim)
+; goal (the last assertion is its negation): (let ((a!1 (= (+ (* b n) (* (- n i) (- a b))) (+ (* n lower_i) rem_i))) (a!2 (ite (> (* 2 rem_i) n) (+ lower_i 1) (ite (= (mod lower_i 2) 0) lower_i (+ lower_i 1))))) (let ((a!3 (= (ite (< (* 2 rem_i) n) lower_i a!2) (ite (< (* 2 rem_i) n) lower_i a!2)))) (and a!1 (>= rem_i 0) (< rem_i n) a!3)))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun n () Int)
+(declare-fun a () Int)
+(declare-fun b () Int)
+(declare-fun i () Int)
+(declare-fun rem_i () Int)
+(declare-fun lower_i () Int)
+(assert
+ (>= n 1))
+(assert
+ (let ((?x10 (- b a)))
+ (<= ?x10 n)))
+(assert
+ (let ((?x34 (- a b)))
+ (<= ?x34 n)))
+(assert
+ (>= i 0))
+(assert
+ (<= i n))
+(assert
+ (let ((?x15 (* n lower_i)))
+ (let ((?x16 (+ ?x15 rem_i)))
+ (= (+ (* a n) (* i (- b a))) ?x16))))
+(assert
+ (>= rem_i 0))
+(assert
+ (< rem_i n))
+(assert
+ (let ((?x26 (+ lower_i 1)))
+(let ((?x30 (ite (> (* 2 rem_i) n) ?x26 (ite (= (mod lower_i 2) 0) lower_i ?x26))))
+(let ((?x31 (ite (< (* 2 rem_i) n) lower_i ?x30)))
+(let (($x20 (< rem_i n)))
+(let (($x19 (>= rem_i 0)))
+(let ((?x15 (* n lower_i)))
+(let ((?x16 (+ ?x15 rem_i)))
+(let (($x39 (and (= (+ (* b n) (* (- n i) (- a b))) ?x16) $x19 $x20 (= ?x31 ?x31))))
+(not $x39))))))))))
+(check-sat)

@@ -1,0 +1,57 @@
+; voxline lemma world-symmetry-direct (1w central symmetry, world)
+; claim: symmetric policy: V_k(i) + V_k(n-i) == p_k + q_k for 2i != n, with both divisions free (the same claim as world-symmetry, no candidate)
+; formula: forall n >= 1, |b - a| <= n, 0 <= i <= n, 2i != n: coordinate(a, b, i, n) + coordinate(a, b, n-i, n) = a + b
+; bound: unbounded
+; world coordinates: Stated in world coordinates: p_k, q_k any integers with |q_k - p_k| <= n, so every coordinate of every line (driving, minor, constant), any sign, any p_k.
+; ties to: spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) evaluated on z3 terms; divmod restated by its definition
+; goal (the last assertion is its negation): (let ((a!1 (<= (ite (< (* 2 i) n) a b) lower_i)) (a!4 (ite (< (* 2 (- n i)) n) a b))) (let ((a!2 (ite (ite (= (* 2 i) n) true a!1) lower_i (+ lower_i 1))) (a!5 (ite (= (* 2 (- n i)) n) true (<= a!4 lower_m)))) (let ((a!3 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) (+ lower_i 1) a!2))) (a!6 (ite (< (* 2 rem_m) n) lower_m (ite (> (* 2 rem_m) n) (+ lower_m 1) (ite a!5 lower_m (+ lower_m 1)))))) (= (+ a!3 a!6) (+ a b)))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun n () Int)
+(declare-fun a () Int)
+(declare-fun b () Int)
+(declare-fun i () Int)
+(declare-fun rem_i () Int)
+(declare-fun lower_i () Int)
+(declare-fun rem_m () Int)
+(declare-fun lower_m () Int)
+(assert
+ (>= n 1))
+(assert
+ (let ((?x10 (- b a)))
+ (<= ?x10 n)))
+(assert
+ (<= (- a b) n))
+(assert
+ (>= i 0))
+(assert
+ (<= i n))
+(assert
+ (let ((?x32 (* 2 i)))
+ (and (distinct ?x32 n) true)))
+(assert
+ (= (+ (* a n) (* i (- b a))) (+ (* n lower_i) rem_i)))
+(assert
+ (>= rem_i 0))
+(assert
+ (< rem_i n))
+(assert
+ (= (+ (* a n) (* (- n i) (- b a))) (+ (* n lower_m) rem_m)))
+(assert
+ (>= rem_m 0))
+(assert
+ (< rem_m n))
+(assert
+ (let ((?x53 (+ lower_m 1)))
+(let (($x51 (ite (= (* 2 (- n i)) n) true (<= (ite (< (* 2 (- n i)) n) a b) lower_m))))
+(let ((?x58 (ite (< (* 2 rem_m) n) lower_m (ite (> (* 2 rem_m) n) ?x53 (ite $x51 lower_m ?x53)))))
+(let ((?x40 (+ lower_i 1)))
+(let ((?x32 (* 2 i)))
+(let (($x35 (= ?x32 n)))
+(let ((?x41 (ite (ite $x35 true (<= (ite (< ?x32 n) a b) lower_i)) lower_i ?x40)))
+(let ((?x45 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) ?x40 ?x41))))
+(let (($x68 (= (+ ?x45 ?x58) (+ a b))))
+(not $x68)))))))))))
+(check-sat)

@@ -1,0 +1,99 @@
+"""Re-check a committed record without rewriting it (``voxline prove --verify``).
+
+For one lemma and a directory of records: the ``.smt2`` hashes to the record's
+``smt2_sha256``; regenerating it from the code gives the same bytes (so the
+statement, the goal and the query come from the code as it is now); the file
+sets its logic and ends with the negated goal; z3 (and cvc5 where the record
+has its verdict and it is installed) gives the recorded verdict; an ``unsat``
+record's vacuity witness satisfies the hypotheses.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import z3
+
+from . import runner
+from .lemma import Lemma
+
+
+def hypotheses_and_goal(text: str) -> tuple[list[z3.BoolRef], z3.BoolRef]:
+    """The assertions of ``text`` but the last, and the last one (the negated goal)."""
+    solver = z3.Solver()
+    solver.from_string(text)
+    assertions = list(solver.assertions())
+    return assertions[:-1], assertions[-1]
+
+
+def witness_holds(text: str, witness: dict[str, Any]) -> bool:
+    """Whether the values of ``witness`` satisfy every hypothesis of ``text``."""
+    hypotheses, _ = hypotheses_and_goal(text)
+    solver = z3.Solver()
+    solver.add(*hypotheses)
+    for name, value in witness.items():
+        const = z3.Bool(name) if isinstance(value, bool) else z3.Int(name)
+        solver.add(const == value)
+    return solver.check() == z3.sat
+
+
+def _text_problems(lemma: Lemma, record: dict[str, Any], text: str) -> list[str]:
+    problems = []
+    if runner.sha256(text) != record.get("smt2_sha256"):
+        problems.append("the .smt2 does not hash to the record's smt2_sha256")
+    with runner.fresh_context():
+        query = lemma.build(record.get("bound"))
+        fresh = runner.render(lemma, record.get("bound"), query)
+        goal = runner.goal_text(query)
+    if fresh != text:
+        problems.append("regenerating the .smt2 from the code gives other text")
+    if record.get("goal") != goal:
+        problems.append("the record's goal is not the query's claim")
+    if f"(set-logic {lemma.logic})" not in text:
+        problems.append(f"the file does not set its logic {lemma.logic}")
+    with runner.fresh_context():
+        _, last = hypotheses_and_goal(text)
+        negated = z3.Not(runner_goal(lemma, record.get("bound")))
+        if not last.eq(negated) and z3.simplify(last).sexpr() != z3.simplify(negated).sexpr():
+            problems.append("the last assertion is not the negated goal")
+    return problems
+
+
+def runner_goal(lemma: Lemma, bound: int | None) -> z3.BoolRef:
+    """The lemma's claim, built in the current z3 context."""
+    return lemma.build(bound).claim
+
+
+def problems(lemma: Lemma, directory: Path, use_cvc5: bool = True) -> list[str]:
+    """Everything wrong with the committed record of ``lemma`` in ``directory`` (empty: ok)."""
+    record_path, smt2_path = directory / f"{lemma.name}.json", directory / f"{lemma.name}.smt2"
+    if not record_path.is_file() or not smt2_path.is_file():
+        return [f"missing {record_path.name} or {smt2_path.name}"]
+    record = json.loads(record_path.read_text(encoding="utf-8"))
+    text = smt2_path.read_text(encoding="utf-8")
+    found = _text_problems(lemma, record, text)
+    if record.get("verdict") != lemma.expected:
+        found.append(f"recorded z3 verdict {record.get('verdict')}, expected {lemma.expected}")
+    with runner.fresh_context():
+        verdict, _, _ = runner.decide(text, {}, record.get("timeout_seconds", 120),
+                                      lemma.tactic)
+    if verdict != record.get("verdict"):
+        found.append(f"z3 now answers {verdict}, the record says {record.get('verdict')}")
+    if lemma.expected == "unsat":
+        witness = record.get("vacuity_witness")
+        with runner.fresh_context():
+            if not witness or not witness_holds(text, witness):
+                found.append("no vacuity witness, or it does not satisfy the hypotheses")
+    cvc5 = record.get("cvc5", {})
+    if use_cvc5 and cvc5.get("verdict") in ("sat", "unsat"):
+        from . import cvc5_check
+        if cvc5_check.version() is not None:
+            again = cvc5_check.run(text, cvc5.get("rlimit_per") or cvc5_check.RLIMIT)
+            if again["verdict"] != cvc5["verdict"]:
+                found.append(f"cvc5 now answers {again['verdict']}, "
+                             f"the record says {cvc5['verdict']}")
+    if lemma.cvc5 == "required" and cvc5.get("verdict") != lemma.expected:
+        found.append(f"cvc5 verdict {cvc5.get('verdict')!r} recorded, expected {lemma.expected}")
+    return found
