@@ -237,7 +237,9 @@ LEMMAS = (
         formula="forall n >= 1, 0 <= r, s < n: n*x + r = n*y + s => x = y and r = s",
         policy="all", expected="unsat", build=unique,
         world="Arithmetic only: it links the candidate divisions of the world lemmas to "
-        "the spec's divmod.", ties_to="arithmetic: the definition of divmod for n >= 1",
+        "the spec's divmod.",
+        ties_to="arithmetic: the definition of the spec's divmod (voxline.spec.line.coordinate) "
+        "for n >= 1",
         cvc5="required",
     ),
     _sym_lemma("symmetric"),

@@ -40,7 +40,7 @@ MUTANTS = {
         "    at_tie = select(goes_down, lower, lower + 1)",
         "    at_tie = select(goes_down, lower, lower + 1)\n"
         "    at_tie = select(n >= 10, select(goes_down, lower + 1, lower), at_tie)",
-        ["world-symmetry", "world-reversal-symmetric"],
+        ["world-middle", "frame-is-spec-floor"],
     ),
     "even wrong only for |lower| >= 2**40": (
         'return lower % 2 == 0  # "even"',

@@ -3,7 +3,7 @@
 ; formula: forall n >= 1, 0 <= r, s < n: n*x + r = n*y + s => x = y and r = s
 ; bound: unbounded
 ; world coordinates: Arithmetic only: it links the candidate divisions of the world lemmas to the spec's divmod.
-; ties to: arithmetic: the definition of divmod for n >= 1
+; ties to: arithmetic: the definition of the spec's divmod (voxline.spec.line.coordinate) for n >= 1
 ; goal (the last assertion is its negation): (and (= x y) (= r s))
 ; expected: unsat (no counterexample: the claim holds)
 (set-logic QF_NIA)
