@@ -70,4 +70,47 @@ def _lemma(policy: str) -> Lemma:
     )
 
 
-LEMMAS = tuple(_lemma(p) for p in TIES)
+def loop_query(policy: str, bound: int | None) -> Query:
+    """Counterexamples to the loop's initial state, exit and special axes (with the step lemma,
+    the whole loop by induction on ``j``).
+
+    - initial: ``first_err(2v, u)`` and ``y = 0`` satisfy (I) at ``j = 1`` (``Y(0) = 0``);
+    - exit: (I) at ``j = u + 1``, i.e. after the last step, has ``y = Y(u) = v``: the walk
+      ends on ``q_k``;
+    - driving axis (``v = u``): ``Y(j) = j`` for every ``j``, which is why ``_walk``
+      moves it at every step without a decision variable;
+    - constant axis (``v = 0``): ``Y(j) = 0``, which is why ``_walk`` never moves it.
+    """
+    ax = axis()
+    u, v = ax.u, ax.v
+    j = z3.Int("j")
+    y_zero, def_zero = frame_y("zero", policy, z3.IntVal(0), ax)
+    y_last, def_last = frame_y("last", policy, u, ax)
+    y_j, def_j = frame_y("j", policy, j, ax)
+    err0 = kaufman.first_err(2 * v, u)
+    initial = z3.And(y_zero == 0, err0 == 2 * 1 * v - (2 * 0 + 1) * u)
+    claim = z3.And(initial, y_last == v,
+                   z3.Implies(v == u, y_j == j), z3.Implies(v == 0, y_j == 0))
+    facts = [*frame(ax, bound), j >= 0, j <= u, *def_zero, *def_last, *def_j]
+    return Query(facts, claim, {"u": u, "v": v, "j": j, "Y(0)": y_zero, "Y(u)": y_last,
+                                "Y(j)": y_j, "first err": err0})
+
+
+def _loop_lemma(policy: str) -> Lemma:
+    return Lemma(
+        name=f"kaufman-loop-{policy}",
+        group="5a Kaufman step",
+        statement=f"{policy} policy: reference.kaufman.first_err gives invariant (I) at j = 1; "
+        "after the last step y = Y(u) = v (the walk ends on q_k); a driving axis has "
+        "Y(j) = j and a constant axis Y(j) = 0 (the axes _walk moves without a decision)",
+        formula="(first_err(2v, u), 0) satisfies (I) at j = 1, Y(0) = 0; Y(u) = v; "
+        "v = u => Y(j) = j; v = 0 => Y(j) = 0",
+        policy=policy, expected="unsat", build=lambda bound: loop_query(policy, bound),
+        world="_walk: the driving axes step by s at every j, the constant axes stay, the "
+        "minor axes run step() from first_err; with kaufman-step-* this is the loop's "
+        "induction on j, for every length.",
+        ties_to="code: voxline.reference.kaufman.first_err on z3 terms, against the " + FRAME,
+    )
+
+
+LEMMAS = (*(_lemma(p) for p in TIES), *(_loop_lemma(p) for p in TIES))

@@ -70,6 +70,11 @@ def step(err: Any, y: Any, two_e: Any, two_e_minus_two_n: Any, up_at_tie: Any) -
     return select(up, err + two_e_minus_two_n, err + two_e), select(up, y + 1, y)
 
 
+def first_err(two_e: Any, n: Any) -> Any:
+    """The decision variable before step ``j = 1``: ``err = 2e - n``, i.e. (I) with ``y = 0``."""
+    return two_e - n
+
+
 def _walk(p: Point, q: Point, n: int, ties: str) -> Iterator[Point]:
     voxel = list(p)
     yield p
@@ -81,7 +86,7 @@ def _walk(p: Point, q: Point, n: int, ties: str) -> Iterator[Point]:
     sign = [1 if q[k] > p[k] else -1 for k in range(len(p))]
     two_e = {k: 2 * abs(q[k] - p[k]) for k in minor}
     two_e_minus_two_n = {k: two_e[k] - 2 * n for k in minor}
-    err = {k: two_e[k] - n for k in minor}  # (I) at j = 1, y = 0
+    err = {k: first_err(two_e[k], n) for k in minor}  # (I) at j = 1, y = 0
     y = dict.fromkeys(minor, 0)
     for j in range(1, n + 1):
         for k in driving:

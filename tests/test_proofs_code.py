@@ -124,3 +124,12 @@ def run_and_compare(cex: dict) -> None:
         assert 2 * abs(spec_voxel[1] * cex["u"] - m * cex["v"]) <= cex["u"]
         assert paper.line(p, q) != spec.line(p, q, ties=ties)
     assert spec.line(p, q)[m][1] == cex["spec Y(m), symmetric"]
+
+
+def test_a_wrong_first_err_fails_the_kaufman_loop_lemma(monkeypatch):
+    from voxline.reference import kaufman as reference_kaufman
+
+    monkeypatch.setattr(reference_kaufman, "first_err", lambda two_e, n: two_e + n)
+    assert verdict("kaufman-loop-floor") == "sat"
+    monkeypatch.undo()
+    assert verdict("kaufman-loop-floor") == "unsat"
