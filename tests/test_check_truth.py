@@ -119,16 +119,16 @@ def test_the_tie_search_covers_every_tie_shape_in_every_octant():
 
 
 def test_the_smallest_counterexample_is_the_smallest_by_magnitude():
-    def wrong_twice(p, q):  # wrong at n = 0 near 2**53, and on one small long line
+    def wrong_twice(p, q):  # wrong on a 7-voxel line of magnitude 9, a 9-voxel one of 8
         line = spec.line(p, q, ties="start")
-        if p == q and abs(p[0]) > 2**52 or p == (0, 0, 0) and q == (40, 20, 0):
+        if (p, q) in (((1, 2, 3), (1, 2, 9)), ((0, 0, 0), (8, 4, 0))):
             return line + line[-1:]
         return line
-    options = Options(ties="start", modes=("vectors", "ties"),
-                      tie_sizes=ties.Sizes(40, 2, 4))
+    options = Options(ties="start", modes=("vectors", "ties"), tie_sizes=ties.Sizes(8, 2, 4))
     result = Check(FunctionTarget(wrong_twice, "wrong_twice"), options).run()
     m = result.counterexample
-    assert (m.p, m.q) == ((0, 0, 0), (40, 20, 0))
+    assert result.differing["start"] == 2
+    assert (m.p, m.q) == ((0, 0, 0), (8, 4, 0))  # magnitude first, then length
 
 
 def test_where_float_code_breaks_is_reported(tmp_path, capsys):
