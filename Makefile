@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.voxline-installed
 HYPOTHESIS_PROFILE ?= ci
 export HYPOTHESIS_PROFILE
 
-.PHONY: run test test-sanitize test-coq lint clean bench prove
+.PHONY: run test test-sanitize test-coq test-hostile lint clean bench prove
 
 # Re-install when the packaging or the C sources change.
 $(STAMP): pyproject.toml $(wildcard setup.py fast/*.c fast/*.h)
@@ -38,6 +38,11 @@ test: $(STAMP)
 # when missing and possible (root + apt-get), else a visible warning and this step skipped.
 test-coq:
 	bash proofs/coq/check.sh
+
+# The hostile-input suite with its slow cases (every signal to every long
+# command, floods, hangs): tests/hostile/README.md. make test runs the quick ones.
+test-hostile: $(STAMP)
+	VOXLINE_HOSTILE=all $(PY) -m pytest -q tests/hostile
 
 # The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
 # copy of the package built into build/sanitize (-fno-wrapv: signed overflow is

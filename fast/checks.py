@@ -18,10 +18,21 @@ The output dtype is int32 when every coordinate of ``p`` and ``q`` fits int32
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from voxline.spec.inputs import Point, PointLike, as_integer, as_points, as_policy
+from voxline.spec.inputs import (
+    ACCEPTED_POINTS,
+    Point,
+    PointLike,
+    as_integer,
+    as_points,
+    as_policy,
+    check_point_type,
+    is_array,
+    shown,
+)
 
 INT32_MIN, INT32_MAX = -(2**31), 2**31 - 1
 INT64_MIN, INT64_MAX = -(2**63), 2**63 - 1
@@ -39,7 +50,7 @@ def check_int64(point: Point, name: str) -> None:
     for k, c in enumerate(point):
         if not INT64_MIN <= c <= INT64_MAX:
             raise OverflowError(
-                f"{name}[{k}] = {c} is outside the int64 range voxline.fast works in; "
+                f"{name}[{k}] = {shown(c)} is outside the int64 range voxline.fast works in; "
                 "use voxline.spec.line or voxline.reference.line for integers of any size"
             )
 
@@ -87,8 +98,24 @@ def _object_points(array: np.ndarray, name: str) -> np.ndarray:
     return np.array(values, dtype=np.int64).reshape(array.shape)
 
 
+def _check_rows_type(value: object, name: str) -> None:
+    """``starts`` / ``ends`` is an array, or a sequence of points (spec's point rules)."""
+    if is_array(value):
+        return
+    if isinstance(value, (str, bytes, bytearray)) or not isinstance(value, Sequence):
+        raise TypeError(f"{name} must be an (m, D) integer array or a sequence of points, "
+                        f"each {ACCEPTED_POINTS}; got {type(value).__name__}")
+    for j, row in enumerate(value):
+        check_point_type(row, f"{name}[{j}]")
+
+
 def as_point_array(value: object, name: str) -> np.ndarray:
-    """``starts`` or ``ends`` as a C-contiguous int64 array of shape ``(m, D)``."""
+    """``starts`` or ``ends`` as a C-contiguous int64 array of shape ``(m, D)``.
+
+    Accepted: an integer array of shape ``(m, D)``, or a sequence of ``m``
+    points each accepted by the spec (no dicts, sets, bytearrays, iterators).
+    """
+    _check_rows_type(value, name)
     try:
         array = np.asarray(value)
     except ValueError as exc:  # ragged nested sequences

@@ -14,10 +14,14 @@ float 1.5``.
 from __future__ import annotations
 
 import operator
+import re
+import sys
+from collections.abc import Sequence
 from typing import Any
 
-#: A point as callers may pass it: a sequence of integers (tuple, list) or a
-#: 1-D NumPy integer array. Checked at run time by :func:`as_point`.
+#: A point as callers may pass it: a sequence of integers (tuple, list, range,
+#: array.array, memoryview) or a 1-D NumPy integer array; never a dict, a set,
+#: a str, bytes, a bytearray or an iterator. Checked at run time by :func:`as_point`.
 PointLike = Any
 Point = tuple[int, ...]
 
@@ -25,9 +29,52 @@ Point = tuple[int, ...]
 TIES: tuple[str, ...] = ("symmetric", "start", "end", "floor", "ceil", "even")
 
 
+#: The most decimal digits an integer given as text may have, when the
+#: interpreter sets no limit of its own (``sys.get_int_max_str_digits``).
+MAX_DIGITS = 4300
+
+#: The longest value an error message shows; longer ones are cut with ``...``.
+SHOWN = 40
+
+
+def digit_limit() -> int:
+    """The most digits :func:`integer_from_text` reads: the interpreter's limit, else
+    :data:`MAX_DIGITS`."""
+    return getattr(sys, "get_int_max_str_digits", lambda: 0)() or MAX_DIGITS
+
+
+def shown(value: object) -> str:
+    """``repr(value)`` cut to :data:`SHOWN` characters; never raises (even for an
+    integer too long to print)."""
+    try:
+        text = repr(value)
+    except ValueError:  # an int past the interpreter's digit limit
+        return f"<more than {digit_limit()} digits>"
+    return text if len(text) <= SHOWN else text[:SHOWN - 3] + "..."
+
+
 def _describe(value: object) -> str:
     """``float 1.5``, ``str 'a'``, ``NoneType None``: the type, then the value."""
-    return f"{type(value).__name__} {value!r}"
+    return f"{type(value).__name__} {shown(value)}"
+
+
+_DECIMAL = re.compile(r"[+-]?[0-9]+", re.ASCII)
+
+
+def integer_from_text(text: str, name: str) -> int:
+    """The integer written in decimal in ``text`` (an optional sign, then ASCII digits).
+
+    Raises ``ValueError`` naming ``name`` for anything else, and for more
+    digits than :func:`digit_limit`, without echoing a long ``text``.
+    """
+    if _DECIMAL.fullmatch(text) is None:
+        raise ValueError(f"{name} must be an integer, got {shown(text)}")
+    digits = len(text.lstrip("+-"))
+    if digits > digit_limit():
+        raise ValueError(
+            f"{name} has {digits} digits, more than the limit of {digit_limit()} digits"
+        )
+    return int(text, 10)
 
 
 def _is_boolean(value: object) -> bool:
@@ -47,12 +94,32 @@ def as_integer(value: object, name: str) -> int:
     raise TypeError(f"{name} must be an integer, got {_describe(value)}")
 
 
+#: What a point may be, for error messages.
+ACCEPTED_POINTS = "a sequence (tuple, list) or 1-D array of integers"
+
+
+def is_array(value: object) -> bool:
+    """Whether ``value`` is an array object (NumPy's protocol: ``ndim`` and ``__array__``)."""
+    return hasattr(value, "ndim") and (
+        hasattr(value, "__array__") or hasattr(value, "__array_interface__"))
+
+
+def check_point_type(value: object, name: str) -> None:
+    """Raise ``TypeError`` naming ``name`` unless ``value`` is a sequence or an array.
+
+    A sequence is an instance of ``collections.abc.Sequence`` other than
+    ``str``, ``bytes`` and ``bytearray``; dicts, sets, iterators and other
+    iterables are not points (their order, or their items, are not coordinates).
+    """
+    if type(value) in (tuple, list) or is_array(value):
+        return
+    if isinstance(value, (str, bytes, bytearray)) or not isinstance(value, Sequence):
+        raise TypeError(f"{name} must be {ACCEPTED_POINTS}, got {type(value).__name__}")
+
+
 def as_point(value: PointLike, name: str) -> Point:
     """Return ``value`` as a tuple of ``int``; ``name`` ("p" or "q") is used in errors."""
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__"):
-        raise TypeError(
-            f"{name} must be a sequence of integers, got {type(value).__name__}"
-        )
+    check_point_type(value, name)
     if getattr(value, "ndim", 1) != 1:
         raise TypeError(
             f"{name} must be a one-dimensional sequence of integers, "

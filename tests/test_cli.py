@@ -70,7 +70,22 @@ def test_help_explains_the_options(args):
         (["line", "0", "0", "1", "2", "--format", "xml"], "invalid choice: 'xml'"),
         (["line"], "the following arguments are required: INT"),
         (["nosuchcommand"], "invalid choice: 'nosuchcommand'"),
-        (["demo", "--lines", "0"], "--lines must be a positive integer, got 0"),
+        (["demo", "--lines", "0"], "--lines must be an integer in 1..10000, got 0"),
+        (["demo", "--lines", "10001"], "--lines must be an integer in 1..10000, got 10001"),
+        (["line", "0", "0", "1", "2", "--impl", "paper"], "must have 3 coordinates, got 2"),
+        (["line", "0", "0", "0", "1", "1", "1", "--impl", "paper", "--ties", "bogus"],
+         "--ties does not apply to --impl paper"),
+        (["line", "0", "0", "0", "1", "1", "1", "--impl", "paper", "--ties", "symmetric"],
+         "--ties does not apply to --impl paper"),
+        (["line", "0", "0", "1_0", "2"], "coordinate 3 must be an integer, got '1_0'"),
+        (["line", "0", "0", " 1", "2"], "coordinate 3 must be an integer, got ' 1'"),
+        (["line", "0", "9" * 5000], "coordinate 2 has 5000 digits, more than the limit of "),
+        (["line", "0", "-" + "9" * 5000], "coordinate 2 has 5000 digits"),
+        (["trace", "0", "0", "0", "1099511627776", "1", "1", "--paper", "--limit",
+          "2199023255552"], "--limit must be an integer in 0..1000000"),
+        (["trace", "0", "0", "0", "1", "1", "1", "--limit", "-5"],
+         "--limit must be an integer in 0..1000000"),
+        (["demo", "--lines", "9" * 5000], "invalid int value: '99999"),
     ],
 )
 def test_bad_input_exits_2_with_one_line_and_no_traceback(args, message):
@@ -81,6 +96,7 @@ def test_bad_input_exits_2_with_one_line_and_no_traceback(args, message):
     assert len(lines) == 1, result.stderr
     assert message in lines[0]
     assert "Traceback" not in result.stderr
+    assert len(lines[0]) < 300  # a long value typed is never echoed whole
 
 
 def test_no_command_prints_help_and_exits_2(capsys):
@@ -94,3 +110,30 @@ def test_demo_prints_the_policy_tables_and_an_agreeing_summary(capsys):
     assert "(0, 0, 0) -> (27, 11, 4): 28 voxels" in out
     assert "all agree with spec" in out
     assert "reference      even" in out
+
+
+@pytest.mark.parametrize("fmt", ["text", "json", "csv"])
+@pytest.mark.parametrize(("p", "q"), [((0, 0, 0), (27, 11, 4)), ((5,), (5,)), ((0, 0), (-9000, 4))])
+def test_the_streamed_output_is_the_whole_line_in_every_format(fmt, p, q, capsys):
+    assert main(["line", *map(str, p + q), "--format", fmt]) == 0
+    out = capsys.readouterr().out
+    want = spec.line(p, q)
+    if fmt == "json":
+        assert out == json.dumps([list(v) for v in want]) + "\n"
+    elif fmt == "csv":
+        assert out.splitlines()[1:] == [",".join(map(str, v)) for v in want]
+    else:
+        assert out.splitlines() == [" ".join(map(str, v)) for v in want]
+
+
+@pytest.mark.parametrize("impl", ["fast", "fast-pure", "reference", "paper"])
+def test_every_implementation_streams_what_it_computes(impl, capsys, monkeypatch):
+    from voxline import implementations
+    from voxline.commands import line as line_command
+
+    monkeypatch.setattr(line_command, "CHUNK", 7)  # many pieces, one partly filled
+    monkeypatch.setattr(implementations, "CHUNK", 5)
+    p, q = (0, 0, 0), (60, -25, 7)
+    assert main(["line", *map(str, p + q), "--impl", impl, "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out) == [
+        list(v) for v in implementations.available()[impl].line(p, q)]

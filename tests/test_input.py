@@ -1,13 +1,17 @@
-"""Bad input: a clear error naming the argument, never a wrong line (spec and reference)."""
+"""Bad input: a clear error naming the argument, never a wrong line (spec and reference;
+the point-type rules in every layer, fast included)."""
 
 from __future__ import annotations
 
+import array
+import collections
 from fractions import Fraction
 
 import numpy as np
 import pytest
+from voxline.fast import pure as fast_pure
 
-from voxline import reference, spec
+from voxline import fast, reference, spec
 
 LINES = {
     "spec.line": spec.line,
@@ -16,6 +20,9 @@ LINES = {
     "reference.iter_line": reference.iter_line,
 }
 line_functions = pytest.mark.parametrize("line", LINES.values(), ids=LINES.keys())
+ALL_LINES = {**LINES, "fast.line": fast.line, "fast.indices": lambda p, q: list(
+    zip(*fast.indices(p, q), strict=True)), "fast.pure.line": fast_pure.line}
+all_line_functions = pytest.mark.parametrize("line", ALL_LINES.values(), ids=ALL_LINES.keys())
 
 NOT_INTEGERS = [
     (1.5, "float 1.5"),
@@ -40,11 +47,46 @@ def test_a_non_integer_coordinate_is_a_type_error_naming_its_position(line, bad,
         line((0, 0, bad), (0, 1, 2))
 
 
-@line_functions
-@pytest.mark.parametrize("bad", [5, None, "123", b"12", 1.0, {1, 2}.__iter__()])
-def test_a_point_that_is_not_a_sequence_is_a_type_error(line, bad):
-    with pytest.raises(TypeError, match=r"^p must be a sequence of integers, got "):
+NOT_POINTS = [5, None, "123", b"12", 1.0, {1, 2}.__iter__(),
+              {0: 0, 1: 0, 2: 0}, {0, 1, 2}, frozenset({0, 1, 2}), bytearray(b"\x00\x00\x00"),
+              {0: 0, 1: 0, 2: 0}.keys(), {0: 0, 1: 0, 2: 0}.values(), (c for c in (0, 0, 0))]
+
+
+@all_line_functions
+@pytest.mark.parametrize("bad", NOT_POINTS, ids=lambda v: type(v).__name__)
+def test_a_point_that_is_not_a_sequence_or_an_array_is_a_type_error(line, bad):
+    with pytest.raises(TypeError, match=r"^p must be a sequence \(tuple, list\) or 1-D array "
+                                        r"of integers, got " + type(bad).__name__ + "$"):
         line(bad, (1, 2, 3))
+    with pytest.raises(TypeError, match=r"^q must be a sequence"):
+        line((1, 2, 3), bad)
+
+
+@all_line_functions
+@pytest.mark.parametrize("point", [
+    [0, 0, 0], (0, 0, 0), range(3, 0, -1), array.array("q", [0, 0, 0]),
+    collections.deque([0, 0, 0]),
+    memoryview(array.array("i", [0, 0, 0])), np.array([0, 0, 0], dtype=np.int64),
+], ids=lambda v: type(v).__name__)
+def test_sequences_and_arrays_are_points(line, point):
+    assert [tuple(v) for v in line(point, (9, 4, 2))] == spec.line(tuple(point), (9, 4, 2))
+
+
+@pytest.mark.parametrize("bad", NOT_POINTS[6:], ids=lambda v: type(v).__name__)
+def test_a_batch_row_that_is_not_a_point_is_a_type_error_naming_the_row(bad):
+    with pytest.raises(TypeError, match=r"^starts\[1\] must be a sequence \(tuple, list\) or "):
+        fast.lines([(0, 0, 0), bad], [(1, 1, 1), (2, 2, 2)])
+    with pytest.raises(TypeError, match=r"^ends must be an \(m, D\) integer array or a "
+                                        r"sequence of points"):
+        fast.lines([(0, 0, 0)], bad)
+
+
+def test_a_coordinate_too_long_to_print_is_named_without_echoing_it():
+    huge = 10**5000
+    with pytest.raises(OverflowError, match=r"^p\[0\] = <more than \d+ digits> is outside"):
+        fast.line((huge, 0), (0, 0))
+    with pytest.raises(TypeError, match=r"^q\[0\] must be an integer, got Fraction <more than"):
+        spec.line((0,), (Fraction(huge, 3),))
 
 
 @line_functions

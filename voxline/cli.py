@@ -1,8 +1,14 @@
 """The ``voxline`` command line: finds the subcommands in :mod:`voxline.commands`.
 
-Exit status: 0 on success, 1 when a check the command ran did not hold, 2 for
-bad input (one line on stderr, never a traceback), 130 on Ctrl-C, 128 + N
-on SIGTERM/SIGHUP (N = 15 / 1).
+Exit status (docs/reliability.md):
+
+- 0 on success, 1 when a check the command ran did not hold;
+- 2 for bad input, an output file that cannot be written, an error of the
+  system (a missing file, no memory left): one line on stderr, never a traceback;
+- 130 on Ctrl-C, 128 + N on SIGTERM / SIGHUP (N = 15 / 1), within
+  :data:`voxline.signals.GRACE_SECONDS` even when the command is inside C code;
+- 141 (128 + SIGPIPE) when standard output was closed before the command
+  finished and it had nothing worse to report (:mod:`voxline.stdout`).
 """
 
 from __future__ import annotations
@@ -10,15 +16,18 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import re
 import signal
 import sys
 from collections.abc import Sequence
 from types import ModuleType
 from typing import NoReturn
 
-from voxline import commands
+from voxline import commands, stdout
 from voxline.commands import Terminated, UsageError
 from voxline.files import OutputError
+from voxline.signals import StopSignals, stop_message
+from voxline.spec.inputs import SHOWN, shown
 
 #: The order ``voxline --help`` lists the commands in; others follow by name.
 ORDER = ("line", "trace", "demo", "check", "vectors", "prove", "bench")
@@ -28,7 +37,12 @@ class _Parser(argparse.ArgumentParser):
     """An ``ArgumentParser`` whose errors are one line on stderr and exit status 2."""
 
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        self.exit(2, f"{self.prog}: error: {_cut_values(message)} (see {self.prog} --help)\n")
+
+
+def _cut_values(message: str) -> str:
+    """``message`` with every long quoted value cut (argparse quotes what was typed)."""
+    return re.sub(rf"'([^']{{{SHOWN},}})'", lambda m: shown(m[1]), message)
 
 
 def _command_modules() -> list[ModuleType]:
@@ -53,41 +67,63 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-#: The signals that end a command promptly with exit status 128 + signum.
-STOP_SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+def _fail(command: str, message: str) -> int:
+    stdout.say(f"voxline {command}: error: {message}")
+    return 2
 
 
-def _raise_terminated(signum: int, frame: object) -> NoReturn:
-    raise Terminated(signum)
+def _stopped(command: str, exc: KeyboardInterrupt | Terminated, stops: StopSignals) -> int:
+    stops.ended()
+    stops.ignore()
+    signum = exc.signum if isinstance(exc, Terminated) else signal.SIGINT
+    stdout.flush()
+    stdout.say(stop_message(command, signum))
+    return 128 + signum
 
 
-def _install_stop_handlers() -> None:
-    for signum in STOP_SIGNALS:
-        signal.signal(signum, _raise_terminated)
+def _system_error(exc: OSError) -> str:
+    where = f": {exc.filename}" if exc.filename is not None else ""
+    return f"{exc.strerror or exc.__class__.__name__}{where}"
+
+
+def _run(args: argparse.Namespace, stops: StopSignals) -> int:
+    """Run one parsed command; every way it can end becomes an exit status."""
+    if sys.stdout is None:
+        return _fail(args.command, "standard output is closed")
+    try:
+        status = int(args.run(args))
+    except (UsageError, OutputError) as exc:
+        return _fail(args.command, str(exc))
+    except MemoryError:
+        return _fail(args.command, "out of memory: this input needs more memory than the "
+                     "process may use")
+    except BrokenPipeError:
+        stdout.silence()
+        return stdout.BROKEN_PIPE_STATUS
+    except OSError as exc:
+        return _fail(args.command, _system_error(exc))
+    except (KeyboardInterrupt, Terminated) as exc:
+        return _stopped(args.command, exc, stops)
+    error = stdout.flush()
+    if error is not None and not isinstance(error, BrokenPipeError):
+        return _fail(args.command, f"cannot write to standard output: {_system_error(error)}")
+    return stdout.status(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line on ``argv`` (default ``sys.argv[1:]``); return the exit status."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if getattr(args, "run", None) is None:
-        parser.print_help()
-        return 2
-    _install_stop_handlers()
-    try:
-        return int(args.run(args))
-    except (UsageError, OutputError) as exc:
-        print(f"voxline {args.command}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"voxline {args.command}: interrupted", file=sys.stderr)
-        return 130
-    except Terminated as exc:
-        name = signal.Signals(exc.signum).name
-        print(f"voxline {args.command}: terminated by {name}", file=sys.stderr)
-        return 128 + exc.signum
-    except BrokenPipeError:
-        return 0
+    stdout.reset()
+    with StopSignals("") as stops:
+        try:
+            parser = build_parser()
+            args = parser.parse_args(argv)
+        except (KeyboardInterrupt, Terminated) as exc:
+            return _stopped("", exc, stops)
+        if getattr(args, "run", None) is None:
+            parser.print_help()
+            return 2
+        stops.command = args.command
+        return _run(args, stops)
 
 
 if __name__ == "__main__":

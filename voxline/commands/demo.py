@@ -24,10 +24,15 @@ HELP = ("print the paper's line and a line with ties under each tie policy, "
 PAPER_P, PAPER_Q = (0, 0, 0), (27, 11, 4)
 TIE_P, TIE_Q = (0, 0, 0), (6, 3, 1)
 
+#: The most random lines per policy: every expected line is held in memory
+#: (about 40 KB per random line over all policies).
+MAX_LINES = 10_000
+
 
 def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--lines", type=int, default=2000, help="random lines per policy (default 2000)"
+        "--lines", type=int, default=2000,
+        help=f"random lines per policy (default 2000, at most {MAX_LINES})"
     )
     parser.add_argument("--seed", type=int, default=2026, help="random seed (default 2026)")
 
@@ -80,8 +85,8 @@ def conformance_summary(count: int, seed: int) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    if args.lines < 1:
-        raise UsageError(f"--lines must be a positive integer, got {args.lines}")
+    if not 1 <= args.lines <= MAX_LINES:
+        raise UsageError(f"--lines must be an integer in 1..{MAX_LINES}, got {args.lines}")
     print_policy_table(PAPER_P, PAPER_Q, "the paper's example. n = 27 is odd, so no "
                        "coordinate ever ties and every policy gives the same line")
     print_policy_table(TIE_P, TIE_Q, "ties at every odd step in y and at step 3 in z: "

@@ -1,18 +1,37 @@
-"""``voxline line X0 Y0 Z0 X1 Y1 Z1``: print the voxels of a line."""
+"""``voxline line X0 Y0 Z0 X1 Y1 Z1``: print the voxels of a line.
+
+The voxels are written as they are computed, a bounded number at a time, so
+the first voxel appears at once and memory stays flat however long the line
+(``voxline line 0 0 0 1000000000000 0 0 | head -1``): ``--impl spec`` and
+``reference`` walk the line lazily; ``fast`` and ``fast-pure`` compute it
+:data:`FAST_CHUNK` steps per call, each call the exact range of steps a box
+on the driving axis selects (``fast.line(p, q, box=...)``); ``paper`` draws
+the whole line, then it is written in pieces.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
+import itertools
 import sys
+from collections.abc import Iterable, Iterator
+from typing import Any
 
 from voxline.commands import UsageError
 from voxline.implementations import Implementation, available
-from voxline.spec import TIES, voxel
-from voxline.spec.clip import index_range
+from voxline.spec import TIES
+from voxline.spec.inputs import integer_from_text
 
 NAME = "line"
 HELP = "print the voxels of the line from p to q (the first half of the integers is p)"
+
+#: Voxels formatted per write: the output is written in pieces of bounded size.
+CHUNK = 4096
+#: Steps of the line one call of the fast path computes.
+FAST_CHUNK = 65536
+
+#: The implementations that take ``shape=`` and ``endpoint=`` (the others draw whole lines).
+CLIPPING = ("spec", "fast", "fast-pure")
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -23,8 +42,9 @@ def register(parser: argparse.ArgumentParser) -> None:
         help="2D integers: the coordinates of p, then those of q (any dimension D >= 1)",
     )
     parser.add_argument(
-        "--ties", default="symmetric", metavar="POLICY",
-        help=f"tie policy, one of: {', '.join(TIES)} (default: symmetric)",
+        "--ties", default=None, metavar="POLICY",
+        help=f"tie policy, one of: {', '.join(TIES)} (default: symmetric; "
+        "not with --impl paper, which has no tie policy)",
     )
     parser.add_argument(
         "--impl", default="spec", metavar="NAME",
@@ -50,9 +70,9 @@ def parse_coordinates(tokens: list[str]) -> tuple[list[int], list[int]]:
     values = []
     for k, token in enumerate(tokens):
         try:
-            values.append(int(token, 10))
-        except ValueError:
-            raise UsageError(f"coordinate {k + 1} must be an integer, got {token!r}") from None
+            values.append(integer_from_text(token, f"coordinate {k + 1}"))
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
     if len(values) % 2:
         raise UsageError(
             f"expected an even number of integers (p then q), got {len(values)}"
@@ -65,33 +85,75 @@ def _axis_names(dim: int) -> list[str]:
     return list("xyz")[:dim] if dim <= 3 else [f"x{k}" for k in range(dim)]
 
 
-def format_line(voxels: list[tuple[int, ...]], fmt: str, dim: int | None = None) -> str:
-    """The voxels as text (``x y z`` per line), JSON or CSV (``dim`` names the CSV
-    columns when there are no voxels)."""
-    if fmt == "json":
-        return json.dumps([list(v) for v in voxels])
-    rows = [" ".join(map(str, v)) if fmt == "text" else ",".join(map(str, v)) for v in voxels]
+def format_chunks(voxels: Iterable[tuple[int, ...]], fmt: str, dim: int) -> Iterator[str]:
+    """The voxels as text (``x y z`` per line), JSON or CSV, in pieces of :data:`CHUNK` voxels.
+
+    Joined, the pieces are the whole output: for ``json`` exactly
+    ``json.dumps([list(v) for v in voxels])`` and a newline; nothing at all
+    for ``text`` without voxels.
+    """
     if fmt == "csv":
-        rows.insert(0, ",".join(_axis_names(len(voxels[0]) if voxels else dim or 0)))
-    return "\n".join(rows)
+        yield ",".join(_axis_names(dim)) + "\n"
+    sep = {"text": " ", "csv": ",", "json": ", "}[fmt]
+    row = sep.join(["%d"] * dim)
+    row = f"[{row}]" if fmt == "json" else row + "\n"
+    voxels = iter(voxels)
+    first = True
+    while chunk := list(itertools.islice(voxels, CHUNK)):
+        values = tuple(itertools.chain.from_iterable(chunk))
+        if fmt == "json":
+            yield ("[" if first else ", ") + ", ".join([row] * len(chunk)) % values
+        else:
+            yield row * len(chunk) % values
+        first = False
+    if fmt == "json":
+        yield ("[" if first else "") + "]\n"
 
 
-#: The implementations that take ``shape=`` and ``endpoint=`` (the others draw whole lines).
-CLIPPING = ("spec", "fast", "fast-pure")
+def fast_boxes(p: list[int], q: list[int], steps: range,
+               ) -> Iterator[tuple[tuple[int, ...], tuple[int, ...]]]:
+    """Boxes that cut the steps ``steps`` of the line into runs of :data:`FAST_CHUNK`, in order.
+
+    Each box bounds the driving axis, which moves by one per step, so the box
+    selects exactly the steps whose driving coordinate it holds; on every other
+    axis it spans the whole line. The lines clipped to the boxes, concatenated,
+    are the voxels of ``steps``.
+    """
+    drive = max(range(len(p)), key=lambda k: abs(q[k] - p[k]))
+    sign = 1 if q[drive] >= p[drive] else -1
+    lo = [min(a, b) for a, b in zip(p, q, strict=True)]
+    hi = [max(a, b) + 1 for a, b in zip(p, q, strict=True)]
+    for first in range(steps.start, steps.stop, FAST_CHUNK):
+        last = min(first + FAST_CHUNK, steps.stop) - 1
+        ends = sorted((p[drive] + sign * first, p[drive] + sign * last))
+        lo[drive], hi[drive] = ends[0], ends[1] + 1
+        yield tuple(lo), tuple(hi)
 
 
-def _clipped(impl: Implementation, p: list[int], q: list[int], args: argparse.Namespace
-             ) -> list[tuple[int, ...]]:
-    """The line with ``--shape`` / ``--no-endpoint``, from an implementation that clips."""
-    if impl.name not in CLIPPING:
+def _fast_voxels(line: Any, p: list[int], q: list[int], ties: str,
+                 shape: list[int] | None, endpoint: bool) -> Iterator[tuple[int, ...]]:
+    from voxline.spec.clip import index_range
+
+    steps = index_range(p, q, ties=ties, shape=shape, endpoint=endpoint)  # validates; O(D)
+    for box in fast_boxes(p, q, steps):
+        flat = line(p, q, ties=ties, box=box).ravel().tolist()  # C order: voxel by voxel
+        yield from zip(*[iter(flat)] * len(p), strict=True)
+
+
+def voxels(impl: Implementation, p: list[int], q: list[int], ties: str,
+           shape: list[int] | None, endpoint: bool) -> Iterator[tuple[int, ...]]:
+    """The voxels ``voxline line`` prints, lazily; the arguments are validated here."""
+    clipped = shape is not None or not endpoint
+    if clipped and impl.name not in CLIPPING:
         raise UsageError(f"--shape and --no-endpoint need --impl {', '.join(CLIPPING)}, "
                          f"got {impl.name!r}")
-    if impl.name == "spec":  # the kept steps in O(D), then the definition's voxels
-        kept = index_range(p, q, ties=args.ties, shape=args.shape, endpoint=args.endpoint)
-        return [voxel(p, q, i, ties=args.ties) for i in kept]
-    result = impl.load()(p, q, ties=args.ties, shape=args.shape, endpoint=args.endpoint)
-    rows = result.tolist() if hasattr(result, "tolist") else result
-    return [tuple(int(c) for c in v) for v in rows]
+    if impl.name in ("fast", "fast-pure"):
+        return _fast_voxels(impl.load(), p, q, ties, shape, endpoint)
+    if impl.name == "spec" and clipped:
+        from voxline import spec
+
+        return spec.iter_line(p, q, ties=ties, shape=shape, endpoint=endpoint)
+    return impl.voxels(p, q, ties=ties)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -101,13 +163,14 @@ def run(args: argparse.Namespace) -> int:
         names = ", ".join(impls)
         raise UsageError(f"--impl must be one of {names}, got {args.impl!r}")
     impl = impls[args.impl]
+    if not impl.policies and args.ties is not None:
+        raise UsageError(f"--ties does not apply to --impl {impl.name}: it has no tie policy")
+    ties = "symmetric" if args.ties is None else args.ties
     try:
-        if args.shape is None and args.endpoint:
-            voxels = impl.line(p, q, ties=args.ties)
-        else:
-            voxels = _clipped(impl, p, q, args)
-    except (TypeError, ValueError, IndexError, OverflowError, MemoryError) as exc:
+        found = voxels(impl, p, q, ties, args.shape, args.endpoint)
+        first = list(itertools.islice(found, 1))  # a lazy walk raises at its first voxel
+    except (TypeError, ValueError, IndexError, OverflowError) as exc:
         raise UsageError(str(exc)) from None
-    text = format_line(voxels, args.format, len(p))
-    sys.stdout.write(text + "\n" if text else "")
+    for piece in format_chunks(itertools.chain(first, found), args.format, len(p)):
+        sys.stdout.write(piece)
     return 0

@@ -51,10 +51,15 @@ def register(parser: argparse.ArgumentParser) -> None:
 
 def _load() -> Any:
     try:
+        import z3
+
         from voxline.proofs import registry, runner
     except ImportError as exc:
         raise UsageError(f"voxline prove needs z3-solver ({exc}); install the proofs extra: "
                          "pip install 'voxline[proofs]'") from None
+    # Ctrl-C is the command line's (exit 130, voxline.signals): z3 would otherwise
+    # take it to cancel the query at hand, and the run would go on to the next lemma.
+    z3.set_param("ctrl_c", False)
     return registry, runner
 
 

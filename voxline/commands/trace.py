@@ -16,12 +16,17 @@ from voxline.commands import UsageError
 from voxline.commands.line import parse_coordinates
 from voxline.reference.trace import AXIS_NAMES, Trace, spec_trace
 from voxline.spec import TIES
+from voxline.spec.inputs import shown
 
 NAME = "trace"
 HELP = "print the spans (S, D, moves 0/1/2) of the line from p to q, as in the paper's Table 1"
 
 #: Every voxel is printed: longer lines need an explicit --limit.
 DEFAULT_LIMIT = 100_000
+
+#: The largest --limit: a trace holds every voxel and span in memory (about 2 KB
+#: per voxel), so 10**6 moves take about 2 GB.
+MAX_LIMIT = 1_000_000
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -42,7 +47,7 @@ def register(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--limit", type=int, default=DEFAULT_LIMIT, metavar="N",
-        help=f"refuse lines of more than N moves (default {DEFAULT_LIMIT})",
+        help=f"refuse lines of more than N moves (default {DEFAULT_LIMIT}, at most {MAX_LIMIT})",
     )
 
 
@@ -133,10 +138,13 @@ def departure(trace: Trace) -> list[str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    if not 0 <= args.limit <= MAX_LIMIT:
+        raise UsageError(f"--limit must be an integer in 0..{MAX_LIMIT} (a trace holds every "
+                         f"voxel in memory), got {args.limit}")
     p, q = parse_six(args.coords)
     n = max(abs(b - a) for a, b in zip(p, q, strict=True))
     if n > args.limit:
-        raise UsageError(f"the line has {n} moves, more than --limit {args.limit}; "
+        raise UsageError(f"the line has {shown(n)} moves, more than --limit {args.limit}; "
                          "raise --limit to trace it (every voxel is printed)")
     if args.paper:
         if args.ties is not None:

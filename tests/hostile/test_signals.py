@@ -1,0 +1,106 @@
+"""Every command stops promptly on SIGINT, SIGTERM and SIGHUP: 128 + signum, one line,
+no traceback, nothing of its process group left running.
+
+Each command and mode that can run long is started in a subprocess (its own
+session) and sent the signal while it works. ``make test`` sends SIGTERM to a
+few; ``make test-hostile`` sends every signal to every one.
+"""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import time
+
+import pytest
+
+from voxline.signals import GRACE_SECONDS
+
+from .run import FAKE, VOXLINE, prepared, stop_with_signal
+
+SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+#: name -> (arguments, seconds to let it work before the signal)
+LONG_RUNNING = {
+    "line-spec": (["line", "0", "0", "0", "1000000000000", "3", "1"], 1.5),
+    "line-reference": (["line", "0", "0", "0", "1000000000000", "3", "1", "--impl",
+                        "reference"], 1.5),
+    "line-fast": (["line", "0", "0", "0", "20000000", "3", "1", "--impl", "fast"], 2.0),
+    "line-fast-pure": (["line", "0", "0", "0", "20000000", "3", "1", "--impl", "fast-pure"],
+                       2.0),
+    "line-paper": (["line", "0", "0", "0", "1000000", "3", "1", "--impl", "paper"], 1.5),
+    "trace": (["trace", "0", "0", "0", "100000", "3", "1"], 1.5),
+    "trace-paper": (["trace", "0", "0", "0", "100000", "3", "1", "--paper"], 1.5),
+    "demo": (["demo", "--lines", "10000"], 1.5),
+    "check-fuzz": (["check", "spec", "--mode", "fuzz", "--examples", "2**64", "--quiet"], 2.5),
+    "check-exhaustive": (["check", "reference", "--mode", "exhaustive", "--cube", "6",
+                          "--quiet"], 2.5),
+    "prove": (["prove"], 2.5),
+    "bench": (["bench", "--x", "500", "--quiet"], 2.5),
+}
+#: What ``make test`` covers: one signal, three commands (the rest: make test-hostile).
+QUICK = {"line-spec", "demo", "prove"}
+#: Known to fail until the checker's own signal handling lands (issue 10, item 7).
+PENDING = {"check-fuzz"}
+
+#: From the signal to the exit: the watchdog's grace and the time to print and exit.
+LIMIT = GRACE_SECONDS + 5
+
+
+def _cases() -> list[object]:
+    cases = []
+    for name, (args, after) in LONG_RUNNING.items():
+        for signum in SIGNALS:
+            marks = [] if (name in QUICK and signum == signal.SIGTERM) else [pytest.mark.slow]
+            if name in PENDING:
+                marks.append(pytest.mark.xfail(reason="check: signal inside hypothesis"))
+            cases.append(pytest.param(args, after, signum, marks=marks,
+                                      id=f"{name}-{signal.Signals(signum).name}"))
+    return cases
+
+
+@pytest.mark.parametrize(("args", "after", "signum"), _cases())
+def test_a_long_command_stops_with_128_plus_the_signal(args, after, signum):
+    status, err, took = stop_with_signal([*VOXLINE, *args], signum, after=after, limit=LIMIT)
+    assert status == 128 + signum, err[-3000:]
+    assert "Traceback" not in err and "Exception ignored" not in err, err[-3000:]
+    last = err.strip().splitlines()[-1]
+    word = "interrupted" if signum == signal.SIGINT else f"terminated by {signum.name}"
+    assert last == f"voxline {args[0]}: {word}"
+    assert took < LIMIT
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
+def test_a_command_stuck_in_c_code_is_ended_by_the_watchdog(signum):
+    pytest.importorskip("z3")
+    status, err, took = stop_with_signal([*FAKE, "block", "0"], signum, ready="blocking",
+                                         after=1.0, limit=LIMIT)
+    assert status == 128 + signum
+    assert err.strip().splitlines() == [f"voxline fake: terminated by {signum.name}"]
+    assert GRACE_SECONDS - 0.5 < took < LIMIT
+
+
+def test_a_signal_the_parent_ignores_stays_ignored():
+    # as under nohup: SIGHUP is ignored, so the command goes on; SIGTERM still stops it
+    argv = prepared("import signal; signal.signal(signal.SIGHUP, signal.SIG_IGN)",
+                    [*VOXLINE, "line", "0", "0", "0", "1000000000000", "0", "0"])
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(1.5)
+        proc.send_signal(signal.SIGHUP)
+        time.sleep(1.0)
+        assert proc.poll() is None
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=LIMIT)
+    finally:
+        proc.kill()
+    assert proc.returncode == 143
+    assert err.strip() == "voxline line: terminated by SIGTERM"
+
+
+def test_ctrl_c_during_a_proof_stops_prove_with_130():
+    pytest.importorskip("z3")
+    status, err, took = stop_with_signal([*VOXLINE, "prove"], signal.SIGINT, ready="[2/",
+                                         after=0.5, limit=LIMIT)
+    assert status == 130, err[-2000:]
+    assert err.strip().splitlines()[-1] == "voxline prove: interrupted"

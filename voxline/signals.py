@@ -1,0 +1,143 @@
+"""How a ``voxline`` command stops on a signal: promptly, with 128 + signum, no traceback.
+
+:class:`StopSignals` is installed by :func:`voxline.cli.main` around one command:
+
+- SIGTERM and SIGHUP raise :class:`voxline.commands.Terminated` and SIGINT
+  raises ``KeyboardInterrupt`` in the main thread, so ``finally`` blocks run
+  (child processes are killed, temporary files removed) and the command line
+  prints one line and exits with 128 + signum (SIGINT: 130).
+- A signal the parent process ignores (``nohup`` ignores SIGHUP, a shell's
+  background job SIGINT) stays ignored.
+- A watchdog thread hears every stop signal at once (``signal.set_wakeup_fd``),
+  even while the main thread is inside C code that does not return to Python
+  (a solver call, a long NumPy operation). If the command has not ended
+  :data:`GRACE_SECONDS` after the signal, the watchdog prints the same one
+  line, kills this process's child processes (Linux: those listed in
+  ``/proc/self/task/*/children``) and ends the process with 128 + signum.
+  ``finally`` blocks do not run on that path: a temporary file of an
+  unfinished atomic write may be left beside its target (the target itself is
+  intact).
+
+On leaving, the previous handlers and wakeup descriptor are restored, so
+:func:`voxline.cli.main` can be called in-process (tests) without side effects.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import glob
+import os
+import signal
+import threading
+from types import FrameType
+from typing import NoReturn
+
+from voxline.commands import Terminated
+
+#: The signals that end a command: 128 + signum (SIGINT: 130).
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+#: How long the main thread has to unwind after a stop signal before the
+#: watchdog ends the process itself.
+GRACE_SECONDS = 3.0
+
+_DONE = 0  # the byte that tells the watchdog the command has ended
+
+
+def _raise_terminated(signum: int, frame: FrameType | None) -> NoReturn:
+    raise Terminated(signum)
+
+
+def stop_message(command: str, signum: int) -> str:
+    """The one line printed when ``command`` (empty: not known yet) is stopped by ``signum``."""
+    who = f"voxline {command}" if command else "voxline"
+    if signum == signal.SIGINT:
+        return f"{who}: interrupted"
+    return f"{who}: terminated by {signal.Signals(signum).name}"
+
+
+def child_pids() -> list[int]:
+    """This process's direct children (Linux ``/proc``; empty elsewhere)."""
+    pids = []
+    for path in glob.glob(f"/proc/{os.getpid()}/task/*/children"):
+        with contextlib.suppress(OSError, ValueError), open(path) as handle:
+            pids += [int(pid) for pid in handle.read().split()]
+    return pids
+
+
+def _kill_children() -> None:
+    for pid in child_pids():
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)
+
+
+class StopSignals:
+    """Context manager: the stop handlers and the watchdog for one command."""
+
+    def __init__(self, command: str, grace: float = GRACE_SECONDS) -> None:
+        self.command = command
+        self.grace = grace
+        self._saved: dict[int, object] = {}
+        self._pipe: tuple[int, int] | None = None
+        self._saved_wakeup = -1
+        self._ended = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    def __enter__(self) -> StopSignals:
+        if threading.current_thread() is not threading.main_thread():
+            return self  # signal handlers can only be set from the main thread
+        for signum in STOP_SIGNALS:
+            previous = signal.getsignal(signum)
+            if previous == signal.SIG_IGN:
+                continue
+            self._saved[signum] = previous
+            handler = signal.default_int_handler if signum == signal.SIGINT else _raise_terminated
+            signal.signal(signum, handler)
+        self._start_watchdog()
+        return self
+
+    def _start_watchdog(self) -> None:
+        read_end, write_end = os.pipe()
+        os.set_blocking(write_end, False)
+        self._pipe = (read_end, write_end)
+        self._saved_wakeup = signal.set_wakeup_fd(write_end, warn_on_full_buffer=False)
+        self._thread = threading.Thread(target=self._watch, name="voxline-watchdog", daemon=True)
+        self._thread.start()
+
+    def _watch(self) -> None:
+        assert self._pipe is not None
+        while True:
+            data = os.read(self._pipe[0], 1)
+            if not data or data[0] == _DONE:
+                return
+            if data[0] in self._saved and not self._ended.wait(self.grace):
+                self._force_exit(data[0])
+
+    def _force_exit(self, signum: int) -> NoReturn:
+        with contextlib.suppress(OSError):
+            os.write(2, (stop_message(self.command, signum) + "\n").encode())
+        _kill_children()
+        os._exit(128 + signum)
+
+    def ended(self) -> None:
+        """Mark the command as ended: from now on the watchdog never forces an exit."""
+        self._ended.set()
+
+    def ignore(self) -> None:
+        """Ignore further stop signals (while the final message is printed)."""
+        for signum in self._saved:
+            signal.signal(signum, signal.SIG_IGN)
+
+    def __exit__(self, *exc: object) -> None:
+        self.ended()
+        for signum, handler in self._saved.items():
+            signal.signal(signum, handler)  # type: ignore[arg-type]
+        if self._pipe is None:
+            return
+        signal.set_wakeup_fd(self._saved_wakeup)
+        with contextlib.suppress(OSError):
+            os.write(self._pipe[1], bytes([_DONE]))
+        if self._thread is not None:
+            self._thread.join(timeout=1.0)
+        for fd in self._pipe:
+            os.close(fd)
