@@ -33,7 +33,10 @@ BAD = [
      "--ties does not apply to --impl paper"),
     (["line", "0", "0", "0", "10000000000000000000000", "0", "0", "--impl", "fast"],
      "is outside the int64 range"),
-    (["line", "0", "0", "0", "300000000", "0", "0", "--impl", "fast"], "MAX_VOXELS"),
+    (["line", "0", "0", "1", "1", "--shape", "5", "--impl", "fast"], "shape must have 2 integers"),
+    (["line", "0", "0", "1", "1", "--shape", "5", "-1"], "shape[1] must be >= 0"),
+    (["line", "0", "0", "1", "1", "--shape", "5", "5", "--impl", "reference"],
+     "--shape and --no-endpoint need --impl"),
     (["line", "0", "0", "0", BIG[:4000], "0", "0", "--impl", "fast"],
      f"q[0] = {BIG[:37]}... is outside the int64 range"),
     (["trace", "0", "0", "0", "1", "1"], "expected six integers"),
@@ -66,8 +69,15 @@ BAD = [
     (["bench", "--x", "-5"], "--x values must be integers in"),
     (["bench", "--min-time", "nan"], "--min-time must be in"),
     (["bench", "--min-time", "inf"], "--min-time must be in"),
-    (["bench", "--repeat", "0"], "--repeat must be an integer >= 1"),
-    (["bench", "--lines", "-1"], "--lines must be an integer >= 1"),
+    (["bench", "--repeat", "0"], "--repeat must be an integer in 1..1000"),
+    (["bench", "--repeat", "100000000"], "--repeat must be an integer in 1..1000"),
+    (["bench", "--lines", "-1"], "--lines must be an integer in 1..10000000"),
+    (["bench", "--lines", "1000000000"], "--lines must be an integer in 1..10000000"),
+    (["bench", "--len", "1000000000"], "--len must be an integer in 1..100000"),
+    (["bench", "--seed", "-5"], "--seed must be an integer in 0.."),
+    (["bench", "--sample", "100000000"], "--sample must be an integer in 1..100000"),
+    (["bench", "--json", "/proc/x.json"], "--json: directory /proc is not writable"),
+    (["bench", "--plot", "nodir/x.png"], "--plot: directory nodir does not exist"),
     (["nosuchcommand"], "invalid choice"),
 ]
 
@@ -100,13 +110,6 @@ PENDING = [
     (["prove", "--out", "{file}"], "proofs: prove --out FILE"),
     (["prove", "--timeout", "inf"], "proofs: --timeout inf"),
     (["prove", "--timeout", "nan"], "proofs: --timeout nan"),
-    (["bench", "--lines", "1000000000"], "perf: bench --lines"),
-    (["bench", "--len", "1000000000"], "perf: bench --len"),
-    (["bench", "--seed", "-5"], "perf: bench --seed"),
-    (["bench", "--sample", "100000000"], "perf: bench --sample"),
-    (["bench", "--repeat", "100000000"], "perf: bench --repeat"),
-    (["bench", "--json", "/proc/x.json"], "perf: bench --json checked up front"),
-    (["bench", "--plot", "nodir/x.png"], "perf: bench --plot checked up front"),
 ]
 
 

@@ -81,8 +81,11 @@ def test_a_memory_error_anywhere_is_one_line_and_exit_2():
 
 
 def test_running_out_of_memory_for_real_is_one_line_and_exit_2():
-    # 10**8 voxels of int32 in 3D need 1.2 GB: more than the 1 GB of address space allowed
+    # the paper's printed algorithm draws the whole line at once: 10**7 voxels take more
+    # than the 1 GB of address space allowed
     argv = prepared("import resource; resource.setrlimit(resource.RLIMIT_AS, (10**9, 10**9))",
-                    [*VOXLINE, "line", "0", "0", "0", str(10**8), "0", "0", "--impl", "fast"])
-    result = subprocess.run(argv, capture_output=True, text=True, check=False)
+                    [*VOXLINE, "line", "0", "0", "0", str(10**7), "3", "1", "--impl", "paper"])
+    result = subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            check=False, timeout=300)
+    result.stdout = ""
     assert_one_line_error(result, "voxline line: error: out of memory")

@@ -39,8 +39,6 @@ IN_PLACE = {
     "check --json": "checker: check --json through voxline.files",
     "vectors --out": "checker: vectors --out through voxline.files",
     "prove --out": "proofs: prove --out through voxline.files",
-    "bench --json": "perf: bench --json through voxline.files",
-    "bench --plot": "perf: bench --plot through voxline.files",
 }
 
 FAULTS = {"fsync": "fsync", "rename": "replace"}
