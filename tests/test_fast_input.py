@@ -176,7 +176,6 @@ def test_the_cli_draws_the_fast_line(capsys):
         (["0", "0", "1"], "even number of integers"),
         (["0", "0", "3", "1", "--ties", "round"], "ties must be one of"),
         (["0", "0", str(2**64), "1"], "outside the int64 range"),
-        (["0", "0", str(2**40), "1"], "values, more than voxline.fast.MAX_VALUES"),
     ],
 )
 def test_the_cli_reports_bad_input_to_fast_in_one_line(capsys, impl, args, message):

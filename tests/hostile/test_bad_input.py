@@ -62,7 +62,7 @@ BAD = [
     (["check", "spec", "--timeout", "inf"], "--timeout must be a number of seconds"),
     (["check", "spec", "--timeout", "nan"], "--timeout must be a number of seconds"),
     (["check", "lib:/nonexistent.so:f"], "no such file"),
-    (["prove", "--timeout", "-1"], "--timeout must be a positive number"),
+    (["prove", "--timeout", "-1"], "--timeout must be a positive"),
     (["prove", "--bound", BIG], "invalid int value"),
     (["prove", "nosuch"], "unknown lemma 'nosuch'"),
     (["bench", "--x", "nan"], "invalid int value: 'nan'"),

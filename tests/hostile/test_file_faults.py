@@ -36,7 +36,6 @@ WRITERS = {
 #: Writers not yet going through voxline.files on main when this was written:
 #: remove a name when its owner lands the switch (the case then passes).
 IN_PLACE = {
-    "check --json": "checker: check --json through voxline.files",
     "vectors --out": "checker: vectors --out through voxline.files",
     "prove --out": "proofs: prove --out through voxline.files",
 }

@@ -149,10 +149,12 @@ def voxels(impl: Implementation, p: list[int], q: list[int], ties: str,
                          f"got {impl.name!r}")
     if impl.name in ("fast", "fast-pure"):
         return _fast_voxels(impl.load(), p, q, ties, shape, endpoint)
-    if impl.name == "spec" and clipped:
-        from voxline import spec
+    if impl.name == "spec" and clipped:  # the kept steps in O(D), then the definition's voxels
+        from voxline.spec import voxel
+        from voxline.spec.clip import index_range
 
-        return spec.iter_line(p, q, ties=ties, shape=shape, endpoint=endpoint)
+        kept = index_range(p, q, ties=ties, shape=shape, endpoint=endpoint)
+        return (voxel(p, q, i, ties=ties) for i in kept)
     return impl.voxels(p, q, ties=ties)
 
 
