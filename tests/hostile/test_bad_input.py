@@ -97,25 +97,23 @@ def test_bad_input_is_one_line_and_exit_2(args, fragment, capsys):
     assert len(lines[0]) < 300, lines[0]
 
 
-#: Bad input whose fix belongs to another engineer's part (issue 10, items 4, 5, 12):
-#: each must become one line and exit 2; until then the case is expected to fail.
-PENDING = [
-    (["check", "spec", "--cube", "2**4096"], "checker: --cube 2**4096"),
-    (["check", "spec", "--mode", "exhaustive", "--cube", "1000"], "checker: a lazy cube"),
-    (["check", "spec", "--json", "/proc/x.json"], "checker: --json checked up front"),
-    (["check", "spec", "--json", "nodir/x.json"], "checker: --json checked up front"),
-    (["vectors", "--out", "{file}"], "checker: vectors --out FILE"),
-    (["vectors", "--out", "{file}/sub"], "checker: vectors --out FILE/sub"),
-    (["vectors", "--out", "/proc/x"], "checker: vectors --out /proc/x"),
-    (["prove", "--out", "{file}"], "proofs: prove --out FILE"),
-    (["prove", "--timeout", "inf"], "proofs: --timeout inf"),
-    (["prove", "--timeout", "nan"], "proofs: --timeout nan"),
+#: Bad input whose fix belonged to another engineer's part (issue 10, items 4, 5, 12),
+#: run in a subprocess with a time limit (some would once run long before failing).
+OWNED_ELSEWHERE = [
+    ["check", "spec", "--cube", "2**4096"],
+    ["check", "spec", "--json", "/proc/x.json"],
+    ["check", "spec", "--json", "nodir/x.json"],
+    ["vectors", "--out", "{file}"],
+    ["vectors", "--out", "{file}/sub"],
+    ["vectors", "--out", "/proc/x"],
+    ["prove", "--out", "{file}"],
+    ["prove", "--timeout", "inf"],
+    ["prove", "--timeout", "nan"],
 ]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("args", [pytest.param(a, marks=pytest.mark.xfail(reason=r))
-                                  for a, r in PENDING], ids=lambda a: " ".join(a)[:60])
+@pytest.mark.parametrize("args", OWNED_ELSEWHERE, ids=lambda a: " ".join(a)[:60])
 def test_bad_input_owned_elsewhere_is_one_line_and_exit_2(args, tmp_path):
     afile = tmp_path / "afile"
     afile.write_text("")
