@@ -42,7 +42,7 @@ test-coq:
 # The hostile-input suite with its slow cases (every signal to every long
 # command, floods, hangs): tests/hostile/README.md. make test runs the quick ones.
 test-hostile: $(STAMP)
-	VOXLINE_HOSTILE=all $(PY) -m pytest -q tests/hostile
+	VOXLINE_HOSTILE=all VOXLINE_HOSTILE_SLOW=1 $(PY) -m pytest -q tests/hostile
 
 # The C kernel under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
 # copy of the package built into build/sanitize (-fno-wrapv: signed overflow is

@@ -6,11 +6,20 @@ file as it is, ``(set-logic ...)`` included, and answers ``sat``, ``unsat`` or
 limit, so the verdict is the same on a fast and on a loaded machine and the
 record it goes into stays reproducible. cvc5 is optional: without it the
 verdict is ``not run`` and the reason says so.
+
+cvc5's Python binding keeps the interpreter lock while it solves, so a solve
+in the main process would leave ``voxline prove`` deaf to SIGTERM and Ctrl-C
+until it returned (up to :data:`TLIMIT_MS`). :func:`run` therefore decides
+each file in a child process and only waits for it; a stop signal ends the
+wait at once and the child is killed.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import sys
 from importlib import metadata
+from multiprocessing.connection import Connection
 from typing import Any
 
 #: cvc5's resource budget per file: about 5 s for a group 1-2 lemma (they need
@@ -54,13 +63,41 @@ def decide(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
     return verdict, reason.strip("()")
 
 
+def _decide_into(conn: Connection, text: str, rlimit: int) -> None:
+    conn.send(decide(text, rlimit))
+    conn.close()
+
+
+def decide_in_child(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
+    """:func:`decide` in a child process, so this one stays responsive to signals.
+
+    The child is killed whenever the wait ends early (a signal, an exception);
+    a child that dies without answering gives ``("error", reason)``.
+    """
+    context = multiprocessing.get_context("fork" if sys.platform == "linux" else "spawn")
+    receive, send = context.Pipe(duplex=False)
+    child = context.Process(target=_decide_into, args=(send, text, rlimit), daemon=True)
+    child.start()
+    send.close()
+    try:
+        answer: tuple[str, str] = receive.recv()
+    except EOFError:
+        answer = ("error", f"the cvc5 process ended without an answer (exit {child.exitcode})")
+    finally:
+        receive.close()
+        if child.is_alive():
+            child.kill()
+        child.join()
+    return answer
+
+
 def run(text: str, rlimit: int = RLIMIT) -> dict[str, Any]:
     """The record's ``cvc5`` entry for ``text``: version, budget, verdict."""
     installed = version()
     if installed is None:
         return {"version": None, "rlimit_per": rlimit, "verdict": "not run",
                 "reason": "cvc5 is not installed (pip install 'voxline[proofs]')"}
-    verdict, reason = decide(text, rlimit)
+    verdict, reason = decide_in_child(text, rlimit)
     if verdict == "unknown":  # RESOURCEOUT or TIMEOUT: one reason, so records reproduce
         reason = f"budget exhausted (rlimit-per {rlimit} or tlimit-per {TLIMIT_MS} ms)"
     return {"version": installed, "rlimit_per": rlimit, "verdict": verdict,

@@ -33,12 +33,8 @@ WRITERS = {
                      "bench.png"),
 }
 
-#: Writers not yet going through voxline.files on main when this was written:
-#: remove a name when its owner lands the switch (the case then passes).
-IN_PLACE = {
-    "vectors --out": "checker: vectors --out through voxline.files",
-    "prove --out": "proofs: prove --out through voxline.files",
-}
+#: Writers known to write in place (none today): a name here marks its cases xfail.
+IN_PLACE: dict[str, str] = {}
 
 FAULTS = {"fsync": "fsync", "rename": "replace"}
 
@@ -74,7 +70,9 @@ def test_a_failing_write_leaves_the_old_file_intact(name, fault, tmp_path, monke
     err = capsys.readouterr().err.strip().splitlines()
     assert target.read_text() == OLD
     assert status == 2
-    assert len(err) == 1 and "No space left on device" in err[0], err
+    errors = [line for line in err if ": error: " in line]  # progress lines may precede it
+    assert len(errors) == 1 and "No space left on device" in errors[0], err
+    assert not any("Traceback" in line for line in err), err
     assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]
 
 

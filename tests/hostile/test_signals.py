@@ -29,7 +29,7 @@ LONG_RUNNING = {
     "line-fast-pure": (["line", "0", "0", "0", "20000000", "3", "1", "--impl", "fast-pure"],
                        2.0),
     "line-paper": (["line", "0", "0", "0", "1000000", "3", "1", "--impl", "paper"], 1.5),
-    "trace": (["trace", "0", "0", "0", "100000", "3", "1"], 1.5),
+    "trace": (["trace", "0", "0", "0", "100000", "3", "1"], 0.5),  # ~0.9 s on a quiet machine
     "trace-paper": (["trace", "0", "0", "0", "100000", "3", "1", "--paper"], 1.5),
     "demo": (["demo", "--lines", "10000"], 1.5),
     "check-fuzz": (["check", "spec", "--mode", "fuzz", "--examples", "2**64", "--quiet"], 2.5),
@@ -40,9 +40,6 @@ LONG_RUNNING = {
 }
 #: What ``make test`` covers: one signal, three commands (the rest: make test-hostile).
 QUICK = {"line-spec", "demo", "prove"}
-#: Known to fail until the checker's own signal handling lands (issue 10, item 7).
-PENDING = {"check-fuzz"}
-
 #: From the signal to the exit: the watchdog's grace and the time to print and exit.
 LIMIT = GRACE_SECONDS + 5
 
@@ -52,8 +49,6 @@ def _cases() -> list[object]:
     for name, (args, after) in LONG_RUNNING.items():
         for signum in SIGNALS:
             marks = [] if (name in QUICK and signum == signal.SIGTERM) else [pytest.mark.slow]
-            if name in PENDING:
-                marks.append(pytest.mark.xfail(reason="check: signal inside hypothesis"))
             cases.append(pytest.param(args, after, signum, marks=marks,
                                       id=f"{name}-{signal.Signals(signum).name}"))
     return cases

@@ -250,7 +250,16 @@ def _stop_on_signals() -> Iterator[None]:
         if first:
             raise checker.Stopped(signum)
 
+    def unraisable(info: Any) -> None:
+        # A signal that lands in a callback Python cannot raise from (a gc
+        # callback, a __del__) is already recorded by request_stop and acted on
+        # at the next request; it must not print "Exception ignored ...".
+        if not isinstance(info.exc_value, checker.Stopped):
+            previous_hook(info)
+
     checker.clear_stop()
+    previous_hook = sys.unraisablehook
+    sys.unraisablehook = unraisable
     previous = {s: signal.signal(s, handler) for s in STOP_SIGNALS}
     try:
         yield
@@ -264,6 +273,7 @@ def _stop_on_signals() -> Iterator[None]:
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
+        sys.unraisablehook = previous_hook
         checker.clear_stop()
 
 
