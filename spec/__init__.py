@@ -1,7 +1,7 @@
 """voxline.spec: the executable specification of the nearest-voxel 3D line.
 
-Everything else in voxline is judged against this package. It uses integers and
-``fractions.Fraction`` only and depends on nothing outside the standard library.
+Everything else in voxline is judged against this package. It computes with
+integers only (exact at any size) and depends on nothing outside the standard library.
 
 - :func:`line`, :func:`iter_line`, :func:`voxel`: the definition (``spec.line``).
 - :func:`polyline`: segments joined without repeating their vertices;
