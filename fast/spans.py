@@ -49,6 +49,7 @@ Every function below uses only integer arithmetic, comparisons and
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from voxline.spec._select import select
@@ -140,6 +141,78 @@ def tie_up(ties: str, y: Any, e: Any, reflected: Any, start_parity: Any) -> Any:
     return (start_parity + y) % 2 == 1  # "even": leave an odd value, keep an even one
 
 
+class SpanAxis(NamedTuple):
+    """One minor axis as :func:`change_points` walks it: frame, policy, step constants."""
+
+    n: Any
+    e: Any
+    ties: str
+    reflected: Any
+    start_parity: Any
+    inc: Increments
+    half: Any  # e // 2: increments 0 .. half - 1 are computed, the rest mirrored
+
+
+def span_axis(n: int, e: int, ties: str, reflected: bool, start_parity: int) -> SpanAxis:
+    """The axis of ``e`` moves over ``n`` steps (``0 < e < n``) with its constants."""
+    return SpanAxis(n, e, ties, reflected, start_parity, increments(n, e), e // 2)
+
+
+#: ``write(index, value)``: ``c[index] = value`` (the proofs track one index instead)
+Write = Callable[[Any, Any], None]
+
+
+def up(axis: SpanAxis, y: Any, tie: Any) -> Any:
+    """Whether increment ``y`` moves up at ``x_y``: its tie direction, False without a tie."""
+    if tie is False:  # plain ints without a tie (most increments): skip the policy
+        return False
+    return select(tie, tie_up(axis.ties, y, axis.e, axis.reflected, axis.start_parity), False)
+
+
+def place(axis: SpanAxis, y: Any, q: Any, rem: Any, write: Write) -> None:
+    """Write ``c_y`` from state ``y`` (``y < half``) and its mirror ``c_{e-1-y}``."""
+    tie = rem == 0
+    here, there = up(axis, y, tie), up(axis, axis.e - 1 - y, tie)
+    c_y = change_point(q, rem, here)
+    write(y, c_y)
+    write(axis.e - 1 - y, mirror(c_y, axis.n, tie, here, there))
+
+
+def doubles_left(axis: SpanAxis, y: Any) -> Any:
+    """The double-step loop's guard: increments ``y`` and ``y + 1`` are both below ``half``."""
+    return y + 1 < axis.half
+
+
+def double_pass(axis: SpanAxis, y: Any, q: Any, rem: Any, write: Write) -> tuple[Any, Any, Any]:
+    """One turn of the double-step loop: place ``y`` and ``y + 1``, return state ``y + 2``."""
+    q1, rem1, q2, rem2 = double_step(q, rem, axis.inc)
+    place(axis, y, q, rem, write)
+    place(axis, y + 1, q1, rem1, write)
+    return y + 2, q2, rem2
+
+
+def singles_left(axis: SpanAxis, y: Any) -> Any:
+    """The single-step loop's guard: increment ``y`` is below ``half``."""
+    return y < axis.half
+
+
+def single_pass(axis: SpanAxis, y: Any, q: Any, rem: Any, write: Write) -> tuple[Any, Any, Any]:
+    """One turn of the single-step loop: place ``y``, return state ``y + 1``."""
+    place(axis, y, q, rem, write)
+    q, rem = span_step(q, rem, axis.inc.a, axis.inc.b, axis.inc.two_e)
+    return y + 1, q, rem
+
+
+def has_middle(axis: SpanAxis) -> Any:
+    """Odd ``e``: the middle increment ``half`` (crossing ``x = n / 2``) is its own mirror."""
+    return axis.e % 2 == 1
+
+
+def place_middle(axis: SpanAxis, q: Any, rem: Any, write: Write) -> None:
+    """Write ``c_half`` from state ``half`` (odd ``e`` only; it is not mirrored)."""
+    write(axis.half, change_point(q, rem, up(axis, axis.half, rem == 0)))
+
+
 def change_points(
     n: int, e: int, ties: str, reflected: bool, start_parity: int, *, double: bool = True
 ) -> list[int]:
@@ -147,36 +220,21 @@ def change_points(
 
     Guarantee: ``Y(j) = #{y : c_y <= j}`` is the spec's value on this axis, for
     every policy in the spec. Work: ``e // 2`` spans computed (``e // 4``
-    decisions with ``double``), the rest mirrored.
+    decisions with ``double``), the rest mirrored. Both loops keep one
+    invariant at their head (state S(y), and exactly the indices below ``y``
+    and from ``e - y`` on written, with the spec's change points): the
+    lemmas ``spans-loop-*`` of ``voxline.proofs`` run these functions on it.
     """
-    inc = increments(n, e)
+    axis = span_axis(n, e, ties, reflected, start_parity)
     c = [0] * e
-    half = e // 2
-
-    def up(y: int, tie: bool) -> bool:
-        # the direction only matters at a tie; skip the policy elsewhere
-        return tie and bool(tie_up(ties, y, e, reflected, start_parity))
-
-    def place(y: int, q_y: int, rem_y: int) -> None:
-        tie = rem_y == 0
-        c[y] = change_point(q_y, rem_y, up(y, tie))
-        if y < half:
-            c[e - 1 - y] = mirror(c[y], n, tie, up(y, tie), up(e - 1 - y, tie))
-
-    q, rem = first_state(n, e)
-    y = 0
+    y, (q, rem) = 0, first_state(n, e)
     if double:
-        while y + 1 < half:
-            q1, rem1, q2, rem2 = double_step(q, rem, inc)
-            place(y, q, rem)
-            place(y + 1, q1, rem1)
-            q, rem, y = q2, rem2, y + 2
-    while y < half:
-        place(y, q, rem)
-        q, rem = span_step(q, rem, inc.a, inc.b, inc.two_e)
-        y += 1
-    if e % 2:
-        place(half, q, rem)  # the middle increment, x = n / 2: its own mirror
+        while doubles_left(axis, y):
+            y, q, rem = double_pass(axis, y, q, rem, c.__setitem__)
+    while singles_left(axis, y):
+        y, q, rem = single_pass(axis, y, q, rem, c.__setitem__)
+    if has_middle(axis):
+        place_middle(axis, q, rem, c.__setitem__)
     return c
 
 

@@ -22,7 +22,7 @@ from voxline.reference import kaufman
 from voxline.spec import TIES
 
 from .lemma import Lemma, Query
-from .model import FRAME, axis, frame, frame_y
+from .model import FRAME, Axis, axis, frame, frame_y
 
 
 def step_query(policy: str, bound: int | None) -> Query:
@@ -113,4 +113,72 @@ def _loop_lemma(policy: str) -> Lemma:
     )
 
 
-LEMMAS = (*(_lemma(p) for p in TIES), *(_loop_lemma(p) for p in TIES))
+def head(tag: str, policy: str, j: z3.ArithRef, coordinate: z3.ArithRef, err: z3.ArithRef,
+         y: z3.ArithRef, ax: Axis, start: z3.ArithRef) -> tuple[z3.BoolRef, list[z3.BoolRef]]:
+    """``(H(j), definitions)``: ``_walk``'s loop-head invariant on one minor axis, before step j.
+
+    (I) and the world coordinate: ``y == Y(j-1)``, ``err == 2jv - (2y+1)u``,
+    ``coordinate == p_k + s*y`` (``s*y`` written ``If(reflected, -y, y)``).
+    """
+    y_prev, definitions = frame_y(tag, policy, j - 1, ax)
+    world = z3.If(ax.reflected, start - y, start + y)
+    claim = z3.And(y == y_prev, err == 2 * j * ax.v - (2 * y + 1) * ax.u, coordinate == world)
+    return claim, definitions
+
+
+def induction_query(policy: str, bound: int | None) -> Query:
+    """Counterexamples to the three premises of the induction on ``j`` over ``_walk``'s loop.
+
+    On one axis from ``p_k`` (any integer; ``p_odd`` is its parity) with
+    ``0 <= v <= u``:
+
+    - initial: ``(p_k, first_err(2v, u), 0)`` satisfies H(1);
+    - step: H(j) with ``1 <= j <= u`` => ``advance`` (the loop body) gives H(j + 1),
+      so the coordinate it returns, the one ``_walk`` yields, is ``p_k + s*Y(j)``;
+    - exit: H(u + 1) => the coordinate is ``q_k = p_k + s*v``.
+    """
+    start = z3.Int("p_k")
+    ax = Axis(z3.Int("u"), z3.Int("v"), z3.Bool("reflected"), start % 2 == 1)
+    u, v = ax.u, ax.v
+    sign = z3.If(ax.reflected, z3.IntVal(-1), z3.IntVal(1))
+    minor = kaufman.Minor(sign, 2 * v, 2 * v - 2 * u)
+    initial, def_initial = head("initial", policy, z3.IntVal(1), start,
+                                kaufman.first_err(minor.two_e, u), z3.IntVal(0), ax, start)
+    j, coordinate, err, y = z3.Int("j"), z3.Int("coordinate"), z3.Int("err"), z3.Int("y")
+    before, def_before = head("before", policy, j, coordinate, err, y, ax, start)
+    after_step = kaufman.advance(policy, j, u / 2, u % 2 == 1, minor, coordinate, err, y)
+    after, def_after = head("after", policy, j + 1, *after_step, ax, start)
+    last = z3.Int("coordinate_end"), z3.Int("err_end"), z3.Int("y_end")
+    at_exit, def_exit = head("exit", policy, u + 1, *last, ax, start)
+    claim = z3.And(initial,
+                   z3.Implies(z3.And(1 <= j, j <= u, before), after),
+                   z3.Implies(at_exit, last[0] == z3.If(ax.reflected, start - v, start + v)))
+    facts = [*frame(ax, bound), *def_initial, *def_before, *def_after, *def_exit]
+    return Query(facts, claim, {"u": u, "v": v, "p_k": start, "reflected": ax.reflected,
+                                "j": j, "coordinate": coordinate, "err": err, "y": y,
+                                "coordinate after": after_step[0], "y after": after_step[2]})
+
+
+def _induction_lemma(policy: str) -> Lemma:
+    return Lemma(
+        name=f"kaufman-induction-{policy}",
+        group="5a Kaufman step",
+        statement=f"{policy} policy: the three premises of the induction on j over "
+        "reference.kaufman._walk's loop, for one minor axis from any p_k: "
+        "first_err gives the loop-head invariant H(1); the loop body advance takes H(j) "
+        "to H(j+1) for 1 <= j <= u (so the coordinate yielded at step j is the spec's); "
+        "H(u+1) puts the coordinate on q_k",
+        formula="H(j): y = Y(j-1), err = 2jv - (2y+1)u, coordinate = p_k + s*y. "
+        "H(1) for (p_k, first_err(2v, u), 0); 1 <= j <= u, H(j) => H(j+1) for "
+        "advance(j, ...); H(u+1) => coordinate = p_k + s*v",
+        policy=policy, expected="unsat", build=lambda bound: induction_query(policy, bound),
+        world="World coordinates on the axis itself (p_k any integer, s = -1 when "
+        "reflected); _walk runs advance on every minor axis, and each axis's state "
+        "depends on that axis only, so the voxel is the tuple of the axes' coordinates.",
+        ties_to="code: voxline.reference.kaufman.advance (with step and tie_up) and "
+        "first_err evaluated on z3 terms, against the " + FRAME,
+    )
+
+
+LEMMAS = (*(_lemma(p) for p in TIES), *(_loop_lemma(p) for p in TIES),
+          *(_induction_lemma(p) for p in TIES))

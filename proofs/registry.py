@@ -1,12 +1,13 @@
 """Every lemma of voxline, in the order of issue 5's groups, and the quick subset.
 
-Group 5b/5c (the fast span DDA) and group 6 (the paper's printed algorithm)
-live in :mod:`.fast` and :mod:`.paper`; the others in one module each.
+Group 5b/5c (the fast span DDA's steps), 5d (its loops) and group 6 (the
+paper's printed algorithm) live in :mod:`.fast`, :mod:`.spans_loop` and
+:mod:`.paper`; the others in one module each.
 """
 
 from __future__ import annotations
 
-from . import fast, kaufman, link, local, paper, reversal, spans, symmetry, world
+from . import fast, kaufman, link, local, paper, reversal, spans, spans_loop, symmetry, world
 from .lemma import Lemma
 
 LEMMAS: tuple[Lemma, ...] = (
@@ -18,6 +19,7 @@ LEMMAS: tuple[Lemma, ...] = (
     *spans.LEMMAS,
     *kaufman.LEMMAS,
     *fast.LEMMAS,
+    *spans_loop.LEMMAS,
     *paper.LEMMAS,
 )
 

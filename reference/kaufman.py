@@ -24,7 +24,7 @@ a tie, settled by :func:`tie_up`. Initially ``j = 1``, ``y = 0``,
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import Any
+from typing import Any, NamedTuple
 
 from voxline.spec._select import select
 from voxline.spec.inputs import (
@@ -75,28 +75,45 @@ def first_err(two_e: Any, n: Any) -> Any:
     return two_e - n
 
 
+class Minor(NamedTuple):
+    """The constants of one minor axis: its direction and the two increments of ``err``."""
+
+    sign: Any  # s = sign(d_k): +1 or -1
+    two_e: Any  # 2e
+    two_e_minus_two_n: Any  # 2e - 2n
+
+
+def advance(ties: str, j: Any, half: Any, n_odd: Any, axis: Minor, coordinate: Any,
+            err: Any, y: Any) -> tuple[Any, Any, Any]:
+    """Step ``j`` on one minor axis: ``(coordinate, err, y)`` before it, to after it.
+
+    The loop-head invariant of ``_walk`` on this axis, before step ``j``
+    (``1 <= j <= n + 1``): (I) and ``coordinate == p_k + s*y``. If it holds for
+    ``j`` before the call, it holds for ``j + 1`` after it, so the returned
+    coordinate is the spec's at step ``j`` (lemma ``kaufman-induction-<policy>``).
+    """
+    at_tie = tie_up(ties, j, half, n_odd, axis.sign < 0, coordinate % 2 == 1)
+    err, y_next = step(err, y, axis.two_e, axis.two_e_minus_two_n, at_tie)
+    return select(y_next == y, coordinate, coordinate + axis.sign), err, y_next
+
+
 def _walk(p: Point, q: Point, n: int, ties: str) -> Iterator[Point]:
     voxel = list(p)
     yield p
     if n == 0:
         return
     half, n_odd = n // 2, n % 2 == 1
-    driving = [k for k in range(len(p)) if abs(q[k] - p[k]) == n]
-    minor = [k for k in range(len(p)) if 0 < abs(q[k] - p[k]) < n]
     sign = [1 if q[k] > p[k] else -1 for k in range(len(p))]
-    two_e = {k: 2 * abs(q[k] - p[k]) for k in minor}
-    two_e_minus_two_n = {k: two_e[k] - 2 * n for k in minor}
-    err = {k: first_err(two_e[k], n) for k in minor}  # (I) at j = 1, y = 0
+    driving = [k for k in range(len(p)) if abs(q[k] - p[k]) == n]
+    minor = {k: Minor(sign[k], 2 * abs(q[k] - p[k]), 2 * abs(q[k] - p[k]) - 2 * n)
+             for k in range(len(p)) if 0 < abs(q[k] - p[k]) < n}
+    err = {k: first_err(axis.two_e, n) for k, axis in minor.items()}  # (I) at j = 1, y = 0
     y = dict.fromkeys(minor, 0)
     for j in range(1, n + 1):
         for k in driving:
             voxel[k] += sign[k]  # the driving axis moves at every step
-        for k in minor:
-            at_tie = tie_up(ties, j, half, n_odd, sign[k] < 0, voxel[k] & 1 == 1)
-            err[k], y_next = step(err[k], y[k], two_e[k], two_e_minus_two_n[k], at_tie)
-            if y_next != y[k]:
-                voxel[k] += sign[k]
-                y[k] = y_next
+        for k, axis in minor.items():
+            voxel[k], err[k], y[k] = advance(ties, j, half, n_odd, axis, voxel[k], err[k], y[k])
         yield tuple(voxel)
 
 

@@ -1,0 +1,173 @@
+; voxline lemma fast-loop-single-start (5d fast loop)
+; claim: start policy: change_points' single-step loop keeps its head invariant H: under singles_left, single_pass takes H(y) to H(y+1)
+; formula: H(y): 0 <= y <= half, S(y), and c[k] written once with c_k iff k < y or k >= v - y, else never written; H(y), y < half => H(y+1) after single_pass
+; bound: unbounded
+; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
+; ties to: code: voxline.fast.spans double_pass, single_pass, place_middle and the guards doubles_left, singles_left, has_middle evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (ite (>= (+ rem (* 2 r)) (* 2 v)) (+ (+ q a) 1) (+ q a))) (a!2 (* (+ (* 2 (+ y 1)) 1) u)) (a!4 (ite (>= (+ rem (* 2 r)) (* 2 v)) (- (+ rem (* 2 r)) (* 2 v)) (+ rem (* 2 r)))) (a!6 (and (<= (- v (+ y 1)) k) (< k v))) (a!8 (ite (= (- (- v 1) y) k) (+ (ite (= y k) (+ count 1) count) 1) (ite (= y k) (+ count 1) count))) (a!9 (= (* (* 2 u) yup_new_before) (+ (* 2 (- c_new 1) v) u))) (a!10 (and (= (* (* 2 u) yup_new_at) (+ (* 2 c_new v) u)) true))) (let ((a!3 (< a!2 (+ (* (* 2 v) a!1) (* 2 v)))) (a!5 (= a!4 (- a!2 (* (* 2 v) a!1)))) (a!7 (or (and (>= k 0) (< k (+ y 1))) a!6)) (a!11 (and (= a!8 1) (>= c_new 1) (<= c_new u) (= (ite (and a!9 true) (- yup_new_before 1) yup_new_before) k) (= (ite a!10 (- yup_new_at 1) yup_new_at) (+ k 1))))) (and (>= (+ y 1) 0) (<= (+ y 1) half) (<= (* (* 2 v) a!1) a!2) a!3 a!5 (ite a!7 a!11 (= a!8 0)))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun r () Int)
+(declare-fun a () Int)
+(declare-fun r2 () Int)
+(declare-fun a2 () Int)
+(declare-fun half () Int)
+(declare-fun value () Int)
+(declare-fun c_old () Int)
+(declare-fun yup_old_before () Int)
+(declare-fun yup_old_at () Int)
+(declare-fun count () Int)
+(declare-fun k () Int)
+(declare-fun y () Int)
+(declare-fun q () Int)
+(declare-fun rem () Int)
+(declare-fun w0 () Int)
+(declare-fun w1 () Int)
+(declare-fun c_new () Int)
+(declare-fun yup_new_before () Int)
+(declare-fun yup_new_at () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (<= v (- u 1)))
+(assert
+ (= u (+ (* v a) r)))
+(assert
+ (>= r 0))
+(assert
+ (< r v))
+(assert
+ (let ((?x20 (* 2 u)))
+ (= ?x20 (+ (* v a2) r2))))
+(assert
+ (>= r2 0))
+(assert
+ (< r2 v))
+(assert
+ (let ((?x32 (* 2 half)))
+ (<= ?x32 v)))
+(assert
+ (<= v (+ (* 2 half) 1)))
+(assert
+ (= c_old value))
+(assert
+ (let ((?x55 (+ (* (* 2 (- c_old 1)) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x56 (* ?x20 yup_old_before)))
+ (<= ?x56 ?x55)))))
+(assert
+ (let ((?x55 (+ (* (* 2 (- c_old 1)) v) u)))
+ (< ?x55 (+ (* (* 2 u) yup_old_before) (* 2 u)))))
+(assert
+ (let ((?x65 (* 2 c_old)))
+ (let ((?x66 (* ?x65 v)))
+ (let ((?x67 (+ ?x66 u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x68 (* ?x20 yup_old_at)))
+ (<= ?x68 ?x67)))))))
+(assert
+ (let ((?x65 (* 2 c_old)))
+ (let ((?x66 (* ?x65 v)))
+ (let ((?x67 (+ ?x66 u)))
+ (< ?x67 (+ (* (* 2 u) yup_old_at) (* 2 u)))))))
+(assert
+ (let (($x84 (= count 0)))
+ (let ((?x79 (+ k 1)))
+ (let ((?x65 (* 2 c_old)))
+ (let ((?x66 (* ?x65 v)))
+ (let ((?x67 (+ ?x66 u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x68 (* ?x20 yup_old_at)))
+ (let (($x80 (= (ite (and (= ?x68 ?x67) true) (- yup_old_at 1) yup_old_at) ?x79)))
+ (let ((?x55 (+ (* (* 2 (- c_old 1)) v) u)))
+ (let ((?x56 (* ?x20 yup_old_before)))
+ (let ((?x63 (ite (and (= ?x56 ?x55) true) (- yup_old_before 1) yup_old_before)))
+ (let (($x76 (>= c_old 1)))
+ (let (($x82 (= count 1)))
+ (let (($x49 (or (and (>= k 0) (< k y)) (and (<= (- v y) k) (< k v)))))
+ (let (($x85 (ite $x49 (and $x82 (and $x76 (<= c_old u) (= ?x63 k) $x80)) $x84)))
+ (let (($x97 (= rem (- (* (+ (* 2 y) 1) u) (* (* 2 v) q)))))
+ (let ((?x91 (* (+ (* 2 y) 1) u)))
+ (let (($x98 (and (<= (* (* 2 v) q) ?x91) (< ?x91 (+ (* (* 2 v) q) (* 2 v))) $x97)))
+ (let (($x87 (>= y 0)))
+ (and $x87 (<= y half) $x98 $x85)))))))))))))))))))))
+(assert
+ (< y half))
+(assert
+ (let ((?x109 (+ q 1)))
+ (let (($x107 (= rem 0)))
+ (let ((?x111 (ite $x107 (ite (ite $x107 false false) q ?x109) ?x109)))
+ (= w0 ?x111)))))
+(assert
+ (let ((?x109 (+ q 1)))
+ (let (($x107 (= rem 0)))
+ (let ((?x111 (ite $x107 (ite (ite $x107 false false) q ?x109) ?x109)))
+ (let ((?x122 (- (+ u 1) ?x111)))
+ (let (($x108 (ite $x107 false false)))
+ (let ((?x120 (ite $x108 1 0)))
+ (= w1 (ite $x107 (- (- (+ ?x122 1) ?x120) ?x120) ?x122)))))))))
+(assert
+ (let (($x114 (= y k)))
+ (let ((?x115 (ite $x114 w0 value)))
+ (let (($x129 (= (- (- v 1) y) k)))
+ (let ((?x130 (ite $x129 w1 ?x115)))
+ (= c_new ?x130))))))
+(assert
+ (let ((?x152 (+ (* (* 2 (- c_new 1)) v) u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x153 (* ?x20 yup_new_before)))
+ (<= ?x153 ?x152)))))
+(assert
+ (let ((?x152 (+ (* (* 2 (- c_new 1)) v) u)))
+ (< ?x152 (+ (* (* 2 u) yup_new_before) (* 2 u)))))
+(assert
+ (let ((?x162 (* 2 c_new)))
+ (let ((?x163 (* ?x162 v)))
+ (let ((?x164 (+ ?x163 u)))
+ (let ((?x20 (* 2 u)))
+ (let ((?x165 (* ?x20 yup_new_at)))
+ (<= ?x165 ?x164)))))))
+(assert
+ (let ((?x162 (* 2 c_new)))
+ (let ((?x163 (* ?x162 v)))
+ (let ((?x164 (+ ?x163 u)))
+ (< ?x164 (+ (* (* 2 u) yup_new_at) (* 2 u)))))))
+(assert
+ (let (($x114 (= y k)))
+(let ((?x117 (ite $x114 (+ count 1) count)))
+(let (($x129 (= (- (- v 1) y) k)))
+(let ((?x132 (ite $x129 (+ ?x117 1) ?x117)))
+(let ((?x79 (+ k 1)))
+(let ((?x162 (* 2 c_new)))
+(let ((?x163 (* ?x162 v)))
+(let ((?x164 (+ ?x163 u)))
+(let ((?x20 (* 2 u)))
+(let ((?x165 (* ?x20 yup_new_at)))
+(let (($x176 (= (ite (and (= ?x165 ?x164) true) (- yup_new_at 1) yup_new_at) ?x79)))
+(let ((?x152 (+ (* (* 2 (- c_new 1)) v) u)))
+(let ((?x153 (* ?x20 yup_new_before)))
+(let ((?x160 (ite (and (= ?x153 ?x152) true) (- yup_new_before 1) yup_new_before)))
+(let (($x173 (>= c_new 1)))
+(let (($x146 (or (and (>= k 0) (< k (+ y 1))) (and (<= (- v (+ y 1)) k) (< k v)))))
+(let (($x181 (ite $x146 (and (= ?x132 1) (and $x173 (<= c_new u) (= ?x160 k) $x176)) (= ?x132 0))))
+(let ((?x135 (+ q a)))
+(let ((?x26 (* 2 v)))
+(let ((?x27 (* 2 r)))
+(let ((?x133 (+ rem ?x27)))
+(let (($x134 (>= ?x133 ?x26)))
+(let ((?x188 (* ?x26 (ite $x134 (+ ?x135 1) ?x135))))
+(let ((?x187 (* (+ (* 2 (+ y 1)) 1) u)))
+(let (($x194 (and (<= ?x188 ?x187) (< ?x187 (+ ?x188 ?x26)) (= (ite $x134 (- ?x133 ?x26) ?x133) (- ?x187 ?x188)))))
+(let (($x195 (and (>= (+ y 1) 0) (<= (+ y 1) half) $x194 $x181)))
+(not $x195))))))))))))))))))))))))))))
+(check-sat)

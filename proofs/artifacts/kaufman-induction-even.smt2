@@ -1,0 +1,97 @@
+; voxline lemma kaufman-induction-even (5a Kaufman step)
+; claim: even policy: the three premises of the induction on j over reference.kaufman._walk's loop, for one minor axis from any p_k: first_err gives the loop-head invariant H(1); the loop body advance takes H(j) to H(j+1) for 1 <= j <= u (so the coordinate yielded at step j is the spec's); H(u+1) puts the coordinate on q_k
+; formula: H(j): y = Y(j-1), err = 2jv - (2y+1)u, coordinate = p_k + s*y. H(1) for (p_k, first_err(2v, u), 0); 1 <= j <= u, H(j) => H(j+1) for advance(j, ...); H(u+1) => coordinate = p_k + s*v
+; bound: unbounded
+; world coordinates: World coordinates on the axis itself (p_k any integer, s = -1 when reflected); _walk runs advance on every minor axis, and each axis's state depends on that axis only, so the voxel is the tuple of the axes' coordinates.
+; ties to: code: voxline.reference.kaufman.advance (with step and tie_up) and first_err evaluated on z3 terms, against the spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (= (* (* 2 u) yup_initial) (+ (* 2 (- 1 1) v) u))) (a!2 (xor (= (mod p_k 2) 1) (= (mod (- yup_initial 1) 2) 1))) (a!4 (- (* 2 1 v) (* (+ (* 2 0) 1) u))) (a!5 (= (* (* 2 u) yup_before) (+ (* 2 (- j 1) v) u))) (a!6 (xor (= (mod p_k 2) 1) (= (mod (- yup_before 1) 2) 1))) (a!8 (- (* 2 j v) (* (+ (* 2 y) 1) u))) (a!10 (ite (> err 0) true (ite (= err 0) (= (mod coordinate 2) 1) false))) (a!11 (+ (* 2 (- (+ j 1) 1) v) u)) (a!12 (xor (= (mod p_k 2) 1) (= (mod (- yup_after 1) 2) 1))) (a!20 (+ (* 2 (- (+ u 1) 1) v) u)) (a!21 (xor (= (mod p_k 2) 1) (= (mod (- yup_exit 1) 2) 1))) (a!23 (- (* 2 (+ u 1) v) (* (+ (* 2 y_end) 1) u)))) (let ((a!3 (= 0 (ite (and a!1 (not a!2)) (- yup_initial 1) yup_initial))) (a!7 (= y (ite (and a!5 (not a!6)) (- yup_before 1) yup_before))) (a!13 (and (= (* (* 2 u) yup_after) a!11) (not a!12))) (a!14 (ite a!10 (+ err (- (* 2 v) (* 2 u))) (+ err (* 2 v)))) (a!15 (+ (* 2 (ite a!10 (+ y 1) y)) 1)) (a!17 (ite (= (ite a!10 (+ y 1) y) y) coordinate (+ coordinate (ite reflected (- 1) 1)))) (a!18 (ite reflected (- p_k (ite a!10 (+ y 1) y)) (+ p_k (ite a!10 (+ y 1) y)))) (a!22 (and (= (* (* 2 u) yup_exit) a!20) (not a!21)))) (let ((a!9 (and (>= j 1) (<= j u) a!7 (= err a!8) (= coordinate (ite reflected (- p_k y) (+ p_k y))))) (a!16 (= a!14 (- (* 2 (+ j 1) v) (* a!15 u)))) (a!24 (and (= y_end (ite a!22 (- yup_exit 1) yup_exit)) (= err_end a!23) (= coordinate_end (ite reflected (- p_k y_end) (+ p_k y_end)))))) (let ((a!19 (and (= (ite a!10 (+ y 1) y) (ite a!13 (- yup_after 1) yup_after)) a!16 (= a!17 a!18))) (a!25 (=> a!24 (= coordinate_end (ite reflected (- p_k v) (+ p_k v)))))) (and a!3 (= (- (* 2 v) u) a!4) (= p_k (ite reflected (- p_k 0) (+ p_k 0))) (=> a!9 a!19) a!25)))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun yup_initial () Int)
+(declare-fun j () Int)
+(declare-fun yup_before () Int)
+(declare-fun yup_after () Int)
+(declare-fun yup_exit () Int)
+(declare-fun p_k () Int)
+(declare-fun reflected () Bool)
+(declare-fun coordinate_end () Int)
+(declare-fun y_end () Int)
+(declare-fun err_end () Int)
+(declare-fun y () Int)
+(declare-fun coordinate () Int)
+(declare-fun err () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (let ((?x24 (+ (* (* 2 (- 1 1)) v) u)))
+ (let ((?x16 (* 2 u)))
+ (let ((?x25 (* ?x16 yup_initial)))
+ (<= ?x25 ?x24)))))
+(assert
+ (let ((?x24 (+ (* (* 2 (- 1 1)) v) u)))
+ (< ?x24 (+ (* (* 2 u) yup_initial) (* 2 u)))))
+(assert
+ (let ((?x58 (+ (* (* 2 (- j 1)) v) u)))
+ (let ((?x16 (* 2 u)))
+ (let ((?x59 (* ?x16 yup_before)))
+ (<= ?x59 ?x58)))))
+(assert
+ (let ((?x58 (+ (* (* 2 (- j 1)) v) u)))
+ (< ?x58 (+ (* (* 2 u) yup_before) (* 2 u)))))
+(assert
+ (let ((?x103 (+ (* (* 2 (- (+ j 1) 1)) v) u)))
+ (let ((?x16 (* 2 u)))
+ (let ((?x104 (* ?x16 yup_after)))
+ (<= ?x104 ?x103)))))
+(assert
+ (let ((?x103 (+ (* (* 2 (- (+ j 1) 1)) v) u)))
+ (< ?x103 (+ (* (* 2 u) yup_after) (* 2 u)))))
+(assert
+ (let ((?x137 (+ (* (* 2 (- (+ u 1) 1)) v) u)))
+ (let ((?x16 (* 2 u)))
+ (let ((?x138 (* ?x16 yup_exit)))
+ (<= ?x138 ?x137)))))
+(assert
+ (let ((?x137 (+ (* (* 2 (- (+ u 1) 1)) v) u)))
+ (< ?x137 (+ (* (* 2 u) yup_exit) (* 2 u)))))
+(assert
+ (let (($x161 (= coordinate_end (ite reflected (- p_k y_end) (+ p_k y_end)))))
+(let ((?x159 (- (* (* 2 (+ u 1)) v) (* (+ (* 2 y_end) 1) u))))
+(let ((?x143 (- yup_exit 1)))
+(let ((?x137 (+ (* (* 2 (- (+ u 1) 1)) v) u)))
+(let ((?x16 (* 2 u)))
+(let ((?x138 (* ?x16 yup_exit)))
+(let (($x144 (and (= ?x138 ?x137) (not (xor (= (mod p_k 2) 1) (= (mod ?x143 2) 1))))))
+(let (($x171 (=> (and (= y_end (ite $x144 ?x143 yup_exit)) (= err_end ?x159) $x161) (= coordinate_end (ite reflected (- p_k v) (+ p_k v))))))
+(let (($x92 (ite (> err 0) true (ite (= err 0) (= (mod coordinate 2) 1) false))))
+(let ((?x97 (ite $x92 (+ y 1) y)))
+(let ((?x100 (ite (= ?x97 y) coordinate (+ coordinate (ite reflected (- 1) 1)))))
+(let ((?x125 (- (* (* 2 (+ j 1)) v) (* (+ (* 2 ?x97) 1) u))))
+(let (($x126 (= (ite $x92 (+ err (- (* 2 v) ?x16)) (+ err (* 2 v))) ?x125)))
+(let ((?x109 (- yup_after 1)))
+(let ((?x103 (+ (* (* 2 (- (+ j 1) 1)) v) u)))
+(let ((?x104 (* ?x16 yup_after)))
+(let (($x110 (and (= ?x104 ?x103) (not (xor (= (mod p_k 2) 1) (= (mod ?x109 2) 1))))))
+(let (($x128 (and (= ?x97 (ite $x110 ?x109 yup_after)) $x126 (= ?x100 (ite reflected (- p_k ?x97) (+ p_k ?x97))))))
+(let (($x81 (= err (- (* (* 2 j) v) (* (+ (* 2 y) 1) u)))))
+(let ((?x64 (- yup_before 1)))
+(let (($x65 (and (= (* ?x16 yup_before) (+ (* (* 2 (- j 1)) v) u)) (not (xor (= (mod p_k 2) 1) (= (mod ?x64 2) 1))))))
+(let (($x83 (and (= y (ite $x65 ?x64 yup_before)) $x81 (= coordinate (ite reflected (- p_k y) (+ p_k y))))))
+(let (($x163 (>= j 1)))
+(let (($x47 (= (- (* 2 v) u) (- (* (* 2 1) v) (* (+ (* 2 0) 1) u)))))
+(let ((?x30 (- yup_initial 1)))
+(let ((?x24 (+ (* (* 2 (- 1 1)) v) u)))
+(let ((?x25 (* ?x16 yup_initial)))
+(let (($x31 (and (= ?x25 ?x24) (not (xor (= (mod p_k 2) 1) (= (mod ?x30 2) 1))))))
+(let (($x49 (and (= 0 (ite $x31 ?x30 yup_initial)) $x47 (= p_k (ite reflected (- p_k 0) (+ p_k 0))))))
+(let (($x172 (and $x49 (=> (and $x163 (<= j u) $x83) $x128) $x171)))
+(not $x172))))))))))))))))))))))))))))))))
+(check-sat)
