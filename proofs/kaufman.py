@@ -13,6 +13,13 @@ Claim: (I) at ``j`` => the returned ``y'`` is ``Y(j)`` (the voxel emitted) and
 (I) holds at ``j + 1``. Base case, in the same query: ``(err, y) = (2v - u, 0)``
 is (I) at ``j = 1`` because ``Y(0) == 0``. By induction on ``j`` the loop emits
 the spec's line for every length. The queries are unbounded.
+
+``kaufman-induction-<policy>`` states the induction on ``_walk``'s loop itself:
+its head invariant H(j) adds the world coordinate (``p_k + s*y``, any
+``p_k``) to (I), and the query runs the loop body
+:func:`voxline.reference.kaufman.advance` (which reads the coordinate's parity
+for ``even``, where ``kaufman-step`` restates it), with the initial state from
+``first_err`` and the exit on ``q_k``: the three premises of one induction.
 """
 
 from __future__ import annotations
