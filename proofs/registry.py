@@ -37,9 +37,11 @@ QUICK: tuple[str, ...] = (
     "spans-naive-symmetric",
     "spans-interior-symmetric",
     "kaufman-step-symmetric",
+    "kaufman-induction-symmetric",
     "fast-span-step-symmetric",
     "fast-double-step",
     "fast-mirror-symmetric",
+    "fast-loop-start-symmetric",
     "paper-not-nearest",
 )
 

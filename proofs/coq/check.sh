@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Check the Coq proof (proofs/coq/Symmetry.v) with coqc, in build/coq.
+# Check the Coq proofs (proofs/coq/Symmetry.v, Loop.v) with coqc, in build/coq.
 # Without coqc: install Debian's coq when running as root with apt-get (CI does),
 # otherwise print a visible warning naming the install command and skip this
 # step only (exit 0). Any proof error fails (exit 1).
@@ -13,23 +13,27 @@ if ! command -v coqc >/dev/null 2>&1; then
 fi
 if ! command -v coqc >/dev/null 2>&1; then
   echo "" >&2
-  echo "WARNING: coqc not found: the Coq proof proofs/coq/Symmetry.v was NOT checked." >&2
+  echo "WARNING: coqc not found: the Coq proofs in proofs/coq (Symmetry.v, Loop.v) were NOT checked." >&2
   echo "WARNING: install it (Debian/Ubuntu: sudo apt-get install coq) and run make test-coq." >&2
   echo "" >&2
   exit 0
 fi
 mkdir -p build/coq
-cp proofs/coq/Symmetry.v build/coq/Symmetry.v
-out=$(cd build/coq && coqc -q Symmetry.v 2>&1)
-status=$?
-if [ "$status" -ne 0 ]; then
-  echo "$out" >&2
-  echo "coq: proofs/coq/Symmetry.v FAILED under $(coqc --version | head -1)" >&2
-  exit 1
-fi
-if [ "$(grep -c 'Closed under the global context' <<<"$out")" -ne 2 ]; then
+out=""
+for proof in Symmetry Loop; do
+  cp "proofs/coq/$proof.v" "build/coq/$proof.v"
+  part=$(cd build/coq && coqc -q "$proof.v" 2>&1)
+  status=$?
+  out+="$part"$'\n'
+  if [ "$status" -ne 0 ]; then
+    echo "$part" >&2
+    echo "coq: proofs/coq/$proof.v FAILED under $(coqc --version | head -1)" >&2
+    exit 1
+  fi
+done
+if [ "$(grep -c 'Closed under the global context' <<<"$out")" -ne 4 ]; then
   echo "$out" >&2
   echo "coq: a theorem depends on an axiom (Print Assumptions)" >&2
   exit 1
 fi
-echo "coq: central_symmetry and middle_voxel checked, no axioms ($(coqc --version | head -1))"
+echo "coq: central_symmetry, middle_voxel, loop_induction and loop_exit checked, no axioms ($(coqc --version | head -1))"
