@@ -1,9 +1,10 @@
 """Build of voxline's C extensions, ``voxline.fast._native`` and ``._raster`` (see pyproject).
 
-The kernel is plain C99 against the Python C API and the buffer protocol: it
-needs a C compiler and Python's headers, not NumPy's. Every kernel lives in the
-one source file, so they are all compiled with the same flags; the exact
-compiler command line is recorded in the module (``build_info()``).
+The kernel is plain C99 against the Python C API, the buffer protocol and (for
+the arrays ``line`` and ``lines`` return) NumPy's C API: it needs a C compiler,
+Python's headers and NumPy's (a build requirement in pyproject.toml). Every
+kernel lives in the one source file, so they are all compiled with the same
+flags; the exact compiler command line is recorded in the module (``build_info()``).
 
 Without a working compiler the install still succeeds, with a warning, and
 ``voxline.fast`` runs its pure-Python path. With ``VOXLINE_REQUIRE_NATIVE=1``
@@ -43,6 +44,13 @@ def _c_string(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
+def _numpy_include() -> str:
+    """NumPy's C headers (imported late: without NumPy the build fails like a compile error)."""
+    import numpy
+
+    return str(numpy.get_include())
+
+
 class OptionalBuildExt(build_ext):
     """``build_ext`` that records its flags, and warns instead of failing without a compiler."""
 
@@ -66,6 +74,8 @@ class OptionalBuildExt(build_ext):
             ("VOXLINE_CFLAGS", _c_string(" ".join(command[1:] + ext.extra_compile_args))),
         ]
         try:
+            if ext.name == "voxline.fast._native":
+                ext.include_dirs = [*ext.include_dirs, _numpy_include()]
             super().build_extension(ext)
         except Exception as exc:  # compiler missing or failing: the pure path remains
             self._give_up(exc)

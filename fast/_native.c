@@ -17,6 +17,12 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+/* NumPy's C API: the arrays line() and lines() return are made here, in their final
+ * layout (no Python call to numpy.empty, no transposed view made afterwards). */
+#define NPY_NO_DEPRECATED_API NPY_1_22_API_VERSION
+#define NPY_TARGET_VERSION NPY_1_22_API_VERSION
+#include <numpy/arrayobject.h>
+
 #include <stdint.h>
 #include <string.h>
 
@@ -399,69 +405,81 @@ static int fast_point(PyObject *obj, int64_t *v, Py_ssize_t *dim)
 }
 
 /*
- * line(kernel, p, q, ties, empty, int32, max_values): the fast path of
- * voxline.fast.native.line. When p and q are tuples or lists of 2 or 3 exact
- * ints in int32, ties names a policy and the line's block has at most
- * max_values coordinates (D * (n + 1)), returns the (D, n + 1) int32 block, allocated by empty(shape,
- * int32) (numpy.empty and numpy's int32 dtype), written by the kernel. Returns None otherwise, with
- * nothing raised: the caller then validates the slow way, with the spec's
- * errors. Same voxels as fill() into a block of that shape.
+ * A new int32 array holding `dim` rows of `cols` values, row k at k * cols: shape
+ * (dim, cols) C-ordered, or with `voxels` the same memory seen as (cols, dim)
+ * (Fortran-ordered, strides (4, 4 * cols)), the layout of voxline.line's result.
+ */
+static PyObject *new_rows(int dim, int64_t cols, int voxels, int type)
+{
+    npy_intp shape[2] = {dim, (npy_intp)cols};
+    if (voxels) {
+        shape[0] = (npy_intp)cols;
+        shape[1] = dim;
+    }
+    return PyArray_EMPTY(2, shape, type, voxels);
+}
+
+/* The index of `name` among the policies, or -1 (nothing raised) when it is none of them. */
+static int policy_of(PyObject *name)
+{
+    if (!PyUnicode_CheckExact(name))
+        return -1;
+    for (int i = 0; i < NPOLICIES; i++)
+        if (PyUnicode_CompareWithASCIIString(name, POLICY_NAMES[i]) == 0)
+            return i;
+    return -1;
+}
+
+/*
+ * line(kernel, p, q, ties, max_values, voxels=False): the fast path of
+ * voxline.fast.native.line and .indices. When p and q are tuples or lists of 2
+ * or 3 exact ints in int32 (or 1-D integer arrays: buffer_point), ties names a
+ * policy and the line has at most max_values coordinates (D * (n + 1)),
+ * returns a new int32 array written by the kernel: the (D, n + 1) block, or
+ * with `voxels` true the same memory as (n + 1, D) (what voxline.line
+ * returns). Returns None otherwise, with nothing raised: the caller then
+ * validates the slow way, with the spec's errors. Same voxels as fill().
  */
 static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     int64_t p[3], q[3];
     Py_ssize_t dim = -1;
     (void)self;
-    if (nargs != 7) {
+    if (nargs != 5 && nargs != 6) {
         PyErr_SetString(PyExc_TypeError,
-                        "line(kernel, p, q, ties, empty, int32, max_values) takes 7 arguments");
+                        "line(kernel, p, q, ties, max_values, voxels=False) takes 5 or 6 "
+                        "arguments");
         return NULL;
     }
     int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
     if (kernel < 0)
         return NULL;
+    int voxels = nargs == 6 ? PyObject_IsTrue(args[5]) : 0;
+    if (voxels < 0)
+        return NULL;
     int fp = fast_point(args[1], p, &dim);
     int fq = fp == 1 ? fast_point(args[2], q, &dim) : fp;
     if (fq <= 0)
         return fq < 0 ? NULL : Py_NewRef(Py_None);
-    int policy = -1;
-    if (PyUnicode_CheckExact(args[3]))
-        for (int i = 0; i < NPOLICIES && policy < 0; i++)
-            if (PyUnicode_CompareWithASCIIString(args[3], POLICY_NAMES[i]) == 0)
-                policy = i;
-    long long limit = PyLong_AsLongLong(args[6]);
+    int policy = policy_of(args[3]);
+    long long limit = PyLong_AsLongLong(args[4]);
     if (limit == -1 && PyErr_Occurred())
         return NULL;
     int64_t n = chebyshev(p, q, (int)dim); /* -1 outside int32: cannot happen here */
     if (n < 0 || policy < 0 || dim * (n + 1) > limit)
         return Py_NewRef(Py_None);
-    PyObject *shape = Py_BuildValue("(nL)", dim, (long long)(n + 1));
-    if (shape == NULL)
-        return NULL;
-    PyObject *out = PyObject_CallFunctionObjArgs(args[4], shape, args[5], NULL);
-    Py_DECREF(shape);
+    PyObject *out = new_rows((int)dim, n + 1, voxels, NPY_INT32);
     if (out == NULL)
         return NULL;
-    Py_buffer view;
-    if (get_ints(out, &view, 4, 1, "empty(...)") < 0) {
-        Py_DECREF(out);
-        return NULL;
-    }
-    if (view.len != (Py_ssize_t)(4 * dim * (n + 1))) {
-        PyErr_SetString(PyExc_ValueError, "empty(shape, int32) returned a wrong size");
-        PyBuffer_Release(&view);
-        Py_DECREF(out);
-        return NULL;
-    }
+    int32_t *rows = PyArray_DATA((PyArrayObject *)out);
     kernel_fn fn = KERNELS[kernel]; /* read with the GIL held */
     if (n < 4096) { /* a short line: releasing the GIL would cost more than the kernel */
-        fn(p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+        fn(p, q, (int)dim, n, policy, rows, n + 1);
     } else {
         Py_BEGIN_ALLOW_THREADS
-        fn(p, q, (int)dim, n, policy, (int32_t *)view.buf, n + 1);
+        fn(p, q, (int)dim, n, policy, rows, n + 1);
         Py_END_ALLOW_THREADS
     }
-    PyBuffer_Release(&view);
     return out;
 }
 
@@ -751,6 +769,164 @@ static PyObject *py_fill_many(PyObject *self, PyObject *args)
     return result;
 }
 
+/*
+ * starts/ends on the fast batch path: exactly a numpy.ndarray of shape (m, D),
+ * m >= 1, D = 2 or 3, of native signed int32 or int64, any strides.
+ */
+static int plain_points(PyObject *obj)
+{
+    if (!PyArray_CheckExact(obj))
+        return 0;
+    PyArrayObject *a = (PyArrayObject *)obj;
+    return PyArray_NDIM(a) == 2 && PyArray_DIM(a, 0) >= 1 &&
+           (PyArray_DIM(a, 1) == 2 || PyArray_DIM(a, 1) == 3) && PyArray_ISSIGNED(a) &&
+           PyArray_ISNOTSWAPPED(a) && PyArray_ISALIGNED(a) &&
+           (PyArray_ITEMSIZE(a) == 4 || PyArray_ITEMSIZE(a) == 8);
+}
+
+/* The (m, dim) coordinates of a plain_points() array into `dst`, row after row, as int64. */
+static void copy_points(int64_t *dst, PyArrayObject *a, Py_ssize_t m, int dim)
+{
+    const char *base = PyArray_BYTES(a);
+    npy_intp s0 = PyArray_STRIDE(a, 0), s1 = PyArray_STRIDE(a, 1);
+    int wide = PyArray_ITEMSIZE(a) == 8;
+    for (Py_ssize_t j = 0; j < m; j++)
+        for (int k = 0; k < dim; k++) {
+            const char *item = base + j * s0 + k * s1;
+            if (wide) {
+                memcpy(&dst[j * dim + k], item, 8);
+            } else {
+                int32_t c;
+                memcpy(&c, item, 4);
+                dst[j * dim + k] = c;
+            }
+        }
+}
+
+/*
+ * The out= of the fast batch path: exactly a writable, aligned numpy.ndarray of
+ * native int32 or int64, either the (D, total) block (C-contiguous) or the
+ * (total, D) voxels of an earlier call (Fortran-contiguous: its transpose is
+ * the block). Returns 1 (block), 2 (voxels) or 0 (anything else).
+ */
+static int plain_out(PyObject *obj, int dim, int64_t total)
+{
+    if (!PyArray_CheckExact(obj))
+        return 0;
+    PyArrayObject *a = (PyArrayObject *)obj;
+    if (PyArray_NDIM(a) != 2 || !PyArray_ISSIGNED(a) || !PyArray_ISNOTSWAPPED(a) ||
+        !PyArray_ISALIGNED(a) || !PyArray_ISWRITEABLE(a) ||
+        (PyArray_ITEMSIZE(a) != 4 && PyArray_ITEMSIZE(a) != 8))
+        return 0;
+    if (PyArray_DIM(a, 0) == total && PyArray_DIM(a, 1) == dim && PyArray_IS_F_CONTIGUOUS(a))
+        return 2; /* checked first, as voxline.fast.batch.batch_out does */
+    if (PyArray_DIM(a, 0) == dim && PyArray_DIM(a, 1) == total && PyArray_IS_C_CONTIGUOUS(a))
+        return 1;
+    return 0;
+}
+
+/*
+ * The lengths of the copied lines of `b` into b->offsets (m + 1 entries, from 0):
+ * the total, or -1 when a coordinate is outside int32 or the output would hold
+ * more than `limit` coordinates (D * total). Nothing raised.
+ */
+static int64_t measure(batch_t *b, long long limit)
+{
+    int64_t total = 0;
+    b->offsets[0] = 0;
+    for (Py_ssize_t j = 0; j < b->m; j++) {
+        int64_t n = chebyshev(b->st + j * b->dim, b->en + j * b->dim, b->dim);
+        if (n < 0)
+            return -1;
+        total += n + 1; /* <= limit / D + 2**32 + 1 here: no overflow */
+        if (b->dim * total > limit)
+            return -1;
+        b->offsets[j + 1] = total;
+    }
+    return total;
+}
+
+/* The voxels lines() returns: the new (total, D) array, or a view of the caller's out=. */
+static PyObject *batch_voxels(PyObject *out, int form, int dim, int64_t total)
+{
+    if (out == Py_None)
+        return new_rows(dim, total, 1, NPY_INT32);
+    if (form == 1)
+        return PyArray_Transpose((PyArrayObject *)out, NULL);
+    return PyArray_View((PyArrayObject *)out, NULL, NULL);
+}
+
+/*
+ * lines(kernel, starts, ends, ties, out, threads, max_values): the fast path of
+ * voxline.fast.native.lines. When starts and ends are plain_points() arrays of
+ * one shape, ties names a policy, every coordinate lies in int32, the output
+ * holds at most max_values coordinates, and out is None or a plain_out() array
+ * of the batch's size: returns (voxels, offsets) as voxline.lines does, the
+ * voxels written by the kernel (into out when given) on up to `threads`
+ * threads. Otherwise returns None with nothing raised (nothing written): the
+ * caller then checks the call the slow way, with its errors.
+ *
+ * Copy, then check: starts and ends are copied under the GIL into memory of
+ * this call's own, and every check, the lengths, the offsets (written straight
+ * into the new offsets array, which no one else sees yet) and the kernels read
+ * that copy only.
+ */
+static PyObject *py_lines(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError, "lines(kernel, starts, ends, ties, out, threads, "
+                                         "max_values) takes 7 arguments");
+        return NULL;
+    }
+    int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    if (kernel < 0)
+        return NULL;
+    long wanted = PyLong_AsLong(args[5]);
+    long long limit = PyLong_AsLongLong(args[6]);
+    if (PyErr_Occurred())
+        return NULL;
+    int threads = wanted < 1 ? 1 : (wanted > MAX_THREADS ? MAX_THREADS : (int)wanted);
+    PyObject *sobj = args[1], *eobj = args[2], *out = args[4];
+    int policy = policy_of(args[3]);
+    if (policy < 0 || !plain_points(sobj) || !plain_points(eobj))
+        return Py_NewRef(Py_None);
+    PyArrayObject *sa = (PyArrayObject *)sobj, *ea = (PyArrayObject *)eobj;
+    if (PyArray_DIM(sa, 0) != PyArray_DIM(ea, 0) || PyArray_DIM(sa, 1) != PyArray_DIM(ea, 1))
+        return Py_NewRef(Py_None);
+    batch_t b = {PyArray_DIM(sa, 0), (int)PyArray_DIM(sa, 1), NULL, NULL, NULL};
+    size_t points = (size_t)b.m * (size_t)b.dim;
+    npy_intp count = b.m + 1;
+    PyObject *offsets = PyArray_SimpleNew(1, &count, NPY_INT64);
+    if (offsets == NULL)
+        return NULL;
+    b.st = PyMem_RawMalloc(2 * points * sizeof(int64_t));
+    if (b.st == NULL) {
+        Py_DECREF(offsets);
+        return PyErr_NoMemory();
+    }
+    b.en = b.st + points;
+    b.offsets = PyArray_DATA((PyArrayObject *)offsets);
+    copy_points(b.st, sa, b.m, b.dim);
+    copy_points(b.en, ea, b.m, b.dim);
+    PyObject *voxels = NULL, *result = NULL;
+    int64_t total = measure(&b, limit);
+    int form = total < 0 ? -1 : (out == Py_None ? 0 : plain_out(out, b.dim, total));
+    if (form < 0 || (out != Py_None && form == 0)) {
+        result = Py_NewRef(Py_None);
+    } else if ((voxels = batch_voxels(out, form, b.dim, total)) != NULL) {
+        PyArrayObject *target = (PyArrayObject *)(out == Py_None ? voxels : out);
+        if (run_shares(&b, kernel, policy, PyArray_DATA(target), PyArray_ITEMSIZE(target) == 8,
+                       total, threads, MIN_SHARE_VOXELS) == 0)
+            result = PyTuple_Pack(2, voxels, offsets);
+    }
+    b.offsets = NULL; /* owned by the offsets array */
+    batch_free(&b);
+    Py_XDECREF(voxels);
+    Py_DECREF(offsets);
+    return result;
+}
+
 /* Keeps the stores of a line written into `buf` from being optimised away (no code). */
 static inline void clobber(void *buf)
 {
@@ -901,14 +1077,20 @@ static PyMethodDef methods[] = {
     {"fill", py_fill, METH_VARARGS,
      "fill(kernel, p, q, ties, out): one line into out, a (D, n + 1) int32 buffer."},
     {"line", (PyCFunction)(void (*)(void))py_line, METH_FASTCALL,
-     "line(kernel, p, q, ties, empty, int32, max_values) -> block or None: one line allocated by "
-     "empty() when p, q are tuples or lists of 2 or 3 ints in int32 (else None)."},
+     "line(kernel, p, q, ties, max_values, voxels=False) -> array or None: one line in a new "
+     "int32 (D, n + 1) block (or its (n + 1, D) view, `voxels`) when p, q are tuples or lists "
+     "of 2 or 3 ints in int32 (else None)."},
     {"fill_many", py_fill_many, METH_VARARGS,
      "fill_many(kernel, starts, ends, offsets, ties, out, threads=1, min_share=65536): many "
      "lines into a "
      "(D, total) int32 or int64 buffer, line j in columns offsets[j]..offsets[j+1]; the "
      "inputs copied first; GIL released, work split by voxels over up to `threads` threads "
      "of at least min_share voxels each."},
+    {"lines", (PyCFunction)(void (*)(void))py_lines, METH_FASTCALL,
+     "lines(kernel, starts, ends, ties, out, threads, max_values) -> (voxels, offsets) or None: "
+     "the common call of voxline.lines (int32/int64 arrays of shape (m, 2 or 3) in int32, out "
+     "None or its (D, total) block or (total, D) voxels); inputs copied, then checked; None "
+     "for anything else."},
     {"workload", (PyCFunction)(void (*)(void))py_workload, METH_VARARGS | METH_KEYWORDS,
      "workload(kernel, starts, ends, ties='symmetric', checksum=True) -> int: every line "
      "into one reused buffer; the checksum of all voxels written, or (checksum=False) a "
@@ -943,6 +1125,8 @@ static PyObject *names_tuple(const char *const *names, int count)
 
 PyMODINIT_FUNC PyInit__native(void)
 {
+    if (_import_array() < 0)
+        return NULL;
     PyObject *mod = PyModule_Create(&module);
     if (mod == NULL)
         return NULL;

@@ -20,19 +20,31 @@ TIES: tuple[str, ...]
 def fill(kernel: str, p: tuple[int, ...], q: tuple[int, ...], ties: str, out: Any) -> None:
     """Write the line from ``p`` to ``q`` into ``out``, a writable ``(D, n + 1)`` int32 buffer."""
 
-def line(
-    kernel: str, p: Any, q: Any, ties: Any, empty: Any, int32: Any, max_voxels: int
-) -> Any:
-    """The fast path of ``voxline.fast.line``: the ``(D, n + 1)`` block, or ``None``.
+def line(kernel: str, p: Any, q: Any, ties: Any, max_values: int, voxels: bool = False) -> Any:
+    """The fast path of ``voxline.fast.line`` / ``indices``: a new int32 array, or ``None``.
 
     When ``p`` and ``q`` are tuples or lists of 2 or 3 Python ints (exact
     ``int``, no ``bool``) or one-dimensional ``numpy.ndarray`` / ``array.array``
     / ``memoryview`` of 2 or 3 signed int32 or int64 (exact types), all in
-    int32, ``ties`` is a policy name and the line has
-    at most ``max_voxels`` voxels: allocates ``empty((D, n + 1), int32)``
-    (``numpy.empty``, ``numpy.dtype("int32")``) and writes the line into it.
-    Otherwise returns ``None`` and raises nothing, so the caller validates the
-    input the spec's way and raises the spec's errors.
+    int32, ``ties`` is a policy name and the line has at most ``max_values``
+    coordinates (D * (n + 1)): the ``(D, n + 1)`` block made in C (NumPy's C
+    API) and written by the kernel, or with ``voxels`` the same memory as the
+    ``(n + 1, D)`` array ``voxline.line`` returns. Otherwise returns ``None``
+    and raises nothing, so the caller validates the input the spec's way and
+    raises the spec's errors.
+    """
+
+def lines(kernel: str, starts: Any, ends: Any, ties: Any, out: Any, threads: int,
+          max_values: int) -> tuple[Any, Any] | None:
+    """The fast path of ``voxline.fast.lines``: ``(voxels, offsets)``, or ``None``.
+
+    Taken when ``starts`` and ``ends`` are ``numpy.ndarray`` (exact type) of one
+    shape ``(m, D)``, m >= 1, D = 2 or 3, native int32 or int64 in any layout,
+    every coordinate in int32, at most ``max_values`` coordinates out, and
+    ``out`` is None or an int32/int64 array of the batch's size (the
+    ``(D, total)`` block or the ``(total, D)`` voxels of a call). The inputs are
+    copied before anything is checked; the lengths and offsets are computed in
+    C from the copy. Otherwise returns ``None``, nothing raised, nothing written.
     """
 
 def fill_many(

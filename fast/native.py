@@ -54,8 +54,8 @@ def _validated_block(p: PointLike, q: PointLike, ties: object) -> np.ndarray:
     return block(p_, q_, n, policy)
 
 
-#: Arguments of the fast path ``_native.line``: the allocator and the dtype of the block.
-_EMPTY, _INT32 = np.empty, np.dtype(np.int32)
+#: The output bound ``_native.line`` and ``_native.lines`` check (a global: read per call).
+_MAX_VALUES = checks.MAX_VALUES
 
 
 def _line_into(p: PointLike, q: PointLike, ties: object, out: object,
@@ -65,7 +65,7 @@ def _line_into(p: PointLike, q: PointLike, ties: object, out: object,
     p_, q_, policy, n = checks.line_args(p, q, ties)
     target = batch.line_out(out, len(p_), n + 1, not checks.fits_int32(p_, q_), transposed)
     rows = target.T if transposed else target
-    if _native_ok(p_, q_) and rows.dtype == _INT32 and rows.flags.c_contiguous:
+    if _native_ok(p_, q_) and rows.dtype == np.int32 and rows.flags.c_contiguous:
         _native.fill(KERNEL, p_, q_, policy, rows)
     else:
         batch.write_into(block(p_, q_, n, policy), rows)
@@ -85,16 +85,16 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
-    if box is not None or shape is not None or endpoint is not True:  # fast/clip.py
-        return clip.block(p, q, ties, box, shape, endpoint, _raster, out).T
-    if out is not None:
-        return _line_into(p, q, ties, out, True)
-    # Fast path: _native.line takes the common call (tuples, lists or int
-    # arrays of 2 or 3 ints in int32, a valid policy, at most MAX_VALUES coordinates) with no
-    # Python work around the kernel; it returns None for anything else, which
-    # is then validated the spec's way: same result, same errors.
-    block_ = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VALUES)
-    return (_validated_block(p, q, ties) if block_ is None else block_).T
+    if box is None and shape is None and endpoint is True:
+        if out is not None:
+            return _line_into(p, q, ties, out, True)
+        # Fast path: _native.line takes the common call (tuples, lists or int arrays of 2
+        # or 3 ints in int32, a valid policy, at most MAX_VALUES coordinates) and returns
+        # the (n + 1, D) array made in C; it returns None for anything else, which is
+        # then validated the spec's way: same result, same errors.
+        voxels = _native.line(KERNEL, p, q, ties, _MAX_VALUES, True)
+        return _validated_block(p, q, ties).T if voxels is None else voxels
+    return clip.block(p, q, ties, box, shape, endpoint, _raster, out).T  # fast/clip.py
 
 
 def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
@@ -104,12 +104,12 @@ def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
 
     ``out``: an int32 or int64 array of shape ``(D, n + 1)``; its rows are returned.
     """
-    if box is not None or shape is not None or endpoint is not True:  # fast/clip.py
-        return tuple(clip.block(p, q, ties, box, shape, endpoint, _raster, out))
-    if out is not None:
-        return tuple(_line_into(p, q, ties, out, False))
-    block_ = _native.line(KERNEL, p, q, ties, _EMPTY, _INT32, checks.MAX_VALUES)  # as line()
-    return tuple(_validated_block(p, q, ties) if block_ is None else block_)
+    if box is None and shape is None and endpoint is True:
+        if out is not None:
+            return tuple(_line_into(p, q, ties, out, False))
+        block_ = _native.line(KERNEL, p, q, ties, _MAX_VALUES)  # as line(), the (D, n + 1) block
+        return tuple(_validated_block(p, q, ties) if block_ is None else block_)
+    return tuple(clip.block(p, q, ties, box, shape, endpoint, _raster, out))  # fast/clip.py
 
 
 def lines(
@@ -131,6 +131,30 @@ def lines(
     """
     if box is not None or shape is not None or endpoint is not True:
         return clip.lines(starts, ends, ties, box, shape, endpoint, _raster, out, threads)
+    count = _plain_threads(threads)
+    if count:
+        # Fast path: _native.lines takes the common call (int32/int64 arrays of 2 or 3
+        # columns in int32, out= None or of the batch's size) with no Python work around
+        # the kernel, copying the inputs before checking them; None for anything else.
+        result = _native.lines(KERNEL, starts, ends, ties, out, count, _MAX_VALUES)
+        if result is not None:
+            return result  # type: ignore[no-any-return]
+    return _checked_lines(starts, ends, ties, out, threads)
+
+
+def _plain_threads(threads: object) -> int:
+    """``threads=`` as a count when it is None or a plain int in range, else 0 (nothing
+    raised: :func:`_checked_lines` then raises the error, after the batch's own)."""
+    if threads is None:
+        return batch.thread_count(None)
+    if type(threads) is int and 1 <= threads <= batch.MAX_THREADS:
+        return threads
+    return 0
+
+
+def _checked_lines(starts: object, ends: object, ties: object, out: object,
+                   threads: object) -> tuple[np.ndarray, np.ndarray]:
+    """``lines`` checked in Python: any input the spec accepts, every error."""
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
     count = batch.thread_count(threads)
     lengths = checks.batch_lengths(starts_, ends_)

@@ -178,6 +178,45 @@ def test_lines_take_every_integer_dtype(fast):  # noqa: F811
         assert got[0].tolist() == want[0].tolist() and got[1].tolist() == want[1].tolist()
 
 
+def as_layout(points: list[Point], dtype: type, layout: str) -> np.ndarray:
+    """``points`` as an ``(m, D)`` integer array, C-ordered, Fortran-ordered or a strided view."""
+    array = np.array(points, dtype=dtype)
+    if layout == "fortran":
+        return np.asfortranarray(array)
+    if layout == "strided":  # every other column of a wider array, rows reversed twice
+        wide = np.zeros((len(points), 2 * array.shape[1]), dtype=dtype)[::-1]
+        wide[:, ::2] = array
+        return wide[:, ::2]
+    return array
+
+
+@fewer_examples(0.5)
+@given(batches(), st.sampled_from(TIES), st.sampled_from([np.int32, np.int64]),
+       st.sampled_from(["c", "fortran", "strided"]), st.sampled_from([None, "block", "voxels"]),
+       st.sampled_from([np.int32, np.int64]))
+def test_lines_of_integer_arrays_equal_spec(fast, batch, ties, dtype, layout, out_as,  # noqa: F811
+                                            out_dtype):
+    """Integer arrays in any layout, ``out=`` as a block or as voxels: the common call the
+    native module takes in C (D = 2, 3 in int32) and every other batch, line by line."""
+    starts, ends = batch
+    fits = all(-(2**31) <= c < 2**31 for p in starts + ends for c in p)
+    if not starts or (dtype is np.int32 and not fits):
+        return
+    s, e = as_layout(starts, dtype, layout), as_layout(ends, dtype, layout)
+    dim, total = len(starts[0]), int(line_lengths(s, e).sum())
+    out_dtype = out_dtype if fits else np.int64
+    block = None if out_as is None else np.full((dim, total), -5, dtype=out_dtype)
+    target = block.T if out_as == "voxels" else block
+    voxels, offsets = fast.lines(s, e, ties=ties, out=target)
+    assert voxels.shape == (total, dim) and offsets.tolist()[-1] == total
+    assert voxels.dtype == (np.dtype(out_dtype) if block is not None else
+                            np.int32 if fits else np.int64)
+    if block is not None:
+        assert np.shares_memory(voxels, block) and voxels is not target
+    for j, (p, q) in enumerate(zip(starts, ends, strict=True)):
+        assert as_tuples(voxels[offsets[j]:offsets[j + 1]]) == spec.line(p, q, ties=ties)
+
+
 @fewer_examples(0.25)
 @given(batches(), st.sampled_from(TIES), st.sampled_from([None, 1, 2, 5]),
        st.sampled_from([np.int32, np.int64]), st.booleans())

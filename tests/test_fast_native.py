@@ -87,7 +87,7 @@ def test_every_line_kernel_equals_spec_on_long_lines(native, ties):
 
 def fast_line(mod, p, q, ties="symmetric", max_values=3 * 2**27, kernel="spans2"):
     """``_native.line``, the fast path of ``voxline.fast.native.line``."""
-    return mod.line(kernel, p, q, ties, np.empty, np.dtype(np.int32), max_values)
+    return mod.line(kernel, p, q, ties, max_values)
 
 
 @given(int32_segments(), st.sampled_from(TIES), st.booleans(), st.sampled_from(LINE_KERNELS))
