@@ -13,7 +13,9 @@ Three measurements, each with interleaved rounds (:mod:`voxline.bench.timing`):
   here, not claimed.
 - *single*: one 100-voxel 3D line, per call (the target against ``line_nd``).
 - *batch*: ``voxline.lines`` over a whole pyramid workload in one call,
-  against the native table's ``spans2`` on the same workload.
+  against the kernel alone on the same workload, both into a reused buffer
+  of one line (the paper's timing) and into the same ``out=`` array
+  (:func:`kernel_runner`: like for like, the same memory written).
 """
 
 from __future__ import annotations
@@ -214,4 +216,26 @@ def batch_runner(starts: np.ndarray, ends: np.ndarray, ties: str, reuse: bool = 
     def run() -> int:
         voxels, _ = fast.lines(starts, ends, ties=ties, out=out, threads=threads)
         return len(voxels)
+    return run
+
+
+def kernel_runner(starts: np.ndarray, ends: np.ndarray, ties: str,
+                  kernel: str = "auto") -> Callable[[], int] | None:
+    """``kernel`` alone writing every line into one ``out=`` array made up front, on one
+    thread (``_native.fill_many``, offsets computed before timing): ``voxline.lines(out=,
+    threads=1)`` without the API around it, the same memory written (None without the C
+    kernel)."""
+    fast = _optional("voxline.fast")
+    if fast is None or not getattr(fast, "NATIVE", False):
+        return None
+    from voxline.fast import _native, batch
+
+    starts_ = np.ascontiguousarray(starts, dtype=np.int64)
+    ends_ = np.ascontiguousarray(ends, dtype=np.int64)
+    offsets = batch.offsets_of(fast.line_lengths(starts_, ends_))
+    out = np.empty((starts_.shape[1], int(offsets[-1])), np.int32)
+
+    def run() -> int:
+        _native.fill_many(kernel, starts_, ends_, offsets, ties, out, 1)
+        return int(offsets[-1])
     return run

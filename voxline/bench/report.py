@@ -7,7 +7,7 @@ from typing import Any
 from voxline.bench import table2
 from voxline.bench.native import LINE_KERNELS, NativeResult
 from voxline.bench.python_table import SINGLE_P, SINGLE_Q, PythonResult
-from voxline.bench.suite import Batch, IsaTable, LengthTable, Peer
+from voxline.bench.suite import RUST_ALL, RUST_REUSED, Batch, IsaTable, LengthTable, Peer
 
 
 def _fmt(value: float | None, spec: str) -> str:
@@ -125,13 +125,22 @@ def batch_table(batch: Batch, repeat: int) -> str:
     s = batch.rounds.summaries()
     lines = [f"voxline.lines over the whole pyramid x={batch.x} ({batch.lines:,} lines, "
              f"{batch.voxels:,} voxels) in one call, beside the auto kernel (paper timing, "
-             f"reused buffer) and a fresh array written with no line logic, "
-             f"{_rounds(batch.rounds.complete_rounds, repeat)}", _head()]
-    lines += _timing_rows(s, batch.voxels)
+             f"reused buffer of one line), the auto and floor kernels writing the same out= "
+             f"(no API around them) and a fresh array written with no line logic, "
+             f"{_rounds(batch.rounds.complete_rounds, repeat)}", _head(34)]
+    lines += _timing_rows(s, batch.voxels, 34)
     one, kernel = s.get("voxline.lines out= threads=1"), s.get("kernel auto")
     if one and kernel:
-        lines.append(f"  voxline.lines (out=, threads=1) / kernel = "
+        lines.append(f"  voxline.lines (out=, threads=1) / kernel in a reused buffer = "
                      f"{one.median / kernel.median:.2f}")
+    into, floor = s.get("auto into out= threads=1"), s.get("floor into out= threads=1")
+    if one and into:
+        lines.append(f"  voxline.lines (out=, threads=1) / kernel into the same out= = "
+                     f"{one.median / into.median:.2f} (what the API adds)")
+    if into and kernel and floor:
+        lines.append(f"  writing every voxel to memory: kernel into out= / in a reused buffer "
+                     f"= {into.median / kernel.median:.2f}; floor into out= alone "
+                     f"{floor.median * 1e9 / max(batch.voxels, 1):.3f} ns/voxel")
     every = s.get("voxline.lines out= threads=all")
     if one and every:
         lines.append(f"  voxline.lines threads=1 / threads=all = {one.median / every.median:.2f}")
@@ -173,14 +182,19 @@ def length_table(table: LengthTable, repeat: int) -> str:
 
 def peer_table(peer: Peer, repeat: int) -> str:
     s = peer.rounds.summaries()
-    lines = [f"Peer: the Rust crate line_drawing Bresenham3d ({peer.rustc}, --release, "
-             f"collected into a reused Vec) on pyramid x={peer.x} ({peer.voxels:,} voxels), "
-             f"{_rounds(peer.rounds.complete_rounds, repeat)}", _head()]
-    lines += _timing_rows(s, peer.voxels)
-    rust = s.get("rust Bresenham3d")
+    lines = [f"Peer: the Rust crate line_drawing Bresenham3d ({peer.rustc}, --release, one "
+             f"thread, (i32, i32, i32) tuples: 12 bytes a voxel) into a Vec reused per line "
+             f"(cache-resident) and into one Vec of every line (all written to memory), beside "
+             f"voxline.lines (three int32 rows, 12 bytes a voxel, into a reused out= of every "
+             f"line) and the auto kernel in a reused buffer of one line, on pyramid x={peer.x} "
+             f"({peer.voxels:,} voxels), {_rounds(peer.rounds.complete_rounds, repeat)}",
+             _head(40)]
+    lines += _timing_rows(s, peer.voxels, 40)
     for name, summ in s.items():
-        if rust and name != "rust Bresenham3d":
-            lines.append(f"  {name}: {rust.median / summ.median:.2f}x faster than Bresenham3d")
+        rust = s.get(RUST_REUSED if name == "kernel auto" else RUST_ALL)
+        if rust and not name.startswith("rust"):
+            lines.append(f"  {name}: {rust.median / summ.median:.2f}x faster than "
+                         f"Bresenham3d {'(reused Vec)' if name == 'kernel auto' else '(one Vec)'}")
     return "\n".join(lines)
 
 

@@ -6,11 +6,20 @@ speed is compared (its voxel count is checked: one voxel per step, n + 1 per
 line, like every kernel here). When ``cargo`` is on PATH, a tiny program is
 written into a build directory, built ``--release`` against the crate from
 crates.io (version pinned: :data:`CRATE`), and run on the same pyramid
-workload: every line collected into one reused ``Vec`` (cleared per line,
-capacity kept), a ``std::hint::black_box`` per line, ``repeat`` timed rounds
-after one untimed warm-up round. It prints one JSON line: the seconds of every
-round and the voxels of one round. Without ``cargo`` (or when the build
-fails, e.g. offline) the peer is skipped with a note saying why.
+workload, on one thread, in two ways per round (``repeat`` timed rounds after
+one untimed warm-up round), each voxel an ``(i32, i32, i32)`` tuple (12 bytes,
+as voxline's three int32 rows):
+
+- ``seconds``: every line collected into one ``Vec`` reused per line (cleared,
+  capacity kept): it stays in cache, like the kernel timed the paper's way;
+- ``seconds_all``: every line appended to one ``Vec`` holding the whole
+  workload (capacity reserved before timing, cleared once per round): every
+  voxel written to memory, like ``voxline.lines(out=)``.
+
+A ``std::hint::black_box`` follows each line. It prints one JSON line: the
+seconds of every round in both ways and the voxels of one round. Without
+``cargo`` (or when the build fails, e.g. offline) the peer is skipped with a
+note saying why.
 """
 
 from __future__ import annotations
@@ -58,21 +67,45 @@ fn round(x: i32, out: &mut Vec<(i32, i32, i32)>) -> u64 {
     voxels
 }
 
+fn round_all(x: i32, all: &mut Vec<(i32, i32, i32)>) -> u64 {
+    all.clear();
+    for a in 0..=x {
+        for b in 0..=a / 2 {
+            for c in 0..=a / 2 {
+                all.extend(Bresenham3d::new((0, 0, 0), (a, b, c)));
+                black_box(&all);
+            }
+        }
+    }
+    all.len() as u64
+}
+
+fn listed(seconds: &[f64]) -> String {
+    let list: Vec<String> = seconds.iter().map(|s| format!("{:e}", s)).collect();
+    list.join(", ")
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let x: i32 = args[1].parse().expect("x");
     let repeat: usize = args[2].parse().expect("repeat");
     let mut out: Vec<(i32, i32, i32)> = Vec::with_capacity(x as usize + 1);
     let voxels = round(x, &mut out);
-    let mut seconds = Vec::new();
+    let mut all: Vec<(i32, i32, i32)> = Vec::with_capacity(voxels as usize);
+    assert_eq!(round_all(x, &mut all), voxels);
+    let (mut seconds, mut seconds_all) = (Vec::new(), Vec::new());
     for _ in 0..repeat {
         let t = Instant::now();
         let v = round(x, &mut out);
         seconds.push(t.elapsed().as_secs_f64());
         assert_eq!(v, voxels);
+        let t = Instant::now();
+        let v = round_all(x, &mut all);
+        seconds_all.push(t.elapsed().as_secs_f64());
+        assert_eq!(v, voxels);
     }
-    let list: Vec<String> = seconds.iter().map(|s| format!("{:e}", s)).collect();
-    println!("{{\"voxels\": {}, \"seconds\": [{}]}}", voxels, list.join(", "));
+    println!("{{\"voxels\": {}, \"seconds\": [{}], \"seconds_all\": [{}]}}", voxels,
+             listed(&seconds), listed(&seconds_all));
 }
 """
 
@@ -109,7 +142,7 @@ def rustc_version() -> str | None:
 
 
 def run(binary: Path, x: int, repeat: int, timeout: float = 3600.0) -> dict[str, Any]:
-    """Run the built peer on pyramid ``x``: ``{"voxels", "seconds"}``."""
+    """Run the built peer on pyramid ``x``: ``{"voxels", "seconds", "seconds_all"}``."""
     try:
         done = subprocess.run([str(binary), str(x), str(repeat)], capture_output=True,
                               text=True, timeout=timeout, check=False)
@@ -118,4 +151,5 @@ def run(binary: Path, x: int, repeat: int, timeout: float = 3600.0) -> dict[str,
     if done.returncode != 0:
         raise PeerUnavailable(f"the Rust peer failed: {done.stderr.strip()[-200:]}")
     data = json.loads(done.stdout)
-    return {"voxels": int(data["voxels"]), "seconds": [float(s) for s in data["seconds"]]}
+    return {"voxels": int(data["voxels"]), "seconds": [float(s) for s in data["seconds"]],
+            "seconds_all": [float(s) for s in data["seconds_all"]]}

@@ -233,17 +233,24 @@ def _batch_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: E
                for label, kw in BATCH_CALLS.items()}
     if None in runners.values():
         return
+    into_out = {f"{k} into out= threads=1": pyt.kernel_runner(starts, ends, ties, k)
+                for k in ("auto", "floor")}  # like for like: the same memory as out=
     candidates = {**runners, "kernel auto": nat.timed_runner(mod, "auto", work, ties),
-                  "output only": output_only(3, work.voxels)}
+                  **into_out, "output only": output_only(3, work.voxels)}
     bench.batch = Batch(x, work.lines, work.voxels, Rounds(tuple(candidates)))
     interleaved(candidates, bench.settings.repeat, progress, f"voxline.lines x={x}",
                 bench.batch.rounds, bench.settings.min_seconds)
     emit("batch", bench)
 
 
-def _peer_section(bench: BenchRun, progress: Progress, emit: Emit) -> None:
-    """Rounds alternate: one Rust round (its own clock: one timed pass after an untimed one),
-    then each voxline.lines call."""
+#: The Rust peer's two ways (rust_peer's ``seconds`` and ``seconds_all``), and what each
+#: is compared with: the same memory written, on one thread (targets.py).
+RUST_REUSED, RUST_ALL = "rust Bresenham3d", "rust Bresenham3d one Vec of every line"
+
+
+def _peer_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: Emit) -> None:
+    """Rounds alternate: one Rust round (its own clock: one timed pass of each way after an
+    untimed one), then each voxline.lines call and the kernel in a reused buffer."""
     from voxline.bench import rust_peer
 
     s = bench.settings
@@ -257,7 +264,8 @@ def _peer_section(bench: BenchRun, progress: Progress, emit: Emit) -> None:
     starts, ends = _whole(work)
     runners = {f"voxline.lines {label}": pyt.batch_runner(starts, ends, s.ties, **kw)
                for label, kw in BATCH_CALLS.items() if kw["reuse"]}
-    names = ("rust Bresenham3d", *runners)
+    runners["kernel auto"] = nat.timed_runner(mod, "auto", work, s.ties)
+    names = (RUST_REUSED, RUST_ALL, *runners)
     bench.peer = Peer(s.peer_x, work.voxels, Rounds(names), rust_peer.rustc_version())
     for r in range(s.repeat):
         progress.note(f"Rust peer x={s.peer_x}: round {r + 1}")
@@ -268,7 +276,8 @@ def _peer_section(bench: BenchRun, progress: Progress, emit: Emit) -> None:
             break
         if got["voxels"] != work.voxels:
             bench.notes.append(f"Rust peer wrote {got['voxels']} voxels, expected {work.voxels}")
-        bench.peer.rounds.seconds.setdefault(names[0], []).append(got["seconds"][0])
+        bench.peer.rounds.seconds.setdefault(RUST_REUSED, []).append(got["seconds"][0])
+        bench.peer.rounds.seconds.setdefault(RUST_ALL, []).append(got["seconds_all"][0])
         for name, run in runners.items():
             assert run is not None
             began = time.perf_counter()
@@ -318,7 +327,7 @@ def run(settings: Settings, progress: Progress, emit: Emit) -> BenchRun:
             _length_section(mod, bench, progress, emit)
         if settings.peer_rust and settings.python and mod is not None:
             section = "peer"
-            _peer_section(bench, progress, emit)
+            _peer_section(mod, bench, progress, emit)
     except KeyboardInterrupt:
         bench.interrupted = section
     return bench

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from voxline.bench.suite import BenchRun
+from voxline.bench.suite import RUST_ALL, RUST_REUSED, BenchRun
 
 BEST_OF = ("spans", "spans2", "auto")
 
@@ -68,22 +68,41 @@ def _batch_targets(bench: BenchRun) -> list[dict[str, Any]]:
         return [_missing(n, w, "no batch table") for n, w in names]
     where = f"pyramid x={bench.batch.x}"
     cores = bench.machine.get("usable_cores")
-    return [_target(*names[0], one.median / kernel.median, one.median / kernel.median <= 1.3,
-                    where),
-            _target(*names[1], one.median / every.median, one.median / every.median >= 1.6,
-                    f"{where}, {cores} cores")]
+    found = [_target(*names[0], one.median / kernel.median, one.median / kernel.median <= 1.3,
+                     f"{where}, kernel in a reused buffer of one line")]
+    into = s.get("auto into out= threads=1")
+    if into:  # like for like: the kernel writing the same out= array
+        found.append(_target("voxline.lines (out=) / kernel into out=", "<= 1.3",
+                             one.median / into.median, one.median / into.median <= 1.3,
+                             f"{where}, both into one out=, threads=1"))
+    return [*found, _target(*names[1], one.median / every.median,
+                            one.median / every.median >= 1.6, f"{where}, {cores} cores")]
 
 
-def _peer_target(bench: BenchRun) -> dict[str, Any]:
+def _peer_targets(bench: BenchRun) -> list[dict[str, Any]]:
     name, wanted = "Rust Bresenham3d / voxline.lines", ">= 3 (x = 120)"
     if bench.peer is None:
-        return _missing(name, wanted, "run with --peer rust (needs cargo)")
+        return [_missing(name, wanted, "run with --peer rust (needs cargo)")]
     s = bench.peer.rounds.summaries()
-    rust, ours = s.get("rust Bresenham3d"), s.get("voxline.lines out= threads=1")
+    rust, ours = s.get(RUST_REUSED), s.get("voxline.lines out= threads=1")
     if not (rust and ours):
-        return _missing(name, wanted, "the peer did not finish")
+        return [_missing(name, wanted, "the peer did not finish")]
     ratio = rust.median / ours.median
-    return _target(name, wanted, ratio, ratio >= 3, f"pyramid x={bench.peer.x}, threads=1")
+    x = bench.peer.x
+    found = [_target(name, wanted, ratio, ratio >= 3,
+                     f"pyramid x={x}: Rust's Vec reused per line (cache) vs voxline.lines out= "
+                     "threads=1 (all to memory): not like for like")]
+    pairs = ((RUST_ALL, "voxline.lines out= threads=1",
+              "both write every voxel to memory, one thread"),
+             (RUST_ALL, "voxline.lines out= threads=all",
+              "both write every voxel to memory; voxline on every core, Rust on one"),
+             (RUST_REUSED, "kernel auto", "both in a reused buffer of one line, one thread"))
+    for theirs, mine, how in pairs:
+        if s.get(theirs) and s.get(mine):
+            r = s[theirs].median / s[mine].median
+            found.append(_target(f"Rust Bresenham3d / {mine}", wanted, r, r >= 3,
+                                 f"pyramid x={x}, {how}"))
+    return found
 
 
 def _single_target(bench: BenchRun) -> dict[str, Any]:
@@ -102,5 +121,5 @@ def _single_target(bench: BenchRun) -> dict[str, Any]:
 
 def targets(bench: BenchRun) -> list[dict[str, Any]]:
     """Every target with its measured ratio and whether it is met."""
-    return [*_native_targets(bench), *_batch_targets(bench), _peer_target(bench),
+    return [*_native_targets(bench), *_batch_targets(bench), *_peer_targets(bench),
             _single_target(bench)]
