@@ -380,24 +380,267 @@ static void ISA(kernel_floor)(const int64_t *p, const int64_t *q, int dim, int64
 
 
 
+/* -------------------------------------------------------------- lanes */
+
+/*
+ * voxline's own kernel (not the paper's): a multi-lane DDA per axis. Each row
+ * of the block is computed on its own, LANES consecutive steps at a time, one
+ * step per lane of a vector (GCC/clang vector extensions: LANES int32 in one
+ * or two registers of the variant; another compiler gets one lane, the same
+ * arithmetic in scalars).
+ *
+ * Frame of a minor axis (0 < e < n, s = sign(b - a)): the spec's value at
+ * step j is a + s*Y(j), Y(j) the integer nearest to j*e/n. With
+ * N(j) = 2je + n = Y0*2n + R (0 <= R < 2n), Y0 = floor(j*e/n + 1/2) is that
+ * integer, except at a tie (j*e/n + 1/2 an integer, i.e. R == 0), where it is
+ * the upper one and Y = Y0 - 1 when the tie goes down (toward p in the frame).
+ * A lane keeps W0 = a + s*Y0 (the world value) and R. L steps add
+ * 2Le = A*2n + B (0 <= B < 2n) to N, so R += B, at most one carry
+ * (R, B < 2n), and W0 += s*(A + carry). The first lanes and (A, B) come from
+ * the same recurrence by binary steps (lane l adds 2e*2**i for each bit i of
+ * l; the step doubles after each bit): log2(L) vector steps, no division and
+ * no branch anywhere.
+ *
+ * The tie rule in the frame ("down" = toward p): symmetric: down when 2j < n,
+ * up when 2j > n, at 2j == n to the world-lower value (down iff s > 0);
+ * start: down; end: up; floor: down iff s > 0; ceil: down iff s < 0; even:
+ * down iff the lower value W0 - s is even, i.e. W0 is odd. Ties need even n
+ * (N is odd otherwise).
+ *
+ * Arithmetic on uint32 lanes (wrapping, so lanes past row[n], computed but
+ * never stored, cannot overflow); every stored value lies between a and b.
+ * Comparisons are on the int32 view: R + B < 4n and 2j <= 2(n + LANES) stay
+ * below 2**31 for n <= LANES_MAX_STEPS. Stores: row[0..n] only (the lanes
+ * past n are dropped), whole vectors while they fit, then one by one.
+ */
+
+#if defined(__GNUC__) || defined(__clang__)
+#define VLANES LANES
+typedef uint32_t ISA(lanes_u) __attribute__((vector_size(4 * LANES)));
+typedef int32_t ISA(lanes_i) __attribute__((vector_size(4 * LANES)));
+#define LANE_MASK(c) ((ISA(lanes_u))(c)) /* vector comparisons give 0 / -1 */
+#else
+#define VLANES 1
+typedef uint32_t ISA(lanes_u);
+typedef int32_t ISA(lanes_i);
+#define LANE_MASK(c) (-(uint32_t)(c))
+#endif
+#define LANE_LT(x, y) LANE_MASK((ISA(lanes_i))(x) < (ISA(lanes_i))(y))
+#define LANE_EQ(x, y) LANE_MASK((ISA(lanes_i))(x) == (ISA(lanes_i))(y))
+
+/* *v = 0, 1, ..., VLANES - 1 (vectors go by pointer: no vector ABI at the baseline) */
+static inline void ISA(lane_index)(ISA(lanes_u) *v)
+{
+    uint32_t idx[VLANES];
+    for (int l = 0; l < VLANES; l++)
+        idx[l] = (uint32_t)l;
+    memcpy(v, idx, sizeof *v);
+}
+
+/* The lane state of one axis: W0 = a + s*Y0 and R per lane, at steps j0 .. j0 + VLANES - 1. */
+typedef struct {
+    ISA(lanes_u) w0, r;
+} ISA(lanes_t);
+
+/* The constants of one axis: the step of VLANES lanes, and the tie rule's inputs. */
+typedef struct {
+    ISA(lanes_u) idx2;         /* 2l in lane l */
+    uint32_t n, two_n, s;      /* s: +1 or -1 mod 2**32 */
+    uint32_t w_add, b_add;     /* VLANES steps: W0 += w_add + s*carry, R += b_add */
+    int refl;                  /* s < 0 */
+} ISA(lanes_k);
+
+/*
+ * Which ties go down, per block of lanes. The policies reduce to four: all
+ * (start; floor up the axis, ceil down it), none (end; the other two), the
+ * parity of W0 (even), and the symmetric rule, which needs j and is used only
+ * in the block that holds 2j == n and in the last, partial block (the blocks
+ * before are all 2j < n: all; those after 2j > n: none). Odd n has no tie: none.
+ * (TIES_ALL, ... are defined in _native.c, once for every variant.)
+ */
+/* The values of the lanes at steps j0 + l: W0, less s at a tie that goes down. */
+static inline void ISA(lane_values)(ISA(lanes_u) *v, const ISA(lanes_t) *st,
+                                    const ISA(lanes_k) *k, int64_t j0, int mode)
+{
+    ISA(lanes_u) zero = st->r * 0u, tie, down;
+    if (mode == TIES_NONE) {
+        *v = st->w0;
+        return;
+    }
+    tie = LANE_EQ(st->r, zero);
+    if (mode == TIES_ALL) {
+        down = tie;
+    } else if (mode == TIES_ODD) {
+        down = -(st->w0 & 1u);
+    } else {
+        ISA(lanes_u) j2 = k->idx2 + 2u * (uint32_t)j0;
+        down = LANE_LT(j2, zero + k->n);
+        if (!k->refl)
+            down |= LANE_EQ(j2, zero + k->n);
+    }
+    *v = st->w0 - (tie & down & k->s);
+}
+
+/* Advance every lane by VLANES steps. */
+static inline void ISA(lane_step)(ISA(lanes_t) *st, const ISA(lanes_k) *k)
+{
+    ISA(lanes_u) rn = st->r + k->b_add;
+    ISA(lanes_u) carry = ~LANE_LT(rn, rn * 0u + k->two_n);
+    st->r = rn - (carry & k->two_n);
+    st->w0 += k->w_add + (carry & k->s);
+}
+
+/* Whole blocks from *j0 while they end at or before `stop` (stop <= n + 1). */
+static inline void ISA(lanes_run)(int32_t *row, int64_t *j0, int64_t stop, ISA(lanes_t) *st,
+                                  const ISA(lanes_k) *k, int mode)
+{
+    int64_t j = *j0;
+    ISA(lanes_u) v;
+    for (; j + VLANES <= stop; j += VLANES) {
+        ISA(lane_values)(&v, st, k, j, mode);
+        memcpy(row + j, &v, sizeof v);
+        ISA(lane_step)(st, k);
+    }
+    *j0 = j;
+}
+
+/* row[j0..n] (fewer than VLANES steps) from the lanes, the lanes past n dropped. */
+static inline void ISA(lanes_tail)(int32_t *row, int64_t j0, int64_t n, const ISA(lanes_t) *st,
+                                   const ISA(lanes_k) *k, int mode)
+{
+    ISA(lanes_u) v;
+    ISA(lane_values)(&v, st, k, j0, mode);
+#ifdef STORE_LANES_PART
+    STORE_LANES_PART(row + j0, v, (int)(n + 1 - j0));
+#else
+    uint32_t last[VLANES];
+    memcpy(last, &v, sizeof v);
+    for (int l = 0; j0 + l <= n; l++)
+        row[j0 + l] = (int32_t)last[l];
+#endif
+}
+
+/* row[0..n] of a minor axis, under the tie rule `mode` (the symmetric rule split by j). */
+static inline void ISA(lanes_row)(int32_t *row, int64_t n, ISA(lanes_t) *st,
+                                  const ISA(lanes_k) *k, int mode)
+{
+    int64_t j0 = 0;
+    if (mode == TIES_SYMMETRIC) {
+        ISA(lanes_run)(row, &j0, (n + 1) / 2, st, k, TIES_ALL); /* every 2j < n */
+        if (2 * j0 <= n)
+            ISA(lanes_run)(row, &j0, j0 + VLANES <= n + 1 ? j0 + VLANES : j0, st, k,
+                           TIES_SYMMETRIC);
+        ISA(lanes_run)(row, &j0, n + 1, st, k, TIES_NONE); /* every 2j > n */
+    } else {
+        ISA(lanes_run)(row, &j0, n + 1, st, k, mode);
+    }
+    if (j0 <= n)
+        ISA(lanes_tail)(row, j0, n, st, k, mode);
+}
+
+/* One row by the lane DDA (any e: iota, fill, or minor axis); n <= LANES_MAX_STEPS. */
+static void ISA(axis_lanes)(int32_t *row, int64_t n, int64_t a, int64_t b, int policy)
+{
+    int64_t e = b >= a ? b - a : a - b;
+    if (e == 0) {
+        ISA(fill_run)(row, 0, n + 1, a);
+        return;
+    }
+    if (e == n) {
+        ISA(fill_iota)(row, n, a, b >= a ? 1 : -1);
+        return;
+    }
+    const uint32_t un = (uint32_t)n, two_n = 2 * un, s = b >= a ? 1u : ~0u;
+    const int refl = b < a;
+    /*
+     * Lane l starts at j = l: from N(0) = n (Y0 = 0, R = n), add 2e*2**i for
+     * every bit i of l. (big, b_add) holds 2e*2**i = big*2n + b_add (b_add < 2n),
+     * doubled after each bit, so after the last bit it is the step of VLANES.
+     */
+    ISA(lanes_u) idx;
+    ISA(lane_index)(&idx);
+    ISA(lanes_t) st = {idx * 0u + (uint32_t)a, idx * 0u + un};
+    uint32_t big = 0, b_add = 2 * (uint32_t)e;
+    for (uint32_t bit = 1; bit < VLANES; bit <<= 1) {
+        ISA(lanes_u) on = ~LANE_EQ(idx & bit, idx * 0u);
+        ISA(lanes_u) rn = st.r + (on & b_add);
+        ISA(lanes_u) carry = ~LANE_LT(rn, rn * 0u + two_n);
+        st.r = rn - (carry & two_n);
+        st.w0 += (on & (s * big)) + (carry & s);
+        uint32_t twice = 2 * b_add, over = -(uint32_t)(twice >= two_n);
+        big = 2 * big - over; /* over is 0 or -1 */
+        b_add = twice - (over & two_n);
+    }
+    const ISA(lanes_k) k = {2u * idx, un, two_n, s, s * big, b_add, refl};
+    int mode = TIES_NONE; /* odd n: no tie */
+    if (n % 2 == 0) {
+        switch (policy) {
+        case SYMMETRIC: mode = TIES_SYMMETRIC; break;
+        case START: mode = TIES_ALL; break;
+        case END: mode = TIES_NONE; break;
+        case FLOOR: mode = refl ? TIES_NONE : TIES_ALL; break;
+        case CEIL: mode = refl ? TIES_ALL : TIES_NONE; break;
+        default: mode = TIES_ODD; break; /* even */
+        }
+    }
+    switch (mode) { /* one copy of the row loop per mode */
+    case TIES_ALL: ISA(lanes_row)(row, n, &st, &k, TIES_ALL); break;
+    case TIES_NONE: ISA(lanes_row)(row, n, &st, &k, TIES_NONE); break;
+    case TIES_ODD: ISA(lanes_row)(row, n, &st, &k, TIES_ODD); break;
+    default: ISA(lanes_row)(row, n, &st, &k, TIES_SYMMETRIC); break;
+    }
+}
+
+/*
+ * The lane kernel: every row by axis_lanes, or spans2 for a line longer than
+ * LANES_MAX_STEPS (where the int32 comparisons of the lanes could wrap).
+ */
+static void ISA(kernel_lanes)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                              int policy, int32_t *out, int64_t stride)
+{
+    if (n > LANES_MAX_STEPS) {
+        ISA(kernel_spans2)(p, q, dim, n, policy, out, stride);
+        return;
+    }
+    for (int k = 0; k < dim; k++)
+        ISA(axis_lanes)(out + k * stride, n, p[k], q[k], policy);
+}
+
+#undef VLANES
+#undef LANE_MASK
+#undef LANE_LT
+#undef LANE_EQ
+
 /* --------------------------------------------------------------- auto */
 
 /*
  * The kernel voxline.line and voxline.lines use, chosen per line by its
- * length: kaufman up to AUTO_KAUFMAN_MAX steps (no division, no set-up: what
- * short lines need), spans2 beyond (a division per axis, then whole spans).
- * The rule is calibrated by `voxline bench` (its by-length table) and
- * documented in docs/fast.md.
+ * length and per axis by its slope (the constants are in _native.c, the
+ * calibration in docs/fast.md, from `voxline bench`'s by-length table):
+ * kaufman for lines of at most AUTO_KAUFMAN_MAX steps (no set-up at all);
+ * beyond, each axis on its own: a constant or an iota, the span DDA with
+ * Rokne's double step when its spans average at least AUTO_SPAN_BLOCKS block
+ * stores (n >= AUTO_SPAN_BLOCKS * RUN_BLOCK * e: the span kernel writes whole
+ * blocks, the lanes write every voxel), else the lanes. Lines longer than
+ * LANES_MAX_STEPS take the span DDA on every axis. Every choice is exact, so
+ * the rule changes speed only.
  */
 static void ISA(kernel_auto)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                              int policy, int32_t *out, int64_t stride)
 {
-    if (n <= AUTO_KAUFMAN_MAX)
+    if (n <= AUTO_KAUFMAN_MAX) {
         ISA(kernel_kaufman)(p, q, dim, n, policy, out, stride);
-    else
-        ISA(kernel_spans2)(p, q, dim, n, policy, out, stride);
+        return;
+    }
+    for (int k = 0; k < dim; k++) {
+        int64_t e = q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k];
+        if (n > LANES_MAX_STEPS || n >= (int64_t)AUTO_SPAN_BLOCKS * RUN_BLOCK * e)
+            ISA(axis_spans)(out + k * stride, n, p[k], q[k], policy, 1);
+        else
+            ISA(axis_lanes)(out + k * stride, n, p[k], q[k], policy);
+    }
 }
 
 static const kernel_fn ISA(kernels)[NKERNELS] = {
     ISA(kernel_kaufman), ISA(kernel_spans), ISA(kernel_spans2), ISA(kernel_floor),
-    ISA(kernel_auto)};
+    ISA(kernel_auto), ISA(kernel_lanes)};

@@ -12,7 +12,10 @@
  *   spans    span by span, half computed and mirrored (sections 4-5)
  *   spans2   spans with Rokne's double step (section 5)
  *   floor    writes n + 1 voxels with no line logic: the cost of the output alone
- *   auto     per line: kaufman for short lines, spans2 for long ones (voxline.line/lines)
+ *   auto     per line: kaufman for short lines; beyond, per axis spans2 for long runs, else
+ *            lanes (voxline.line/lines)
+ *   lanes    voxline's own (not the paper's): a multi-lane DDA per axis, LANES steps per
+ *            vector operation, no division
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -42,14 +45,24 @@ enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NPOLICIES };
 static const char *const POLICY_NAMES[NPOLICIES] = {
     "symmetric", "start", "end", "floor", "ceil", "even"};
 
-enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, K_AUTO, NKERNELS };
+enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, K_AUTO, K_LANES, NKERNELS };
 static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2", "floor",
-                                                   "auto"};
+                                                   "auto", "lanes"};
 
-/* auto: the longest line (n, steps) that goes to kaufman (docs/fast.md: the calibration). */
+/*
+ * auto's rule (_kernels.h, kernel_auto; calibrated in docs/fast.md): lines of at most
+ * AUTO_KAUFMAN_MAX steps go to kaufman; beyond, an axis with e moves goes to the span DDA
+ * when n >= AUTO_SPAN_BLOCKS * RUN_BLOCK * e, else to the lanes.
+ */
 #ifndef AUTO_KAUFMAN_MAX
-#define AUTO_KAUFMAN_MAX 12
+#define AUTO_KAUFMAN_MAX 5
 #endif
+#ifndef AUTO_SPAN_BLOCKS
+#define AUTO_SPAN_BLOCKS 2
+#endif
+
+/* lanes: the longest line (steps) its int32 lane comparisons cover; spans2 beyond. */
+#define LANES_MAX_STEPS (((int64_t)1 << 29) - 1)
 
 /* The longest line workload() allocates a buffer for (ValueError beyond). */
 #define MAX_COLUMNS ((int64_t)1 << 28)
@@ -78,12 +91,16 @@ typedef struct {
     int64_t two_e, a, b, a2, b2;
 } dda_span_t;
 
+/* lanes: which ties go down in a block of lanes (the policies reduce to these). */
+enum { TIES_ALL, TIES_NONE, TIES_ODD, TIES_SYMMETRIC };
+
 
 /* ------------------------------------------------------------ variants */
 
 /* baseline: the build's own flags */
 #define ISA(name) name##_baseline
 #define RUN_BLOCK 8
+#define LANES 4 /* lanes: one 16-byte register */
 #define STORE_BLOCK(d, v)                                                                    \
     do {                                                                                     \
         for (int i_ = 0; i_ < 8; i_++) /* two 16-byte stores of a splat at SSE2 */           \
@@ -97,6 +114,8 @@ typedef struct {
 #include "_kernels.h"
 #undef ISA
 #undef RUN_BLOCK
+#undef LANES
+#undef STORE_LANES_PART
 #undef STORE_BLOCK
 #undef STORE_HALF_BLOCK
 
@@ -114,11 +133,20 @@ typedef struct {
 #endif
 #define ISA(name) name##_avx2
 #define RUN_BLOCK 8
+#define LANES 8
+/* the first c (< 8) lanes of a vector at d, nothing written beyond them */
+#define STORE_LANES_PART(d, v, c)                                                            \
+    _mm256_maskstore_epi32((int *)(void *)(d),                                               \
+                           _mm256_cmpgt_epi32(_mm256_set1_epi32(c),                          \
+                                              _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)),     \
+                           (__m256i)(v))
 #define STORE_BLOCK(d, v) _mm256_storeu_si256((__m256i *)(void *)(d), _mm256_set1_epi32(v))
 #define STORE_HALF_BLOCK(d, v) _mm_storeu_si128((__m128i *)(void *)(d), _mm_set1_epi32(v))
 #include "_kernels.h"
 #undef ISA
 #undef RUN_BLOCK
+#undef LANES
+#undef STORE_LANES_PART
 #undef STORE_BLOCK
 #undef STORE_HALF_BLOCK
 #if defined(__clang__)
@@ -136,11 +164,16 @@ typedef struct {
 #endif
 #define ISA(name) name##_avx512
 #define RUN_BLOCK 16
+#define LANES 16
+#define STORE_LANES_PART(d, v, c) \
+    _mm512_mask_storeu_epi32((void *)(d), (__mmask16)((1u << (c)) - 1u), (__m512i)(v))
 #define STORE_BLOCK(d, v) _mm512_storeu_si512((void *)(d), _mm512_set1_epi32(v))
 #define STORE_HALF_BLOCK(d, v) _mm256_storeu_si256((__m256i *)(void *)(d), _mm256_set1_epi32(v))
 #include "_kernels.h"
 #undef ISA
 #undef RUN_BLOCK
+#undef LANES
+#undef STORE_LANES_PART
 #undef STORE_BLOCK
 #undef STORE_HALF_BLOCK
 #if defined(__clang__)
@@ -208,7 +241,7 @@ static inline int64_t length(const int64_t *p, const int64_t *q, int dim)
     return n;
 }
 
-static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor', 'auto'";
+static const char KERNEL_LIST[] = "'kaufman', 'spans', 'spans2', 'floor', 'auto', 'lanes'";
 static const char POLICY_LIST[] = "'symmetric', 'start', 'end', 'floor', 'ceil', 'even'";
 
 /* The index of `name` in `names`, or -1 with ValueError naming `what` and `accepted`. */

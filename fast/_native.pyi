@@ -13,7 +13,7 @@ Checksum of :func:`workload`: line ``j`` (0-based) contributes
 from typing import Any
 
 #: The kernel names, in this order.
-KERNELS: tuple[str, ...]  # ("kaufman", "spans", "spans2", "floor")
+KERNELS: tuple[str, ...]  # ("kaufman", "spans", "spans2", "floor", "auto", "lanes")
 #: The tie policies the kernels accept (all of voxline.spec.TIES).
 TIES: tuple[str, ...]
 

@@ -174,9 +174,9 @@ def test_a_kernel_with_a_different_checksum_is_reported(monkeypatch, capsys) -> 
 
 
 def test_ctrl_c_prints_what_finished_and_writes_it(monkeypatch, capsys, tmp_path) -> None:
-    # x = 6: 5 warm-up calls, 5 verification calls, 2 rounds of 5 kernels; x = 9: warm-up,
-    # verification, then 2 kernels of round 1 finish before the 33rd call is interrupted
-    monkeypatch.setattr(native, "load_native", lambda: fake_native(interrupt_after=32))
+    # x = 6: 6 warm-up calls, 6 verification calls, 2 rounds of 6 kernels; x = 9: warm-up,
+    # verification, then 2 kernels of round 1 finish before the 39th call is interrupted
+    monkeypatch.setattr(native, "load_native", lambda: fake_native(interrupt_after=38))
     out_json = tmp_path / "partial.json"
     assert main([*TINY, "--json", str(out_json)]) == 130
     captured = capsys.readouterr()
@@ -310,7 +310,10 @@ def test_bench_runs_end_to_end_on_the_real_kernels(require_native, tmp_path, cap
     from voxline.fast import _native
 
     assert {f"floor {isa}" for isa in _native.supported_isas()} <= set(data["isa"]["paths"])
-    assert set(data["lengths"]) == {"2", "4", "8", "12", "16", "24", "32", "64", "128"}
+    from voxline.bench.suite import CALIBRATION_LENGTHS
+
+    assert set(data["lengths"]) == {str(n) for n in CALIBRATION_LENGTHS}
+    assert {"lanes", "auto"} <= set(data["lengths"]["6"]["kernels"])
     assert data["machine"]["native"]["cflags"]
     paths = data["python"]["paths"]
     assert {"spec", "reference", "voxline.line", "voxline.lines"} <= set(paths)
@@ -357,7 +360,8 @@ def test_targets_are_read_at_x500_or_else_at_the_largest_x(monkeypatch) -> None:
     bench = suite.run(settings, timing.Progress(enabled=False), lambda *_: None)
     found = {t["name"]: t for t in targets.targets(bench)}
     rows = bench.native[-1].rows()
-    best = min(("spans", "spans2", "auto"), key=lambda k: rows[k]["median"])
+    best = min(targets.BEST_OF, key=lambda k: rows[k]["median"])
+    assert "lanes" in targets.BEST_OF  # voxline's own kernel competes for "best"
     pyramid = found["kaufman / best line kernel, pyramid"]
     assert pyramid["where"] == f"pyramid x=9, isa=baseline, best {best}"
     assert pyramid["measured"] == rows[best]["speedup_vs_kaufman"]

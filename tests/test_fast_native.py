@@ -20,7 +20,7 @@ from voxline.spec import TIES
 from tests.fast_paths import REQUIRE_NATIVE, every_isa, native_module
 from voxline import spec
 
-LINE_KERNELS = ("kaufman", "spans", "spans2", "auto")
+LINE_KERNELS = ("kaufman", "spans", "spans2", "lanes", "auto")
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +62,7 @@ def int32_segments(draw, max_len=80):
 
 
 def test_the_kernels_are_the_contract(native):
-    assert native.KERNELS == ("kaufman", "spans", "spans2", "floor", "auto")
+    assert native.KERNELS == ("kaufman", "spans", "spans2", "floor", "auto", "lanes")
     assert native.TIES == TIES
 
 

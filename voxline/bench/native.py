@@ -32,10 +32,13 @@ from voxline.bench.workloads import (
     total_voxels,
 )
 
-#: The kernels in table order, and the ones that compute the line (``auto``: the per-line
-#: choice voxline.line and voxline.lines use).
-KERNELS = ("kaufman", "spans", "spans2", "floor", "auto")
-LINE_KERNELS = ("kaufman", "spans", "spans2", "auto")
+#: The kernels in table order, and the ones that compute the line: the paper's (kaufman,
+#: spans, spans2), voxline's own multi-lane DDA (``lanes``), and ``auto``, the per-line
+#: choice voxline.line and voxline.lines use.
+KERNELS = ("kaufman", "spans", "spans2", "lanes", "floor", "auto")
+LINE_KERNELS = ("kaufman", "spans", "spans2", "lanes", "auto")
+#: The kernels that are not the paper's (the tables mark them).
+OWN_KERNELS = ("lanes", "auto")
 #: The lines of each workload compared with voxline.spec, kernel by kernel (untimed).
 SPEC_SAMPLE = 60
 

@@ -18,7 +18,7 @@ from voxline.bench.suite import BenchRun
 from voxline.files import write_atomic_with
 
 STYLE = {"kaufman": "tab:red", "spans": "tab:blue", "spans2": "tab:green", "floor": "black",
-         "auto": "tab:purple"}
+         "auto": "tab:purple", "lanes": "tab:orange"}
 
 
 class PlotUnavailable(RuntimeError):

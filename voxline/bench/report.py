@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from voxline.bench import table2
-from voxline.bench.native import LINE_KERNELS, NativeResult
+from voxline.bench.native import LINE_KERNELS, OWN_KERNELS, NativeResult
 from voxline.bench.python_table import SINGLE_P, SINGLE_Q, PythonResult
 from voxline.bench.suite import RUST_ALL, RUST_REUSED, Batch, IsaTable, LengthTable, Peer
 
@@ -36,8 +36,9 @@ def native_table(result: NativeResult, repeat: int) -> str:
     for kernel, row in rows.items():
         p_s = paper.get(kernel) if paper else None
         p_x = paper["kaufman"] / p_s if paper and p_s else None
+        name = f"{kernel}*" if kernel in OWN_KERNELS else kernel
         lines.append(
-            f"  {kernel:<9}{row['median']:>10.5f}{row['min']:>10.5f}{row['max']:>10.5f}"
+            f"  {name:<9}{row['median']:>10.5f}{row['min']:>10.5f}{row['max']:>10.5f}"
             f"{row['ns_per_voxel']:>10.3f}{_fmt(row.get('speedup_vs_kaufman'), '.2f'):>11}"
             f"{_fmt(row.get('cost_vs_floor'), '.2f'):>9}"
             f"{_fmt(row.get('logic_ns_per_voxel'), '.3f'):>12}  |{_fmt(p_s, '.2f'):>10}"
@@ -47,6 +48,8 @@ def native_table(result: NativeResult, repeat: int) -> str:
             f"{k} {row['checksummed_ns_per_voxel']:.3f} ns/v "
             f"({_fmt(row.get('checksummed_speedup_vs_kaufman'), '.2f')}x kaufman)"
             for k, row in rows.items() if "checksummed_ns_per_voxel" in row))
+    lines.append("  * voxline's own kernels, not the paper's: lanes (multi-lane DDA per axis), "
+                 "auto (the per-line choice of voxline.line/lines)")
     lines.append(_checksum_line(result))
     if {"kaufman", "spans", "spans2"} <= set(rows):
         ours_k = rows["kaufman"]["median"] / rows["spans2"]["median"]

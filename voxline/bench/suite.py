@@ -152,9 +152,9 @@ def _native_section(mod: ModuleType, bench: BenchRun, progress: Progress, emit: 
 #: The kernels timed on every instruction set (at the largest pyramid x up to ISA_MAX_X),
 #: and the line lengths of the calibration.
 ISA_MAX_X = 200
-ISA_KERNELS = ("floor", "spans", "spans2", "auto")
-CALIBRATION_LENGTHS = (2, 4, 8, 12, 16, 24, 32, 64, 128)
-CALIBRATION_KERNELS = ("kaufman", "spans", "spans2", "auto")
+ISA_KERNELS = ("floor", "spans", "spans2", "lanes", "auto")
+CALIBRATION_LENGTHS = (2, 4, 6, 8, 12, 16, 24, 32, 64, 128)
+CALIBRATION_KERNELS = ("kaufman", "spans", "spans2", "lanes", "auto")
 
 
 def _on_isa(mod: ModuleType, isa: str, run: Callable[[], int]) -> Callable[[], int]:

@@ -3,7 +3,8 @@ asserted).
 
 Native targets are read at x = 500 when that table was measured, otherwise at
 the largest x measured (the entry says which). "Best line kernel" is the
-fastest of the line kernels in that table (spans, spans2, auto). A target whose
+fastest of the line kernels in that table (spans, spans2, lanes, auto: the paper's and
+voxline's own); the entry names it. A target whose
 measurement is missing (no C kernel, no scikit-image, no cargo) is reported
 with ``met = None``.
 """
@@ -14,7 +15,7 @@ from typing import Any
 
 from voxline.bench.suite import RUST_ALL, RUST_REUSED, BenchRun
 
-BEST_OF = ("spans", "spans2", "auto")
+BEST_OF = ("spans", "spans2", "lanes", "auto")
 
 
 def _target(name: str, wanted: str, value: float | None, met: bool | None,
