@@ -473,31 +473,16 @@ static int policy_of(PyObject *name)
  * returns). Returns None otherwise, with nothing raised: the caller then
  * validates the slow way, with the spec's errors. Same voxels as fill().
  */
-static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+static PyObject *line_of(int kernel, PyObject *pobj, PyObject *qobj, PyObject *ties,
+                         long long limit, int voxels)
 {
     int64_t p[3], q[3];
     Py_ssize_t dim = -1;
-    (void)self;
-    if (nargs != 5 && nargs != 6) {
-        PyErr_SetString(PyExc_TypeError,
-                        "line(kernel, p, q, ties, max_values, voxels=False) takes 5 or 6 "
-                        "arguments");
-        return NULL;
-    }
-    int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
-    if (kernel < 0)
-        return NULL;
-    int voxels = nargs == 6 ? PyObject_IsTrue(args[5]) : 0;
-    if (voxels < 0)
-        return NULL;
-    int fp = fast_point(args[1], p, &dim);
-    int fq = fp == 1 ? fast_point(args[2], q, &dim) : fp;
+    int fp = fast_point(pobj, p, &dim);
+    int fq = fp == 1 ? fast_point(qobj, q, &dim) : fp;
     if (fq <= 0)
         return fq < 0 ? NULL : Py_NewRef(Py_None);
-    int policy = policy_of(args[3]);
-    long long limit = PyLong_AsLongLong(args[4]);
-    if (limit == -1 && PyErr_Occurred())
-        return NULL;
+    int policy = policy_of(ties);
     int64_t n = chebyshev(p, q, (int)dim); /* -1 outside int32: cannot happen here */
     if (n < 0 || policy < 0 || dim * (n + 1) > limit)
         return Py_NewRef(Py_None);
@@ -514,6 +499,142 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
         Py_END_ALLOW_THREADS
     }
     return out;
+}
+
+static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs != 5 && nargs != 6) {
+        PyErr_SetString(PyExc_TypeError,
+                        "line(kernel, p, q, ties, max_values, voxels=False) takes 5 or 6 "
+                        "arguments");
+        return NULL;
+    }
+    int kernel = lookup(args[0], KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    if (kernel < 0)
+        return NULL;
+    int voxels = nargs == 6 ? PyObject_IsTrue(args[5]) : 0;
+    long long limit = PyLong_AsLongLong(args[4]);
+    if (voxels < 0 || (limit == -1 && PyErr_Occurred()))
+        return NULL;
+    return line_of(kernel, args[1], args[2], args[3], limit, voxels);
+}
+
+/*
+ * entry(function, kernel, max_values): `function` (voxline.fast.native.line) with
+ * its common call taken in C. A call f(p, q) or f(p, q, ties=t) first tries
+ * line_of() (the (n + 1, D) array); any other call, or one line_of() declines,
+ * goes to `function` with the very same arguments, so results and errors are
+ * the function's. The entry
+ * carries the function's attributes (__wrapped__, __doc__, __name__, ...: set by
+ * functools.update_wrapper through its __dict__), so help() and
+ * inspect.signature() show the function; it pickles by name.
+ */
+typedef struct {
+    PyObject_HEAD
+    vectorcallfunc vectorcall;
+    PyObject *function, *dict;
+    int kernel;
+    long long limit;
+} entry_t;
+
+static PyObject *TIES_NAME, *SYMMETRIC_NAME; /* interned "ties", "symmetric" */
+
+static PyObject *entry_call(PyObject *self, PyObject *const *args, size_t nargsf,
+                            PyObject *kwnames)
+{
+    entry_t *e = (entry_t *)self;
+    Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
+    Py_ssize_t nkw = kwnames == NULL ? 0 : PyTuple_GET_SIZE(kwnames);
+    int plain = nargs == 2 && nkw == 0;
+    if (nargs == 2 && nkw == 1) {
+        PyObject *name = PyTuple_GET_ITEM(kwnames, 0);
+        plain = name == TIES_NAME || PyUnicode_Compare(name, TIES_NAME) == 0;
+    }
+    if (plain) {
+        PyObject *ties = nkw ? args[2] : SYMMETRIC_NAME;
+        PyObject *got = line_of(e->kernel, args[0], args[1], ties, e->limit, 1);
+        if (got != Py_None)
+            return got; /* the line, or NULL on an error (MemoryError) */
+        Py_DECREF(got);
+    }
+    return PyObject_Vectorcall(e->function, args, nargsf, kwnames);
+}
+
+static PyObject *entry_reduce(PyObject *self, PyObject *unused)
+{
+    (void)unused;
+    return PyObject_GetAttrString(self, "__qualname__"); /* pickled as a global, by name */
+}
+
+static int entry_traverse(PyObject *self, visitproc visit, void *arg)
+{
+    Py_VISIT(((entry_t *)self)->function);
+    Py_VISIT(((entry_t *)self)->dict);
+    return 0;
+}
+
+static int entry_clear(PyObject *self)
+{
+    Py_CLEAR(((entry_t *)self)->function);
+    Py_CLEAR(((entry_t *)self)->dict);
+    return 0;
+}
+
+static void entry_dealloc(PyObject *self)
+{
+    PyObject_GC_UnTrack(self);
+    entry_clear(self);
+    PyObject_GC_Del(self);
+}
+
+static PyMethodDef entry_methods[] = {
+    {"__reduce__", entry_reduce, METH_NOARGS, "Pickle by name (a module-level function)."},
+    {NULL, NULL, 0, NULL}};
+
+static PyGetSetDef entry_getset[] = {
+    {"__dict__", PyObject_GenericGetDict, PyObject_GenericSetDict, NULL, NULL},
+    {NULL, NULL, NULL, NULL, NULL}};
+
+static PyTypeObject EntryType = {
+    PyVarObject_HEAD_INIT(NULL, 0).tp_name = "voxline.fast._native.entry",
+    .tp_basicsize = sizeof(entry_t),
+    .tp_dealloc = entry_dealloc,
+    .tp_vectorcall_offset = offsetof(entry_t, vectorcall),
+    .tp_call = PyVectorcall_Call,
+    .tp_getattro = PyObject_GenericGetAttr,
+    .tp_setattro = PyObject_GenericSetAttr,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_GC | Py_TPFLAGS_HAVE_VECTORCALL,
+    .tp_doc = "A voxline.fast function with its common call taken in C (_native.entry).",
+    .tp_traverse = entry_traverse,
+    .tp_clear = entry_clear,
+    .tp_methods = entry_methods,
+    .tp_getset = entry_getset,
+    .tp_dictoffset = offsetof(entry_t, dict),
+};
+
+static PyObject *py_entry(PyObject *self, PyObject *args)
+{
+    PyObject *function, *kname;
+    long long limit;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOL:entry", &function, &kname, &limit))
+        return NULL;
+    int kernel = lookup(kname, KERNEL_NAMES, NKERNELS, "kernel", KERNEL_LIST);
+    if (kernel < 0)
+        return NULL;
+    if (!PyCallable_Check(function))
+        return PyErr_Format(PyExc_TypeError, "entry: function must be callable");
+    entry_t *e = PyObject_GC_New(entry_t, &EntryType);
+    if (e == NULL)
+        return NULL;
+    e->vectorcall = entry_call;
+    e->function = Py_NewRef(function);
+    e->dict = NULL;
+    e->kernel = kernel;
+    e->limit = limit;
+    PyObject_GC_Track((PyObject *)e);
+    return (PyObject *)e;
 }
 
 /*
@@ -1119,6 +1240,9 @@ static PyMethodDef methods[] = {
      "(D, total) int32 or int64 buffer, line j in columns offsets[j]..offsets[j+1]; the "
      "inputs copied first; GIL released, work split by voxels over up to `threads` threads "
      "of at least min_share voxels each."},
+    {"entry", py_entry, METH_VARARGS,
+     "entry(function, kernel, max_values) -> callable: `function` with its common call "
+     "f(p, q[, ties=]) taken by line(kernel, p, q, ties, max_values, True) first."},
     {"lines", (PyCFunction)(void (*)(void))py_lines, METH_FASTCALL,
      "lines(kernel, starts, ends, ties, out, threads, max_values) -> (voxels, offsets) or None: "
      "the common call of voxline.lines (int32/int64 arrays of shape (m, 2 or 3) in int32, out "
@@ -1158,7 +1282,11 @@ static PyObject *names_tuple(const char *const *names, int count)
 
 PyMODINIT_FUNC PyInit__native(void)
 {
-    if (_import_array() < 0)
+    if (_import_array() < 0 || PyType_Ready(&EntryType) < 0)
+        return NULL;
+    TIES_NAME = PyUnicode_InternFromString("ties");
+    SYMMETRIC_NAME = PyUnicode_InternFromString("symmetric");
+    if (TIES_NAME == NULL || SYMMETRIC_NAME == NULL)
         return NULL;
     PyObject *mod = PyModule_Create(&module);
     if (mod == NULL)

@@ -34,6 +34,15 @@ def line(kernel: str, p: Any, q: Any, ties: Any, max_values: int, voxels: bool =
     raises the spec's errors.
     """
 
+def entry(function: Any, kernel: str, max_values: int) -> Any:
+    """``function`` (``voxline.fast.native.line``) with its common call taken in C.
+
+    ``f(p, q)`` and ``f(p, q, ties=t)`` first try ``line(kernel, p, q, ties,
+    max_values, True)``; every other call, and every call that returns ``None``
+    there, goes to ``function`` with the same arguments. Attributes set on it
+    (``functools.update_wrapper``) live in its ``__dict__``; it pickles by name.
+    """
+
 def lines(kernel: str, starts: Any, ends: Any, ties: Any, out: Any, threads: int,
           max_values: int) -> tuple[Any, Any] | None:
     """The fast path of ``voxline.fast.lines``: ``(voxels, offsets)``, or ``None``.

@@ -9,6 +9,7 @@ Importing this module raises ``ImportError`` when the extension is not built.
 
 from __future__ import annotations
 
+import functools
 import os
 
 import numpy as np
@@ -95,6 +96,11 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
         voxels = _native.line(KERNEL, p, q, ties, _MAX_VALUES, True)
         return _validated_block(p, q, ties).T if voxels is None else voxels
     return clip.block(p, q, ties, box, shape, endpoint, _raster, out).T  # fast/clip.py
+
+
+# voxline.line's common call, line(p, q) or line(p, q, ties=...), is taken in C before any
+# Python frame (_native.entry); every other call runs the function above, unchanged.
+line = functools.update_wrapper(_native.entry(line, KERNEL, _MAX_VALUES), line)
 
 
 def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",

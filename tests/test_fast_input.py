@@ -48,6 +48,59 @@ def test_line_and_indices_reject_what_spec_rejects_with_its_message(fast, p, q, 
         assert str(got.value) == str(want.value)
 
 
+def test_line_keeps_the_face_and_the_calls_of_its_python_function():
+    """``voxline.line`` takes ``line(p, q)`` and ``line(p, q, ties=...)`` in C
+    (``_native.entry``); its name, doc, signature and pickling, and every other call
+    form, are those of the Python function, as on the pure path."""
+    import inspect
+    import pickle
+
+    import voxline.fast
+    from voxline.fast import native, pure
+
+    import voxline
+
+    if not voxline.fast.NATIVE:
+        pytest.skip("the C kernel is not in use")
+    line = voxline.line
+    assert line is native.line and line.__name__ == "line" and line.__module__ == native.__name__
+    assert line.__doc__ == line.__wrapped__.__doc__ and "nearest-voxel line" in line.__doc__
+    assert inspect.signature(line) == inspect.signature(pure.line)
+    assert pickle.loads(pickle.dumps(line)) is line
+    assert line(p=(0, 0), q=(3, 1)).tolist() == [list(v) for v in spec.line((0, 0), (3, 1))]
+    assert line((0, 0), (4, 1), ties="start").tolist() == [
+        list(v) for v in spec.line((0, 0), (4, 1), ties="start")]
+    calls = [((0, 0), (3, 1), "start"), {"shape": "symmetric"}, {"box": "even"},
+             {"ties": "even", "endpoint": "symmetric"}, {"bogus": 1}]
+    for call in calls:  # another keyword whose value names a policy is not read as ties
+        args, kwargs = (call, {}) if isinstance(call, tuple) else (((0, 0), (3, 1)), call)
+        with pytest.raises(TypeError) as want:
+            pure.line(*args, **kwargs)
+        with pytest.raises(TypeError) as got:
+            line(*args, **kwargs)
+        assert str(got.value) == str(want.value)
+
+
+@pytest.mark.parametrize(("kind", "out", "threads", "error", "message"), [
+    ("array", np.zeros((2, 5), np.int32), 1, ValueError, r"\(D, total\) = \(2, 4\)"),
+    ("array", np.zeros((4, 2), np.int32), 1, ValueError, r"\(D, total\) = \(2, 4\)"),  # C order
+    ("array", np.zeros((2, 4), np.int16), 1, TypeError, "must have dtype int32 or int64"),
+    ("array", np.ma.zeros((2, 4), np.int32), 1, TypeError, "exactly"),
+    ("array", None, 0, ValueError, r"in 1\.\.256, got 0"),
+    ("array", None, True, TypeError, "got bool True"),
+    ("readonly", np.zeros((2, 4), np.int32), 1, ValueError, "out must be writable"),
+])
+def test_arrays_the_c_path_declines_get_the_python_errors(fast, kind, out, threads, error,  # noqa: F811
+                                                          message):
+    """An int64 batch the C entry would take, with an ``out=``/``threads=`` it declines:
+    the Python checks raise, with their messages."""
+    if kind == "readonly":
+        out.flags.writeable = False
+    starts, ends = np.array([[0, 0]], np.int64), np.array([[3, 1]], np.int64)
+    with pytest.raises(error, match=message):
+        fast.lines(starts, ends, out=out, threads=threads)
+
+
 @pytest.mark.parametrize(
     ("p", "q", "name"),
     [((0, 0), (2**63, 0), "q[0]"), ((-(2**63) - 1, 0), (0, 0), "p[0]"),
