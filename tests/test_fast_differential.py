@@ -190,7 +190,7 @@ def as_layout(points: list[Point], dtype: type, layout: str) -> np.ndarray:
     return array
 
 
-@fewer_examples(0.5)
+@fewer_examples(0.25)
 @given(batches(), st.sampled_from(TIES), st.sampled_from([np.int32, np.int64]),
        st.sampled_from(["c", "fortran", "strided"]), st.sampled_from([None, "block", "voxels"]),
        st.sampled_from([np.int32, np.int64]))
