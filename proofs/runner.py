@@ -160,7 +160,12 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
         start = time.perf_counter()
         verdict, counterexample, reason = decide(text, query.shown, timeout, lemma.tactic)
         seconds = time.perf_counter() - start
-        vacuity = witness(text, timeout) if verdict == "unsat" else None
+    vacuity = None
+    if verdict == "unsat":
+        # in a context of its own: after a long solve in the same context, z3's model of
+        # the hypotheses varied from run to run (fast-loop-single-*), so the record did too
+        with fresh_context():
+            vacuity = witness(text, timeout)
     record: dict[str, Any] = {
         "schema": SCHEMA,
         "lemma": lemma.name,
