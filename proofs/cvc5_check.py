@@ -11,23 +11,33 @@ cvc5's Python binding keeps the interpreter lock while it solves, so a solve
 in the main process would leave ``voxline prove`` deaf to SIGTERM and Ctrl-C
 until it returned (up to :data:`TLIMIT_MS`). :func:`run` therefore decides
 each file in a child process and only waits for it; a stop signal ends the
-wait at once and the child is killed.
+wait at once and the child is killed. The child also carries the CPU-time
+safety net (``RLIMIT_CPU``), so a loaded machine does not cut a verdict short.
 """
 
 from __future__ import annotations
 
 import multiprocessing
+import resource
+import signal
 import sys
 from importlib import metadata
 from multiprocessing.connection import Connection
 from typing import Any
 
-#: cvc5's resource budget per file: about 5 s for a group 1-2 lemma (they need
-#: well under 1 % of it); the files it cannot decide come back ``unknown``.
-RLIMIT = 3_000_000
-#: a wall-clock safety net beside it (ms), for the rare phase the resource
-#: count does not reach; a file that hits it is reported `unknown (TIMEOUT)`.
-TLIMIT_MS = 30_000
+#: cvc5's resource budget per file (``rlimit-per``, counted in cvc5's resource
+#: units, the same on every machine): what decides ``unknown``. The group 1-2
+#: lemmas need at most about 150 000 (``symmetry``'s candidate form); a file
+#: that needs more comes back ``unknown`` with the reason ``RESOURCEOUT``.
+#: cvc5 spends 10 000 to 150 000 units a second, so an ``unknown`` costs 2 to 25 s.
+RLIMIT = 250_000
+#: the safety nets beside it, far above what the budget takes: CPU seconds of
+#: the child process (what a loaded machine does not stretch), and wall-clock
+#: milliseconds (cvc5's ``tlimit-per``) as the last resort. A file that hits
+#: one is reported ``unknown`` with the reason ``CPULIMIT`` or ``TIMEOUT``,
+#: which ``voxline prove`` flags: that verdict depends on the machine.
+CPU_LIMIT_S = 120
+TLIMIT_MS = 900_000
 
 
 def version() -> str | None:
@@ -64,6 +74,7 @@ def decide(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
 
 
 def _decide_into(conn: Connection, text: str, rlimit: int) -> None:
+    resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT_S, CPU_LIMIT_S + 5))
     conn.send(decide(text, rlimit))
     conn.close()
 
@@ -82,7 +93,12 @@ def decide_in_child(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
     try:
         answer: tuple[str, str] = receive.recv()
     except EOFError:
-        answer = ("error", f"the cvc5 process ended without an answer (exit {child.exitcode})")
+        child.join()
+        if child.exitcode == -signal.SIGXCPU:
+            answer = ("unknown", "CPULIMIT")
+        else:
+            answer = ("error", f"the cvc5 process ended without an answer "
+                      f"(exit {child.exitcode})")
     finally:
         receive.close()
         if child.is_alive():
@@ -98,7 +114,21 @@ def run(text: str, rlimit: int = RLIMIT) -> dict[str, Any]:
         return {"version": None, "rlimit_per": rlimit, "verdict": "not run",
                 "reason": "cvc5 is not installed (pip install 'voxline[proofs]')"}
     verdict, reason = decide_in_child(text, rlimit)
-    if verdict == "unknown":  # RESOURCEOUT or TIMEOUT: one reason, so records reproduce
-        reason = f"budget exhausted (rlimit-per {rlimit} or tlimit-per {TLIMIT_MS} ms)"
+    if verdict == "unknown":
+        reason = _UNKNOWN.get(reason, reason).format(rlimit=rlimit, tlimit=TLIMIT_MS,
+                                                     cpu=CPU_LIMIT_S)
     return {"version": installed, "rlimit_per": rlimit, "verdict": verdict,
             "reason": reason or None}
+
+
+#: cvc5's reasons for ``unknown``, as the records say them.
+_UNKNOWN = {
+    "RESOURCEOUT": "RESOURCEOUT: the resource budget (rlimit-per {rlimit}) ran out; "
+    "reproducible",
+    "CPULIMIT": "CPULIMIT: the CPU-time safety net ({cpu} s) fired before the resource "
+    "budget; depends on the machine's speed",
+    "TIMEOUT": "TIMEOUT: the wall-clock safety net (tlimit-per {tlimit} ms) fired before "
+    "the resource budget; depends on the machine",
+    "INCOMPLETE": "INCOMPLETE: cvc5's nonlinear arithmetic gave up within the budget",
+}
+

@@ -37,6 +37,42 @@ class Query:
         return [*self.hypotheses, negate(self.claim)]
 
 
+#: How a cvc5 formulation is the same claim as the original query.
+REFORMULATIONS = {
+    "named": "the original query with auxiliary variables, each defined by one equality "
+    "(m == term); substituting the definitions back gives the original assertions "
+    "(tests/test_proofs_cvc5.py checks it term by term)",
+    "candidate": "the original query with a division supplied as a candidate quotient "
+    "whose definition is part of the claim; Euclidean division is unique (divmod-unique), "
+    "so the candidate is the quotient the original query leaves free",
+    "restricted": "a refutation: the original assertions plus extra hypotheses, so a model "
+    "of it (cvc5's counterexample) is a model of the original query",
+    "relogic": "the original assertions unchanged; only the declared logic differs (ALL "
+    "instead of QF_NIA), which changes cvc5's configuration, not the claim",
+}
+
+
+@dataclass(frozen=True)
+class Reformulation:
+    """A query for cvc5 that states the same claim as a lemma's original query.
+
+    ``kind`` is one of :data:`REFORMULATIONS` (what makes it the same claim);
+    ``note`` says what was changed and why cvc5 needed it; ``logic``, when
+    set, is the logic the file declares instead of the lemma's (any kind may
+    set it: a logic that contains the lemma's changes no claim).
+    """
+
+    build: Callable[[int | None], Query]
+    kind: str
+    note: str
+    logic: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in REFORMULATIONS:
+            raise ValueError(f"kind must be one of {', '.join(REFORMULATIONS)}, "
+                             f"got {self.kind!r}")
+
+
 @dataclass(frozen=True)
 class Lemma:
     """One machine-checked claim and everything its record must say about it."""
@@ -60,17 +96,23 @@ class Lemma:
     ties_to: str = ""
     #: the SMT-LIB logic the file declares
     logic: str = "QF_NIA"
-    #: cvc5's part: "no" (not run), "run" (verdict recorded, may be unknown) or
-    #: "required" (must give the expected verdict; ``make test`` checks it)
-    cvc5: str = "no"
+    #: cvc5's part (it decides every file): "run" (verdict recorded, may be
+    #: ``unknown``) or "required" (must give the expected verdict; ``make test``
+    #: checks it)
+    cvc5: str = "run"
+    #: a second formulation of the same claim for cvc5, when the original is out
+    #: of its reach (written beside it as ``NAME.cvc5.smt2``; z3 decides it too)
+    cvc5_form: Reformulation | None = None
+    #: cvc5's resource budget for this lemma's files (None: ``cvc5_check.RLIMIT``)
+    cvc5_rlimit: int | None = None
     #: the z3 tactic that decides the text (None: z3's default solver for the logic)
     tactic: str | None = None
 
     def __post_init__(self) -> None:
         if not self.ties_to:
             raise ValueError(f"lemma {self.name}: ties_to must name what the query evaluates")
-        if self.cvc5 not in ("no", "run", "required"):
-            raise ValueError(f"cvc5 must be 'no', 'run' or 'required', got {self.cvc5!r}")
+        if self.cvc5 not in ("run", "required"):
+            raise ValueError(f"cvc5 must be 'run' or 'required', got {self.cvc5!r}")
         if self.expected not in ("unsat", "sat"):
             raise ValueError(f"expected must be 'unsat' or 'sat', got {self.expected!r}")
 

@@ -157,15 +157,38 @@ def frame_y(
 ) -> tuple[z3.ArithRef, list[z3.BoolRef]]:
     """``(Y(i), definition)``: the frame transcription of the spec's value at step ``i``.
 
-    One division, ``Yup = floor((2iv + u) / 2u)``, stated by its inequalities,
-    then the tie rule :func:`tie_down`. The lemmas ``frame-is-spec-*`` prove it
-    equal to :func:`spec_y` (the spec's own functions) for every policy.
-    Introduces the integer ``yup_<tag>``; ``rule`` exists so a test can break
-    the tie rule on purpose.
+    One division, ``Yup = floor((2iv + u) / 2u)``, stated by its inequalities
+    (:func:`frame_division`), then the tie rule :func:`tie_down`
+    (:func:`frame_round`). The lemmas ``frame-is-spec-*`` prove it equal to
+    :func:`spec_y` (the spec's own functions) for every policy. Introduces the
+    integer ``yup_<tag>``; ``rule`` exists so a test can break the tie rule on
+    purpose.
     """
     yup = z3.Int(f"yup_{tag}")
+    definition = frame_division(yup, i, ax)
+    return frame_round(policy, i, ax, yup, rule), definition
+
+
+def frame_division(yup: z3.ArithRef, i: z3.ArithRef, ax: Axis) -> list[z3.BoolRef]:
+    """``yup == floor((2iv + u) / 2u)``, as its two inequalities."""
     numerator = 2 * i * ax.v + ax.u
-    definition = [2 * ax.u * yup <= numerator, numerator < 2 * ax.u * yup + 2 * ax.u]
-    tie = 2 * ax.u * yup == numerator
-    y = z3.If(z3.And(tie, rule(policy, i, yup - 1, ax)), yup - 1, yup)
-    return y, definition
+    return [2 * ax.u * yup <= numerator, numerator < 2 * ax.u * yup + 2 * ax.u]
+
+
+def frame_round(policy: str, i: z3.ArithRef, ax: Axis, yup: z3.ArithRef,
+                rule: TieRule = tie_down) -> z3.ArithRef:
+    """``Y(i)`` from ``yup``: ``yup - 1`` at a tie the policy sends down, else ``yup``."""
+    tie = 2 * ax.u * yup == 2 * i * ax.v + ax.u
+    return z3.If(z3.And(tie, rule(policy, i, yup - 1, ax)), yup - 1, yup)
+
+
+def mirror_yup(yup: z3.ArithRef, i: z3.ArithRef, ax: Axis) -> z3.ArithRef:
+    """The candidate ``floor((2(u-i)v + u) / 2u)`` from ``yup = floor((2iv + u) / 2u)``.
+
+    The two numerators add up to ``2u(v + 1)``: with ``2iv + u = 2u*yup + r``
+    (``0 <= r < 2u``) the mirror's quotient is ``v + 1 - yup`` when ``r == 0``
+    and ``v - yup`` otherwise. A query that uses it proves its
+    :func:`frame_division` in the claim.
+    """
+    tie = 2 * ax.u * yup == 2 * i * ax.v + ax.u
+    return z3.If(tie, ax.v + 1 - yup, ax.v - yup)

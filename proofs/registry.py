@@ -8,9 +8,10 @@ paper's printed algorithm) live in :mod:`.fast`, :mod:`.spans_loop` and
 from __future__ import annotations
 
 from . import fast, kaufman, link, local, paper, reversal, spans, spans_loop, symmetry, world
+from .cvc5_forms import with_forms
 from .lemma import Lemma
 
-LEMMAS: tuple[Lemma, ...] = (
+LEMMAS: tuple[Lemma, ...] = with_forms((
     *world.LEMMAS,
     *link.LEMMAS,
     *symmetry.LEMMAS,
@@ -21,7 +22,7 @@ LEMMAS: tuple[Lemma, ...] = (
     *fast.LEMMAS,
     *spans_loop.LEMMAS,
     *paper.LEMMAS,
-)
+))
 
 #: One lemma or two per group, a few seconds in all: what ``make run`` prints.
 QUICK: tuple[str, ...] = (

@@ -18,8 +18,17 @@ from __future__ import annotations
 
 import z3
 
-from .lemma import Lemma, Query
-from .model import FRAME, axis, frame, frame_y, reversed_axis
+from .lemma import Lemma, Query, Reformulation
+from .model import (
+    FRAME,
+    axis,
+    frame,
+    frame_division,
+    frame_round,
+    frame_y,
+    mirror_yup,
+    reversed_axis,
+)
 
 WORLD = (
     "Per axis the forward value is p_k + s*Y(i) and the reverse value at n-i is "
@@ -43,6 +52,36 @@ def reversal(forward: str, backward: str, bound: int | None) -> Query:
     )
 
 
+def reversal_candidate(forward: str, backward: str, bound: int | None) -> Query:
+    """:func:`reversal` with the reverse walk's quotient a candidate proved in the claim.
+
+    Both walks divide by ``2u``; the reverse one at ``u - i``, so its quotient
+    is :func:`~voxline.proofs.model.mirror_yup` of the forward one. The claim is
+    the candidate's division inequalities and ``Y(i) + Y'(u - i) == v``; the
+    division is unique (``divmod-unique``), so the claim is :func:`reversal`'s.
+    """
+    ax = axis()
+    back = reversed_axis(ax)
+    i = z3.Int("i")
+    y_f, def_f = frame_y("forward", forward, i, ax)
+    yup_b = z3.Int("yup_backward")
+    named = yup_b == mirror_yup(z3.Int("yup_forward"), i, ax)
+    y_b = frame_round(backward, ax.u - i, back, yup_b)
+    facts = [*frame(ax, bound), i >= 0, i <= ax.u, *def_f, named]
+    claim = z3.And(*frame_division(yup_b, ax.u - i, back), y_f + y_b == ax.v)
+    return Query(
+        [*facts], claim,
+        {"u": ax.u, "v": ax.v, "i": i, "reflected": ax.reflected, "p_odd": ax.p_odd,
+         "Y(i)": y_f, "Y'(u-i)": y_b},
+    )
+
+
+#: why the even lemmas' cvc5 files declare the logic ALL
+EVEN_LOGIC = ("; the file declares the logic ALL: under QF_NIA cvc5 1.4.2 runs out of its "
+              "budget even on the parity fact (v - y) mod 2 of the tie rule, which it proves "
+              "at once under ALL")
+
+
 def _lemma(forward: str, backward: str) -> Lemma:
     same = forward == backward
     name = f"reversal-{forward}" if same else f"reversal-{backward}-is-{forward}"
@@ -59,6 +98,14 @@ def _lemma(forward: str, backward: str) -> Lemma:
         expected="unsat",
         build=lambda bound: reversal(forward, backward, bound),
         world=WORLD, ties_to=FRAME,
+        cvc5="required",
+        cvc5_form=Reformulation(
+            lambda bound: reversal_candidate(forward, backward, bound), "candidate",
+            "yup_backward is given as mirror_yup(yup_forward) = (tie ? v + 1 - yup_forward : "
+            "v - yup_forward) and its division inequalities move into the claim (cvc5 "
+            "answers unknown on the original, with both quotients free)"
+            + (EVEN_LOGIC if forward == "even" else ""),
+            logic="ALL" if forward == "even" else None),
     )
 
 

@@ -22,9 +22,11 @@ from typing import Any
 
 import z3
 
-from .lemma import Lemma, Query
+from .lemma import REFORMULATIONS, Lemma, Query
 
-SCHEMA = "voxline-proof-record/2"
+SCHEMA = "voxline-proof-record/3"
+#: what ``check`` returns beside the stored record, for the run only (not written)
+RUN_ONLY = ("seconds", "cvc5_text")
 
 
 @contextmanager
@@ -53,11 +55,21 @@ def smt2_text(lemma: Lemma, bound: int | None) -> str:
         return render(lemma, bound, lemma.build(bound))
 
 
-def render(lemma: Lemma, bound: int | None, query: Query) -> str:
+def cvc5_smt2_text(lemma: Lemma, bound: int | None) -> str | None:
+    """The text of ``lemma``'s cvc5 formulation (``NAME.cvc5.smt2``), or None if it has none."""
+    if lemma.cvc5_form is None:
+        return None
+    with fresh_context():
+        return render(lemma, bound, lemma.cvc5_form.build(bound), cvc5_form=True)
+
+
+def render(lemma: Lemma, bound: int | None, query: Query, cvc5_form: bool = False) -> str:
     """The SMT-LIB2 text of ``query``: a comment header, ``(set-logic ...)``, the query.
 
     The last assertion is always ``(not claim)`` (:attr:`Query.assertions`);
     the header's ``goal`` line is that claim printed by z3, from the same term.
+    ``cvc5_form``: the query is the lemma's cvc5 formulation, and the header
+    says how it is the same claim.
     """
     solver = z3.Solver()
     solver.add(*query.assertions)
@@ -73,7 +85,16 @@ def render(lemma: Lemma, bound: int | None, query: Query) -> str:
         + (" (no counterexample: the claim holds)" if lemma.expected == "unsat"
            else " (a model is a counterexample: the claim is false)"),
     ]
-    return "\n".join(header) + f"\n(set-logic {lemma.logic})\n" + solver.to_smt2()
+    if cvc5_form and lemma.cvc5_form is not None:
+        header[1:1] = [
+            f"; the cvc5 formulation ({lemma.cvc5_form.kind}) of {lemma.name}.smt2: "
+            f"{lemma.cvc5_form.note}",
+            f"; why it is the same claim: {REFORMULATIONS[lemma.cvc5_form.kind]}",
+        ]
+    logic = lemma.logic
+    if cvc5_form and lemma.cvc5_form is not None and lemma.cvc5_form.logic:
+        logic = lemma.cvc5_form.logic
+    return "\n".join(header) + f"\n(set-logic {logic})\n" + solver.to_smt2()
 
 
 def goal_text(query: Query) -> str:
@@ -149,8 +170,11 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
     """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text.
 
     ``solvers`` may add ``"cvc5"``: its verdict is recorded beside z3's
-    (:mod:`.cvc5_check`). The record holds no timing, so it is reproducible
-    byte for byte; ``record["seconds"]`` is set on the returned dict only.
+    (:mod:`.cvc5_check`), on ``NAME.smt2`` and on the lemma's cvc5
+    formulation if it has one. The record holds no timing, so it is
+    reproducible byte for byte; ``record["seconds"]`` (both solvers, the whole
+    check) and ``record["cvc5_text"]`` (the formulation's text, or None) are set on
+    the returned dict only.
     """
     timeout = lemma.timeout_s if timeout_s is None else timeout_s
     with fresh_context():
@@ -159,7 +183,6 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
         goal = goal_text(query)
         start = time.perf_counter()
         verdict, counterexample, reason = decide(text, query.shown, timeout, lemma.tactic)
-        seconds = time.perf_counter() - start
     vacuity = None
     if verdict == "unsat":
         # in a context of its own: after a long solve in the same context, z3's model of
@@ -195,23 +218,58 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
         + ("" if bound is None else f" --bound {bound}")
         + f"   (or: z3 {lemma.name}.smt2)",
     }
-    if lemma.cvc5 != "no" and "cvc5" in solvers:
-        from . import cvc5_check
-        record["cvc5"] = cvc5_check.run(text)
-    else:
-        record["cvc5"] = {"version": None, "rlimit_per": None, "verdict": "not run",
-                          "reason": "cvc5 runs on the lemmas marked for it (the group 1w/2w "
-                          "world lemmas); see proofs/README.md" if lemma.cvc5 == "no"
-                          else "cvc5 not requested"}
+    form_text = cvc5_smt2_text(lemma, bound)
+    record["cvc5"] = cvc5_entry(lemma, text, form_text, timeout, "cvc5" in solvers)
     record["cvc5_required"] = lemma.cvc5
     record_seconds = dict(record)
-    record_seconds["seconds"] = round(seconds, 3)
+    record_seconds["seconds"] = round(time.perf_counter() - start, 3)
+    record_seconds["cvc5_text"] = form_text
     return record_seconds, text
 
 
+def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, timeout_s: float,
+               asked: bool) -> dict[str, Any]:
+    """The record's ``cvc5`` entry: cvc5 on ``NAME.smt2``, and on its cvc5 formulation.
+
+    ``verdict`` is cvc5's answer on the file named by ``smt2``: the formulation
+    when the lemma has one (z3's verdict on it is ``z3_verdict``), else the
+    original; ``original_verdict`` is always cvc5's answer on ``NAME.smt2``.
+    """
+    from . import cvc5_check
+
+    rlimit = lemma.cvc5_rlimit or cvc5_check.RLIMIT
+    form = lemma.cvc5_form
+    entry: dict[str, Any] = {
+        "version": cvc5_check.version(), "rlimit_per": rlimit,
+        "verdict": "not run", "reason": None,
+        "formulation": "original" if form is None else form.kind,
+        "smt2": f"{lemma.name}.smt2" if form is None else f"{lemma.name}.cvc5.smt2",
+        "smt2_sha256": sha256(text if form_text is None else form_text),
+        "note": None if form is None else form.note,
+        "z3_verdict": None,
+        "original_verdict": "not run", "original_reason": None,
+    }
+    if form_text is not None:
+        with fresh_context():
+            entry["z3_verdict"] = decide(form_text, {}, timeout_s, lemma.tactic)[0]
+    if entry["version"] is None or not asked:
+        entry["reason"] = entry["original_reason"] = (
+            "cvc5 is not installed (pip install 'voxline[proofs]')"
+            if entry["version"] is None else "cvc5 not requested (--no-cvc5)")
+        return entry
+    original = cvc5_check.run(text, rlimit)
+    entry["original_verdict"], entry["original_reason"] = original["verdict"], original["reason"]
+    decided = original if form_text is None else cvc5_check.run(form_text, rlimit)
+    entry["verdict"], entry["reason"] = decided["verdict"], decided["reason"]
+    return entry
+
+
 def stored(record: dict[str, Any]) -> dict[str, Any]:
-    """The record as written: without the run's ``seconds`` (timings vary run to run)."""
-    return {k: v for k, v in record.items() if k != "seconds"}
+    """The record as written: without the run's ``seconds`` (timings vary run to run).
+
+    Nor the text of the cvc5 formulation, which :func:`write` puts in its own file.
+    """
+    return {k: v for k, v in record.items() if k not in RUN_ONLY}
 
 
 def record_text(record: dict[str, Any]) -> str:
@@ -222,9 +280,12 @@ def record_text(record: dict[str, Any]) -> str:
 def write(record: dict[str, Any], text: str, out: Path) -> None:
     """Write ``NAME.smt2`` and ``NAME.json`` into the existing directory ``out``, atomically.
 
-    Each file goes through :func:`voxline.files.write_atomic` (temporary file,
+    With a cvc5 formulation, ``NAME.cvc5.smt2`` too. Each file goes through
+    :func:`voxline.files.write_atomic` (temporary file,
     fsync, rename): a failed write leaves the old file intact.
     """
     from voxline.files import write_atomic
     write_atomic(out / record["smt2"], text.encode("utf-8"))
+    if record.get("cvc5_text") is not None:
+        write_atomic(out / record["cvc5"]["smt2"], record["cvc5_text"].encode("utf-8"))
     write_atomic(out / f"{record['lemma']}.json", record_text(record).encode("utf-8"))

@@ -5,7 +5,9 @@ For one lemma and a directory of records: the ``.smt2`` hashes to the record's
 statement, the goal and the query come from the code as it is now); the file
 sets its logic and ends with the negated goal; z3 (and cvc5 where the record
 has its verdict and it is installed) gives the recorded verdict; an ``unsat``
-record's vacuity witness satisfies the hypotheses.
+record's vacuity witness satisfies the hypotheses. A lemma's cvc5 formulation
+(``NAME.cvc5.smt2``) is checked the same way, plus the rule of its kind that
+makes it the same claim (:func:`.reformulate.problem`) and z3's verdict on it.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Any
 
 import z3
 
-from . import runner
+from . import reformulate, runner
 from .lemma import Lemma
 
 
@@ -66,8 +68,14 @@ def runner_goal(lemma: Lemma, bound: int | None) -> z3.BoolRef:
     return lemma.build(bound).claim
 
 
-def problems(lemma: Lemma, directory: Path, use_cvc5: bool = True) -> list[str]:
-    """Everything wrong with the committed record of ``lemma`` in ``directory`` (empty: ok)."""
+def problems(lemma: Lemma, directory: Path, use_cvc5: bool = True,
+             cvc5_unknown: bool = False) -> list[str]:
+    """Everything wrong with the committed record of ``lemma`` in ``directory`` (empty: ok).
+
+    cvc5 re-decides the files whose recorded cvc5 verdict is ``sat`` or
+    ``unsat``; ``cvc5_unknown`` also re-decides the ``unknown`` ones (each costs
+    its whole resource budget) and expects ``unknown`` again.
+    """
     record_path, smt2_path = directory / f"{lemma.name}.json", directory / f"{lemma.name}.smt2"
     if not record_path.is_file() or not smt2_path.is_file():
         return [f"missing {record_path.name} or {smt2_path.name}"]
@@ -86,14 +94,68 @@ def problems(lemma: Lemma, directory: Path, use_cvc5: bool = True) -> list[str]:
         with runner.fresh_context():
             if not witness or not witness_holds(text, witness):
                 found.append("no vacuity witness, or it does not satisfy the hypotheses")
-    cvc5 = record.get("cvc5", {})
-    if use_cvc5 and cvc5.get("verdict") in ("sat", "unsat"):
-        from . import cvc5_check
-        if cvc5_check.version() is not None:
-            again = cvc5_check.run(text, cvc5.get("rlimit_per") or cvc5_check.RLIMIT)
-            if again["verdict"] != cvc5["verdict"]:
-                found.append(f"cvc5 now answers {again['verdict']}, "
-                             f"the record says {cvc5['verdict']}")
+    found += _formulation_problems(lemma, record, directory)
+    if use_cvc5:
+        found += _cvc5_rerun_problems(lemma, record, directory, cvc5_unknown)
+    cvc5 = record.get("cvc5") or {}
     if lemma.cvc5 == "required" and cvc5.get("verdict") != lemma.expected:
         found.append(f"cvc5 verdict {cvc5.get('verdict')!r} recorded, expected {lemma.expected}")
+    return found
+
+
+def _formulation_problems(lemma: Lemma, record: dict[str, Any], directory: Path) -> list[str]:
+    """The cvc5 formulation: present iff the lemma has one, hashed, regenerated, same claim."""
+    cvc5 = record.get("cvc5") or {}
+    bound = record.get("bound")
+    if lemma.cvc5_form is None:
+        if cvc5.get("formulation") != "original" or cvc5.get("smt2") != f"{lemma.name}.smt2":
+            return ["the record names a cvc5 formulation the lemma does not have"]
+        return []
+    if cvc5.get("formulation") != lemma.cvc5_form.kind:
+        return [f"the record's cvc5 formulation is {cvc5.get('formulation')!r}, the lemma's "
+                f"is {lemma.cvc5_form.kind!r}"]
+    path = directory / f"{lemma.name}.cvc5.smt2"
+    if cvc5.get("smt2") != path.name or not path.is_file():
+        return [f"missing {path.name}, the lemma's cvc5 formulation"]
+    text = path.read_text(encoding="utf-8")
+    found = []
+    if runner.sha256(text) != cvc5.get("smt2_sha256"):
+        found.append(f"{path.name} does not hash to the record's cvc5 smt2_sha256")
+    if runner.cvc5_smt2_text(lemma, bound) != text:
+        found.append(f"regenerating {path.name} from the code gives other text")
+    with runner.fresh_context():
+        same = reformulate.problem(lemma.cvc5_form.kind, lemma.build(bound),
+                                   lemma.cvc5_form.build(bound))
+        verdict, _, _ = runner.decide(text, {}, record.get("timeout_seconds", 120), lemma.tactic)
+    if same:
+        found.append(f"{path.name}: {same}")
+    if not verdict == cvc5.get("z3_verdict") == lemma.expected:
+        found.append(f"z3 answers {verdict} on {path.name}, the record says "
+                     f"{cvc5.get('z3_verdict')}, expected {lemma.expected}")
+    return found
+
+
+def _cvc5_rerun_problems(lemma: Lemma, record: dict[str, Any], directory: Path,
+                         cvc5_unknown: bool) -> list[str]:
+    """cvc5 again on each file whose recorded verdict it can re-check (if installed)."""
+    from . import cvc5_check
+
+    cvc5 = record.get("cvc5") or {}
+    if cvc5_check.version() is None:
+        return []
+    files = [(cvc5.get("smt2"), cvc5.get("verdict"))]
+    if cvc5.get("formulation") != "original":
+        files.append((f"{lemma.name}.smt2", cvc5.get("original_verdict")))
+    found = []
+    for name, recorded in files:
+        if recorded not in ("sat", "unsat") and not (cvc5_unknown and recorded == "unknown"):
+            continue
+        path = directory / str(name)
+        if not path.is_file():
+            continue  # reported by the text checks
+        again = cvc5_check.run(path.read_text(encoding="utf-8"),
+                               cvc5.get("rlimit_per") or cvc5_check.RLIMIT)
+        if again["verdict"] != recorded:
+            found.append(f"cvc5 now answers {again['verdict']} on {name}, the record says "
+                         f"{recorded}")
     return found

@@ -28,8 +28,9 @@ from __future__ import annotations
 import z3
 from voxline.spec import TIES
 
-from .lemma import Lemma, Query
+from .lemma import Lemma, Query, Reformulation
 from .model import SPEC, division, spec_line
+from .reformulate import restricted
 
 GROUP_SYM = "1w central symmetry, world"
 GROUP_REV = "2w reversal, world"
@@ -181,6 +182,30 @@ WORLD = ("Stated in world coordinates: p_k, q_k any integers with |q_k - p_k| <=
          "every coordinate of every line (driving, minor, constant), any sign, any p_k.")
 
 
+#: a small search box for cvc5's counterexample to symmetry under floor and even
+#: (the smallest ones have n = 4 and n = 6): a model inside it is a model of the
+#: original query, which cvc5 does not find within its budget
+SEARCH_BOX = {"floor": 4, "even": 6}
+
+
+def symmetry_in_box(policy: str, bound: int | None) -> Query:
+    """:func:`symmetry` restricted to ``n <= N``, ``0 <= a <= N`` (N from :data:`SEARCH_BOX`)."""
+    query = symmetry(policy, bound)
+    size = SEARCH_BOX[policy]
+    n, a = z3.Int("n"), z3.Int("a")
+    return restricted(query, [n <= size, 0 <= a, a <= size])
+
+
+def _sym_form(policy: str) -> Reformulation | None:
+    if policy not in SEARCH_BOX:
+        return None
+    size = SEARCH_BOX[policy]
+    return Reformulation(
+        lambda bound: symmetry_in_box(policy, bound), "restricted",
+        f"the hypotheses n <= {size} and 0 <= a <= {size} are added: cvc5 finds no model "
+        "of the original within its budget, and finds one in this box")
+
+
 def _sym_lemma(policy: str) -> Lemma:
     holds = policy == "symmetric"
     said = (f"{policy} policy: V_k(i) + V_k(n-i) == p_k + q_k for every 0 <= i <= n with "
@@ -193,7 +218,7 @@ def _sym_lemma(policy: str) -> Lemma:
         "coordinate(a, b, i, n) + coordinate(a, b, n-i, n) = a + b",
         policy=policy, expected="unsat" if holds else "sat",
         build=lambda bound: symmetry(policy, bound), world=WORLD, ties_to=SPEC + CANDIDATE,
-        cvc5="required" if holds else "run",
+        cvc5="required", cvc5_form=_sym_form(policy),
     )
 
 
@@ -211,7 +236,7 @@ def _rev_lemma(forward: str, backward: str, expected: str = "unsat") -> Lemma:
         policy=forward if same else f"{backward} reversed = {forward}", expected=expected,
         build=lambda bound: reversal(forward, backward, bound), world=WORLD,
         ties_to=SPEC + "; the reverse walk's division equals the forward one (in the claim)",
-        cvc5="required" if expected == "unsat" else "run",
+        cvc5="required",
     )
 
 
@@ -224,7 +249,12 @@ def _shift_lemma(policy: str) -> Lemma:
         formula=f"forall n >= 1, |b - a| <= n, 0 <= i <= n, {by}: V(a+t, b+t) = V(a, b) + t",
         policy=policy, expected="unsat", build=lambda bound: translation(policy, bound),
         world=WORLD, ties_to=SPEC + CANDIDATE,
-        cvc5="run" if policy == "even" else "required",
+        cvc5="required",
+        cvc5_form=Reformulation(
+            lambda bound: translation(policy, bound), "relogic",
+            "the same query, declared in the logic ALL: under QF_NIA cvc5 1.4.2 runs out of "
+            "its budget on the parity of lower + 2w, which it proves at once under ALL",
+            logic="ALL") if policy == "even" else None,
     )
 
 
@@ -270,7 +300,11 @@ LEMMAS = (
         formula="forall n >= 1, |b - a| <= n, 0 <= i <= n, 2i != n: "
         "coordinate(a, b, i, n) + coordinate(a, b, n-i, n) = a + b",
         policy="symmetric", expected="unsat", build=symmetry_direct, world=WORLD,
-        ties_to=SPEC, cvc5="run",
+        ties_to=SPEC, cvc5="required",
+        cvc5_form=Reformulation(
+            lambda bound: symmetry("symmetric", bound), "candidate",
+            "world-symmetry's query: the mirror's division is the candidate mirror_division "
+            "of step i's, proved in the claim (cvc5 answers unknown with both divisions free)"),
     ),
     *(_sym_lemma(p) for p in OTHERS),
     *(_rev_lemma(p, p) for p in ("symmetric", "floor", "ceil", "even")),

@@ -4,7 +4,7 @@
 most take well under a second), checks that each committed ``.smt2`` hashes
 to its record and that regenerating it gives the same text, that its last
 assertion is the negated goal, that each ``unsat`` record's vacuity witness
-satisfies the hypotheses, and that cvc5 still proves the lemmas it must.
+satisfies the hypotheses. cvc5's verdicts are tests/test_proofs_cvc5.py's.
 """
 
 from __future__ import annotations
@@ -17,14 +17,13 @@ import pytest
 pytest.importorskip("z3", reason="the proofs need z3-solver (the proofs extra)")
 
 import z3  # noqa: E402
-from voxline.proofs import cvc5_check, registry, runner, verify  # noqa: E402
+from voxline.proofs import registry, runner, verify  # noqa: E402
 
 from voxline import spec  # noqa: E402
 
 ARTIFACTS = Path(registry.__file__).parent / "artifacts"
 NAMES = [lemma.name for lemma in registry.LEMMAS]
 GROUPS = ("0", "1w", "2w", "1", "2", "3", "4", "5a", "5b", "5c", "6")
-CVC5_REQUIRED = [lemma.name for lemma in registry.LEMMAS if lemma.cvc5 == "required"]
 
 
 def committed(name: str) -> dict:
@@ -63,22 +62,6 @@ def test_a_wrong_witness_is_caught():
     text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
     bad = dict(old["vacuity_witness"], n=0)  # the hypotheses need n >= 1
     assert not verify.witness_holds(text, bad)
-
-
-@pytest.mark.skipif(cvc5_check.version() is None, reason="cvc5 not installed (proofs extra)")
-@pytest.mark.parametrize("name", CVC5_REQUIRED)
-def test_cvc5_gives_the_expected_verdict_on_the_committed_file(name):
-    old = committed(name)
-    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
-    assert old["cvc5"]["verdict"] == old["expected"]
-    assert cvc5_check.run(text, old["cvc5"]["rlimit_per"])["verdict"] == old["expected"]
-
-
-def test_the_group_1_and_2_world_lemmas_are_required_of_cvc5():
-    for name in ("divmod-unique", "world-symmetry", "world-middle", "world-reversal-symmetric",
-                 "world-reversal-floor", "world-reversal-ceil", "world-reversal-even",
-                 "world-reversal-start-is-end"):
-        assert registry.BY_NAME[name].cvc5 == "required"
 
 
 def test_regenerating_twice_in_one_process_gives_the_same_text():

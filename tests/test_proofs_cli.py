@@ -16,7 +16,8 @@ from voxline.cli import main  # noqa: E402
 
 
 def test_prove_prints_a_row_per_lemma_and_writes_both_files(tmp_path, capsys):
-    assert main(["prove", "symmetry", "paper-not-nearest", "--out", str(tmp_path)]) == 0
+    assert main(["prove", "symmetry", "paper-not-nearest", "--no-cvc5",
+                 "--out", str(tmp_path)]) == 0
     captured = capsys.readouterr()
     rows = captured.out.splitlines()
     assert rows[0].split() == ["lemma", "bound", "z3", "cvc5", "expected", "seconds"]
@@ -38,7 +39,7 @@ def test_bound_applies_to_every_lemma_run(tmp_path, capsys):
 
 
 def test_quick_runs_the_quick_subset(tmp_path, capsys):
-    assert main(["prove", "--quick", "--out", str(tmp_path)]) == 0
+    assert main(["prove", "--quick", "--no-cvc5", "--out", str(tmp_path)]) == 0
     rows = capsys.readouterr().out.splitlines()[1:-1]
     assert [r.split()[0] for r in rows] == list(registry.QUICK)
     assert sorted(p.stem for p in tmp_path.glob("*.json")) == sorted(registry.QUICK)
@@ -120,3 +121,21 @@ def test_verify_rechecks_committed_records_without_writing(tmp_path, capsys):
     smt2.write_text(smt2.read_text().replace("(>= i 0)", "(>= i 1)"))
     assert main(["prove", "world-middle", "--verify", str(tmp_path)]) == 1
     assert "smt2_sha256" in capsys.readouterr().out
+
+
+def test_verify_rechecks_a_cvc5_formulation_and_catches_a_changed_one(tmp_path, capsys):
+    assert main(["prove", "reversal-start-is-end", "--out", str(tmp_path)]) == 0
+    assert "reversal-start-is-end.cvc5.smt2" in {p.name for p in tmp_path.iterdir()}
+    assert main(["prove", "reversal-start-is-end", "--verify", str(tmp_path)]) == 0
+    capsys.readouterr()
+    form = tmp_path / "reversal-start-is-end.cvc5.smt2"
+    form.write_text(form.read_text().replace("(>= i 0)", "(>= i 1)"))
+    assert main(["prove", "reversal-start-is-end", "--verify", str(tmp_path)]) == 1
+    out = capsys.readouterr().out
+    assert "reversal-start-is-end.cvc5.smt2 does not hash" in out
+    assert "regenerating reversal-start-is-end.cvc5.smt2" in out
+
+
+def test_cvc5_unknown_needs_verify(capsys):
+    assert main(["prove", "symmetry", "--cvc5-unknown"]) == 2
+    assert "--cvc5-unknown goes with --verify" in capsys.readouterr().err

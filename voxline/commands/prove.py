@@ -2,10 +2,13 @@
 
 Each lemma is checked on the exact SMT-LIB2 text it writes; the run writes
 ``NAME.smt2`` and ``NAME.json`` (the record) per lemma into ``--out``
-(checked before any solving, each file written atomically). The lemmas marked
-for it are decided by cvc5 too when it is installed. ``--verify DIR`` writes
-nothing: it re-checks committed records (hashes, the text regenerated, both
-solvers' verdicts, the vacuity witnesses). Exit status 1 when a verdict
+(checked before any solving, each file written atomically), and
+``NAME.cvc5.smt2`` for a lemma with a cvc5 formulation. cvc5 decides every
+file too when it is installed (within a resource budget: ``unknown`` is
+recorded, and is a failure only for the lemmas that require cvc5).
+``--verify DIR`` writes nothing: it re-checks committed records (hashes, the
+text regenerated, both solvers' verdicts, the vacuity witnesses); cvc5 re-runs
+only where it decided, unless ``--cvc5-unknown``. Exit status 1 when a verdict
 differs from the expected one (``unknown`` included), 2 for bad input.
 """
 
@@ -47,6 +50,9 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "without writing: hashes, regenerated text, verdicts, witnesses")
     parser.add_argument("--no-cvc5", action="store_true",
                         help="decide with z3 only (cvc5 is used when installed)")
+    parser.add_argument("--cvc5-unknown", action="store_true",
+                        help="with --verify: re-run cvc5 on the files it recorded as unknown "
+                        "too (each costs its whole resource budget, seconds)")
 
 
 def _load() -> Any:
@@ -80,6 +86,8 @@ def select_lemmas(registry: Any, names: list[str], quick: bool) -> list[Any]:
 def _check_options(args: argparse.Namespace) -> None:
     if args.bound is not None and args.bound < 1:
         raise UsageError(f"--bound must be a positive integer, got {args.bound}")
+    if args.cvc5_unknown and args.verify is None:
+        raise UsageError("--cvc5-unknown goes with --verify")
     if args.timeout is not None and not (math.isfinite(args.timeout) and args.timeout > 0):
         raise UsageError("--timeout must be a positive, finite number of seconds, "
                          f"got {args.timeout}")
@@ -95,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
                   f"{lemma.expected:<6} {lemma.statement}")
         return 0
     if args.verify is not None:
-        return _verify(lemmas, Path(args.verify), not args.no_cvc5)
+        return _verify(lemmas, Path(args.verify), not args.no_cvc5, args.cvc5_unknown)
     out = writable_directory(args.out, option="--out")  # before any solving
     solvers = ("z3",) if args.no_cvc5 else ("z3", "cvc5")
     print(f"{'lemma':<30}{'bound':<12}{'z3':<9}{'cvc5':<9}{'expected':<10}{'seconds':>8}")
@@ -109,6 +117,8 @@ def run(args: argparse.Namespace) -> int:
         bad = _differs(record, lemma, "cvc5" in solvers)
         differ += bad
         mark = "  DIFFERS" if bad else ""
+        if not _reproducible(record):
+            mark += "  (cvc5 cut by a safety net, not its budget: not reproducible)"
         print(f"{lemma.name:<30}{record['bounds']:<12}{record['verdict']:<9}"
               f"{record['cvc5']['verdict']:<9}{lemma.expected:<10}{record['seconds']:>8.2f}"
               f"{mark}", flush=True)
@@ -119,14 +129,26 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _differs(record: dict[str, Any], lemma: Any, cvc5_asked: bool) -> bool:
-    """z3 disagrees, or cvc5 ran on a lemma it must decide and disagrees."""
-    cvc5 = record["cvc5"]["verdict"]
+    """z3 disagrees (on either formulation), or cvc5 must decide the lemma and does not.
+
+    cvc5 is required at the lemma's own bound (the committed artifact's); at
+    another ``--bound`` its verdict is recorded only.
+    """
+    entry = record["cvc5"]
     return (not record["agrees"]
-            or (cvc5_asked and lemma.cvc5 == "required"
-                and cvc5 not in ("not run", lemma.expected)))
+            or entry["z3_verdict"] not in (None, lemma.expected)
+            or (cvc5_asked and lemma.cvc5 == "required" and record["bound"] == lemma.bound
+                and entry["verdict"] not in ("not run", lemma.expected)))
 
 
-def _verify(lemmas: list[Any], directory: Path, use_cvc5: bool) -> int:
+def _reproducible(record: dict[str, Any]) -> bool:
+    """No cvc5 verdict of the record was cut by a safety net (CPU or wall clock)."""
+    entry = record["cvc5"]
+    return not any(str(entry[key] or "").startswith(("TIMEOUT", "CPULIMIT"))
+                   for key in ("reason", "original_reason"))
+
+
+def _verify(lemmas: list[Any], directory: Path, use_cvc5: bool, cvc5_unknown: bool) -> int:
     """Re-check the records in ``directory``; print one line per lemma; write nothing."""
     from voxline.proofs import verify
 
@@ -134,7 +156,7 @@ def _verify(lemmas: list[Any], directory: Path, use_cvc5: bool) -> int:
         raise UsageError(f"--verify: {directory} is not a directory")
     failures = 0
     for lemma in lemmas:
-        problems = verify.problems(lemma, directory, use_cvc5)
+        problems = verify.problems(lemma, directory, use_cvc5, cvc5_unknown)
         failures += bool(problems)
         print(f"{lemma.name:<30}" + ("ok" if not problems else "FAILED: " + "; ".join(problems)),
               flush=True)

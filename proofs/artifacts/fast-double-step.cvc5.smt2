@@ -1,0 +1,72 @@
+; voxline lemma fast-double-step (5b fast span step)
+; the cvc5 formulation (relogic) of fast-double-step.smt2: the same query, declared in the logic ALL: under QF_NIA cvc5 1.4.2 runs out of its budget on it
+; why it is the same claim: the original assertions unchanged; only the declared logic differs (ALL instead of QF_NIA), which changes cvc5's configuration, not the claim
+; claim: Rokne's double step: from S(y), fast.spans.double_step returns states satisfying S(y+1) and S(y+2) (every policy: the state does not depend on it)
+; formula: S(y): 2v*q <= (2y+1)u < 2v*q + 2v, rem = (2y+1)u - 2v*q  =>  S(y+1), S(y+2) for double_step(q, rem, increments)
+; bound: unbounded
+; world coordinates: pure.axis_row calls change_points(n, e, ties, s < 0, a % 2) per axis with 0 < e < n and repeats world values a + s*y over the runs: the frame argument of voxline.proofs.model (reflected = s < 0, p_odd = a odd).
+; ties to: code: voxline.fast.spans functions evaluated on z3 terms, against spec, through the frame: voxline.proofs.model.frame_y, proved equal to the spec's own functions (voxline.spec.line.numerator, rounded) by frame-is-spec-<policy>
+; goal (the last assertion is its negation): (let ((a!1 (ite (>= (+ rem (* 2 r)) (* 2 v)) (+ (+ q a) 1) (+ q a))) (a!2 (* (+ (* 2 (+ y 1)) 1) u)) (a!4 (ite (>= (+ rem (* 2 r)) (* 2 v)) (- (+ rem (* 2 r)) (* 2 v)) (+ rem (* 2 r)))) (a!6 (ite (>= (+ rem (* 2 r2)) (* 2 v)) (+ (+ q a2) 1) (+ q a2))) (a!7 (* (+ (* 2 (+ y 2)) 1) u)) (a!9 (ite (>= (+ rem (* 2 r2)) (* 2 v)) (- (+ rem (* 2 r2)) (* 2 v)) (+ rem (* 2 r2))))) (let ((a!3 (< a!2 (+ (* (* 2 v) a!1) (* 2 v)))) (a!5 (= a!4 (- a!2 (* (* 2 v) a!1)))) (a!8 (< a!7 (+ (* (* 2 v) a!6) (* 2 v)))) (a!10 (= a!9 (- a!7 (* (* 2 v) a!6))))) (and (<= (* (* 2 v) a!1) a!2) a!3 a!5 (<= (* (* 2 v) a!6) a!7) a!8 a!10)))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic ALL)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun u () Int)
+(declare-fun v () Int)
+(declare-fun y () Int)
+(declare-fun q () Int)
+(declare-fun rem () Int)
+(declare-fun r () Int)
+(declare-fun a () Int)
+(declare-fun r2 () Int)
+(declare-fun a2 () Int)
+(assert
+ (>= u 1))
+(assert
+ (>= v 0))
+(assert
+ (<= v u))
+(assert
+ (>= v 1))
+(assert
+ (<= v (- u 1)))
+(assert
+ (>= y 0))
+(assert
+ (<= y (- v 1)))
+(assert
+ (let (($x33 (= rem (- (* (+ (* 2 y) 1) u) (* (* 2 v) q)))))
+ (let ((?x26 (* (+ (* 2 y) 1) u)))
+ (and (<= (* (* 2 v) q) ?x26) (< ?x26 (+ (* (* 2 v) q) (* 2 v))) $x33))))
+(assert
+ (= u (+ (* v a) r)))
+(assert
+ (>= r 0))
+(assert
+ (< r v))
+(assert
+ (let ((?x44 (* 2 u)))
+ (= ?x44 (+ (* v a2) r2))))
+(assert
+ (>= r2 0))
+(assert
+ (< r2 v))
+(assert
+ (let ((?x61 (+ q a2)))
+(let ((?x27 (* 2 v)))
+(let ((?x51 (* 2 r2)))
+(let ((?x59 (+ rem ?x51)))
+(let (($x60 (>= ?x59 ?x27)))
+(let ((?x81 (* ?x27 (ite $x60 (+ ?x61 1) ?x61))))
+(let ((?x80 (* (+ (* 2 (+ y 2)) 1) u)))
+(let (($x87 (and (<= ?x81 ?x80) (< ?x80 (+ ?x81 ?x27)) (= (ite $x60 (- ?x59 ?x27) ?x59) (- ?x80 ?x81)))))
+(let ((?x54 (+ q a)))
+(let ((?x50 (* 2 r)))
+(let ((?x52 (+ rem ?x50)))
+(let (($x53 (>= ?x52 ?x27)))
+(let ((?x70 (* ?x27 (ite $x53 (+ ?x54 1) ?x54))))
+(let ((?x69 (* (+ (* 2 (+ y 1)) 1) u)))
+(let (($x76 (and (<= ?x70 ?x69) (< ?x69 (+ ?x70 ?x27)) (= (ite $x53 (- ?x52 ?x27) ?x52) (- ?x69 ?x70)))))
+(let (($x88 (and $x76 $x87)))
+(not $x88))))))))))))))))))
+(check-sat)

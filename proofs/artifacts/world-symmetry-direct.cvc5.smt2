@@ -1,0 +1,63 @@
+; voxline lemma world-symmetry-direct (1w central symmetry, world)
+; the cvc5 formulation (candidate) of world-symmetry-direct.smt2: world-symmetry's query: the mirror's division is the candidate mirror_division of step i's, proved in the claim (cvc5 answers unknown with both divisions free)
+; why it is the same claim: the original query with a division supplied as a candidate quotient whose definition is part of the claim; Euclidean division is unique (divmod-unique), so the candidate is the quotient the original query leaves free
+; claim: symmetric policy: V_k(i) + V_k(n-i) == p_k + q_k for 2i != n, with both divisions free (the same claim as world-symmetry, no candidate)
+; formula: forall n >= 1, |b - a| <= n, 0 <= i <= n, 2i != n: coordinate(a, b, i, n) + coordinate(a, b, n-i, n) = a + b
+; bound: unbounded
+; world coordinates: Stated in world coordinates: p_k, q_k any integers with |q_k - p_k| <= n, so every coordinate of every line (driving, minor, constant), any sign, any p_k.
+; ties to: spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) evaluated on z3 terms; divmod restated by its definition
+; goal (the last assertion is its negation): (let ((a!1 (= (+ (* a n) (* (- n i) (- b a))) (+ (* n lower_m) rem_m))) (a!2 (<= (ite (< (* 2 i) n) a b) lower_i)) (a!5 (ite (< (* 2 (- n i)) n) a b))) (let ((a!3 (ite (ite (= (* 2 i) n) true a!2) lower_i (+ lower_i 1))) (a!6 (ite (= (* 2 (- n i)) n) true (<= a!5 lower_m)))) (let ((a!4 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) (+ lower_i 1) a!3))) (a!7 (ite (< (* 2 rem_m) n) lower_m (ite (> (* 2 rem_m) n) (+ lower_m 1) (ite a!6 lower_m (+ lower_m 1)))))) (and a!1 (>= rem_m 0) (< rem_m n) (= (+ a!4 a!7) (+ a b))))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun n () Int)
+(declare-fun a () Int)
+(declare-fun b () Int)
+(declare-fun i () Int)
+(declare-fun rem_i () Int)
+(declare-fun lower_i () Int)
+(declare-fun lower_m () Int)
+(declare-fun rem_m () Int)
+(assert
+ (>= n 1))
+(assert
+ (let ((?x10 (- b a)))
+ (<= ?x10 n)))
+(assert
+ (<= (- a b) n))
+(assert
+ (>= i 0))
+(assert
+ (<= i n))
+(assert
+ (let ((?x34 (* 2 i)))
+ (and (distinct ?x34 n) true)))
+(assert
+ (= (+ (* a n) (* i (- b a))) (+ (* n lower_i) rem_i)))
+(assert
+ (>= rem_i 0))
+(assert
+ (< rem_i n))
+(assert
+ (let ((?x24 (+ a b)))
+ (let ((?x25 (- ?x24 lower_i)))
+ (let (($x21 (= rem_i 0)))
+ (= lower_m (ite $x21 ?x25 (- ?x25 1)))))))
+(assert
+ (= rem_m (ite (= rem_i 0) 0 (- n rem_i))))
+(assert
+ (let ((?x24 (+ a b)))
+(let ((?x55 (+ lower_m 1)))
+(let (($x53 (ite (= (* 2 (- n i)) n) true (<= (ite (< (* 2 (- n i)) n) a b) lower_m))))
+(let ((?x60 (ite (< (* 2 rem_m) n) lower_m (ite (> (* 2 rem_m) n) ?x55 (ite $x53 lower_m ?x55)))))
+(let ((?x41 (+ lower_i 1)))
+(let ((?x34 (* 2 i)))
+(let (($x37 (= ?x34 n)))
+(let ((?x42 (ite (ite $x37 true (<= (ite (< ?x34 n) a b) lower_i)) lower_i ?x41)))
+(let ((?x46 (ite (< (* 2 rem_i) n) lower_i (ite (> (* 2 rem_i) n) ?x41 ?x42))))
+(let (($x66 (>= rem_m 0)))
+(let (($x65 (= (+ (* a n) (* (- n i) (- b a))) (+ (* n lower_m) rem_m))))
+(let (($x70 (and $x65 $x66 (< rem_m n) (= (+ ?x46 ?x60) ?x24))))
+(not $x70))))))))))))))
+(check-sat)
