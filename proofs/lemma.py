@@ -115,6 +115,12 @@ class Lemma:
             raise ValueError(f"cvc5 must be 'run' or 'required', got {self.cvc5!r}")
         if self.expected not in ("unsat", "sat"):
             raise ValueError(f"expected must be 'unsat' or 'sat', got {self.expected!r}")
+        if self.cvc5_form is not None and self.cvc5_form.kind == "restricted" \
+                and self.expected != "sat":
+            # extra hypotheses narrow the search: sound for finding a counterexample,
+            # but an unsat on the narrowed query would be a bounded claim
+            raise ValueError(f"lemma {self.name}: a 'restricted' cvc5 form can only back a "
+                             f"refutation (expected 'sat'), got expected {self.expected!r}")
 
 
 def negate(claim: z3.BoolRef) -> z3.BoolRef:

@@ -10,6 +10,7 @@ listed in :data:`GAPS` (proofs/README.md says what was tried on each).
 from __future__ import annotations
 
 import copy
+import dataclasses
 import json
 from pathlib import Path
 
@@ -118,6 +119,16 @@ def test_a_restriction_must_keep_every_original_assertion():
         is None
     dropped = Query([n >= 1, n <= 4], a >= 0)
     assert reformulate.problem("restricted", query, dropped) is not None
+
+
+def test_a_restriction_cannot_back_a_proof():
+    """Extra hypotheses make an ``unsat`` a bounded claim: only refutations may use them."""
+    world = registry.BY_NAME["world-symmetry-floor"]
+    assert world.expected == "sat" and world.cvc5_form.kind == "restricted"
+    with pytest.raises(ValueError, match="only back a refutation"):
+        dataclasses.replace(world, expected="unsat")
+    assert all(lemma.expected == "sat" for lemma in registry.LEMMAS
+               if lemma.cvc5_form is not None and lemma.cvc5_form.kind == "restricted")
 
 
 @pytest.mark.skipif(cvc5_check.version() is None, reason="cvc5 not installed (proofs extra)")
