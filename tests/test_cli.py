@@ -137,3 +137,37 @@ def test_every_implementation_streams_what_it_computes(impl, capsys, monkeypatch
     assert main(["line", *map(str, p + q), "--impl", impl, "--format", "json"]) == 0
     assert json.loads(capsys.readouterr().out) == [
         list(v) for v in implementations.available()[impl].line(p, q)]
+
+
+#: A command interrupted inside a constructor whose __del__ needs an attribute the
+#: constructor sets last (as z3's Context does with `owner`); run as a real process,
+#: since pytest replaces the hook that prints "Exception ignored".
+_HALF_BUILT = """
+import sys
+from voxline import cli
+from voxline.commands import demo
+
+class HalfBuilt:
+    def __init__(self):
+        raise KeyboardInterrupt
+    def __del__(self):
+        if self.owner:
+            pass
+
+def run(args):
+    HalfBuilt()
+    return 0
+
+demo.run = run
+hook = sys.unraisablehook
+status = cli.main(["demo"])
+assert sys.unraisablehook is hook, "the quiet hook outlived the command"
+sys.exit(status)
+"""
+
+
+def test_a_signal_inside_a_constructor_still_ends_with_the_one_stop_line():
+    done = subprocess.run([sys.executable, "-c", _HALF_BUILT], check=False, capture_output=True,
+                          text=True, timeout=60)
+    assert done.returncode == 130, done.stderr
+    assert done.stderr.strip().splitlines() == ["voxline demo: interrupted"], done.stderr

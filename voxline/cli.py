@@ -72,7 +72,15 @@ def _fail(command: str, message: str) -> int:
     return 2
 
 
+def _ignore_unraisable(unraisable: object) -> None:
+    """Drop a destructor's error: after a stop signal, it is the signal's doing."""
+
+
 def _stopped(command: str, exc: KeyboardInterrupt | Terminated, stops: StopSignals) -> int:
+    # A signal landing inside a constructor leaves a half-built object whose __del__
+    # may fail (z3's Context without its `owner`) when the traceback is freed, after
+    # the stop message; Python would print that as "Exception ignored" below it.
+    sys.unraisablehook = _ignore_unraisable
     stops.ended()
     stops.ignore()
     signum = exc.signum if isinstance(exc, Terminated) else signal.SIGINT
@@ -123,7 +131,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_help()
             return 2
         stops.command = args.command
-        return _run(args, stops)
+        hook = sys.unraisablehook
+        try:
+            return _run(args, stops)
+        finally:
+            sys.unraisablehook = hook
 
 
 if __name__ == "__main__":
