@@ -41,6 +41,28 @@ def witness_holds(text: str, witness: dict[str, Any]) -> bool:
     return solver.check() == z3.sat
 
 
+def counterexample_holds(lemma: Lemma, bound: int | None, text: str,
+                         counterexample: dict[str, Any]) -> bool:
+    """Whether the recorded values of the shown terms extend to a model of ``text``.
+
+    ``text`` is the lemma's file (hypotheses and the negated claim), so ``True``
+    means the record's counterexample is a real one. z3's default solver for
+    nonlinear integer problems switches strategy on a timer, so on a loaded
+    machine a fresh run may find another counterexample; this check does not
+    depend on which one it finds.
+    """
+    with runner.fresh_context():
+        shown = lemma.build(bound).shown
+        if set(shown) != set(counterexample):
+            return False
+        solver = z3.Solver()
+        solver.from_string(text)
+        for label, term in shown.items():
+            value = counterexample[label]
+            solver.add(term == (z3.BoolVal(value) if isinstance(value, bool) else value))
+        return solver.check() == z3.sat
+
+
 def _text_problems(lemma: Lemma, record: dict[str, Any], text: str) -> list[str]:
     problems = []
     if runner.sha256(text) != record.get("smt2_sha256"):

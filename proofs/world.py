@@ -291,7 +291,13 @@ LEMMAS = (
         policy="symmetric", expected="unsat", build=voxel_3d,
         world="The voxel's coordinates are rounded on their own (spec.line.rounded_voxel); "
         "for any D the statement is the conjunction of D copies of world-symmetry.",
-        ties_to=SPEC + CANDIDATE, cvc5="run",
+        ties_to=SPEC + CANDIDATE, cvc5="required", cvc5_rlimit=1_000_000,
+        cvc5_form=Reformulation(
+            voxel_3d, "relogic",
+            "the same query, declared in the logic ALL, with 4x the default budget: under "
+            "QF_NIA cvc5 1.4.2 runs out of any budget tried on the three coordinates at "
+            "once, and under ALL it needs more than the default 250000 units",
+            logic="ALL"),
     ),
     Lemma(
         name="world-symmetry-direct", group=GROUP_SYM,

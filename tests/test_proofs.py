@@ -37,7 +37,20 @@ def test_lemma_reproduces_its_committed_verdict(name):
     record, _ = runner.check(lemma, old["bound"])
     assert old["verdict"] == old["expected"] == lemma.expected
     assert record["verdict"] == old["verdict"]
-    assert record["counterexample"] == old["counterexample"]
+    if old["counterexample"] is None:
+        assert record["counterexample"] is None
+    else:  # the recorded one is a real counterexample (a fresh run may find another)
+        text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+        assert verify.counterexample_holds(lemma, old["bound"], text, old["counterexample"])
+
+
+def test_a_wrong_counterexample_is_caught():
+    lemma = registry.BY_NAME["world-symmetry-start"]
+    old = committed(lemma.name)
+    text = (ARTIFACTS / old["smt2"]).read_text(encoding="utf-8")
+    assert verify.counterexample_holds(lemma, None, text, old["counterexample"])
+    wrong = dict(old["counterexample"], **{"V(i)": old["counterexample"]["V(i)"] + 1})
+    assert not verify.counterexample_holds(lemma, None, text, wrong)
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -26,7 +26,7 @@ ARTIFACTS = Path(registry.__file__).parent / "artifacts"
 #: the groups whose lemmas cvc5 must decide as z3 does (issue 12's acceptance)
 BOTH = ("1", "2", "1w", "2w")
 #: group 1-2 lemmas cvc5 does not decide yet (in proofs/README.md, with what was tried)
-GAPS = frozenset({"world-voxel-3d"})
+GAPS: frozenset[str] = frozenset()
 
 
 def committed(name: str) -> dict:

@@ -1,0 +1,137 @@
+; voxline lemma world-voxel-3d (1w central symmetry, world)
+; the cvc5 formulation (relogic) of world-voxel-3d.smt2: the same query, declared in the logic ALL, with 4x the default budget: under QF_NIA cvc5 1.4.2 runs out of any budget tried on the three coordinates at once, and under ALL it needs more than the default 250000 units
+; why it is the same claim: the original assertions unchanged; only the declared logic differs (ALL instead of QF_NIA), which changes cvc5's configuration, not the claim
+; claim: symmetric policy, D = 3: V(i) + V(n-i) == p + q for the whole voxel, n = max_k |q_k - p_k|, every 2i != n
+; formula: forall p, q in Z^3, n = max_k |q_k - p_k| >= 1, 0 <= i <= n, 2i != n: V(i) + V(n-i) = p + q
+; bound: unbounded
+; world coordinates: The voxel's coordinates are rounded on their own (spec.line.rounded_voxel); for any D the statement is the conjunction of D copies of world-symmetry.
+; ties to: spec: voxline.spec.line.numerator and rounded (with nearest and tie_goes_down) evaluated on z3 terms; divmod restated by its definition; the second division is a candidate proved correct in the claim (with divmod-unique)
+; goal (the last assertion is its negation): (let ((a!1 (= (+ (* p0 n) (* (- n i) (- q0 p0))) (+ (* n lower_m0) rem_m0))) (a!2 (<= (ite (< (* 2 i) n) p0 q0) lower_i0)) (a!5 (ite (< (* 2 (- n i)) n) p0 q0)) (a!8 (= (+ (* p1 n) (* (- n i) (- q1 p1))) (+ (* n lower_m1) rem_m1))) (a!9 (<= (ite (< (* 2 i) n) p1 q1) lower_i1)) (a!12 (ite (< (* 2 (- n i)) n) p1 q1)) (a!15 (= (+ (* p2 n) (* (- n i) (- q2 p2))) (+ (* n lower_m2) rem_m2))) (a!16 (<= (ite (< (* 2 i) n) p2 q2) lower_i2)) (a!19 (ite (< (* 2 (- n i)) n) p2 q2))) (let ((a!3 (ite (ite (= (* 2 i) n) true a!2) lower_i0 (+ lower_i0 1))) (a!6 (ite (= (* 2 (- n i)) n) true (<= a!5 lower_m0))) (a!10 (ite (ite (= (* 2 i) n) true a!9) lower_i1 (+ lower_i1 1))) (a!13 (ite (= (* 2 (- n i)) n) true (<= a!12 lower_m1))) (a!17 (ite (ite (= (* 2 i) n) true a!16) lower_i2 (+ lower_i2 1))) (a!20 (ite (= (* 2 (- n i)) n) true (<= a!19 lower_m2)))) (let ((a!4 (ite (< (* 2 rem_i0) n) lower_i0 (ite (> (* 2 rem_i0) n) (+ lower_i0 1) a!3))) (a!7 (ite (< (* 2 rem_m0) n) lower_m0 (ite (> (* 2 rem_m0) n) (+ lower_m0 1) (ite a!6 lower_m0 (+ lower_m0 1))))) (a!11 (ite (< (* 2 rem_i1) n) lower_i1 (ite (> (* 2 rem_i1) n) (+ lower_i1 1) a!10))) (a!14 (ite (< (* 2 rem_m1) n) lower_m1 (ite (> (* 2 rem_m1) n) (+ lower_m1 1) (ite a!13 lower_m1 (+ lower_m1 1))))) (a!18 (ite (< (* 2 rem_i2) n) lower_i2 (ite (> (* 2 rem_i2) n) (+ lower_i2 1) a!17))) (a!21 (ite (< (* 2 rem_m2) n) lower_m2 (ite (> (* 2 rem_m2) n) (+ lower_m2 1) (ite a!20 lower_m2 (+ lower_m2 1)))))) (and a!1 (>= rem_m0 0) (< rem_m0 n) (= (+ a!4 a!7) (+ p0 q0)) a!8 (>= rem_m1 0) (< rem_m1 n) (= (+ a!11 a!14) (+ p1 q1)) a!15 (>= rem_m2 0) (< rem_m2 n) (= (+ a!18 a!21) (+ p2 q2))))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic ALL)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun n () Int)
+(declare-fun i () Int)
+(declare-fun p0 () Int)
+(declare-fun q0 () Int)
+(declare-fun rem_i0 () Int)
+(declare-fun lower_i0 () Int)
+(declare-fun lower_m0 () Int)
+(declare-fun rem_m0 () Int)
+(declare-fun p1 () Int)
+(declare-fun q1 () Int)
+(declare-fun rem_i1 () Int)
+(declare-fun lower_i1 () Int)
+(declare-fun lower_m1 () Int)
+(declare-fun rem_m1 () Int)
+(declare-fun p2 () Int)
+(declare-fun q2 () Int)
+(declare-fun rem_i2 () Int)
+(declare-fun lower_i2 () Int)
+(declare-fun lower_m2 () Int)
+(declare-fun rem_m2 () Int)
+(assert
+ (>= n 1))
+(assert
+ (>= i 0))
+(assert
+ (<= i n))
+(assert
+ (let ((?x13 (* 2 i)))
+ (and (distinct ?x13 n) true)))
+(assert
+ (let ((?x18 (- q0 p0)))
+ (<= ?x18 n)))
+(assert
+ (let ((?x66 (- p0 q0)))
+ (<= ?x66 n)))
+(assert
+ (= (+ (* p0 n) (* i (- q0 p0))) (+ (* n lower_i0) rem_i0)))
+(assert
+ (>= rem_i0 0))
+(assert
+ (< rem_i0 n))
+(assert
+ (let ((?x31 (+ p0 q0)))
+ (let ((?x32 (- ?x31 lower_i0)))
+ (let (($x28 (= rem_i0 0)))
+ (= lower_m0 (ite $x28 ?x32 (- ?x32 1)))))))
+(assert
+ (= rem_m0 (ite (= rem_i0 0) 0 (- n rem_i0))))
+(assert
+ (let ((?x83 (- q1 p1)))
+ (<= ?x83 n)))
+(assert
+ (let ((?x125 (- p1 q1)))
+ (<= ?x125 n)))
+(assert
+ (= (+ (* p1 n) (* i (- q1 p1))) (+ (* n lower_i1) rem_i1)))
+(assert
+ (>= rem_i1 0))
+(assert
+ (< rem_i1 n))
+(assert
+ (let ((?x96 (+ p1 q1)))
+ (let ((?x97 (- ?x96 lower_i1)))
+ (let (($x93 (= rem_i1 0)))
+ (= lower_m1 (ite $x93 ?x97 (- ?x97 1)))))))
+(assert
+ (= rem_m1 (ite (= rem_i1 0) 0 (- n rem_i1))))
+(assert
+ (let ((?x142 (- q2 p2)))
+ (<= ?x142 n)))
+(assert
+ (let ((?x184 (- p2 q2)))
+ (<= ?x184 n)))
+(assert
+ (= (+ (* p2 n) (* i (- q2 p2))) (+ (* n lower_i2) rem_i2)))
+(assert
+ (>= rem_i2 0))
+(assert
+ (< rem_i2 n))
+(assert
+ (let ((?x155 (+ p2 q2)))
+ (let ((?x156 (- ?x155 lower_i2)))
+ (let (($x152 (= rem_i2 0)))
+ (= lower_m2 (ite $x152 ?x156 (- ?x156 1)))))))
+(assert
+ (= rem_m2 (ite (= rem_i2 0) 0 (- n rem_i2))))
+(assert
+ (or (or (= (- q0 p0) n) (= (- p0 q0) n)) (or (= (- q1 p1) n) (= (- p1 q1) n)) (or (= (- q2 p2) n) (= (- p2 q2) n))))
+(assert
+ (let ((?x155 (+ p2 q2)))
+(let ((?x177 (+ lower_m2 1)))
+(let ((?x51 (- n i)))
+(let ((?x52 (* 2 ?x51)))
+(let (($x55 (= ?x52 n)))
+(let ((?x178 (ite (ite $x55 true (<= (ite (< ?x52 n) p2 q2) lower_m2)) lower_m2 ?x177)))
+(let ((?x182 (ite (< (* 2 rem_m2) n) lower_m2 (ite (> (* 2 rem_m2) n) ?x177 ?x178))))
+(let ((?x167 (+ lower_i2 1)))
+(let ((?x13 (* 2 i)))
+(let (($x41 (= ?x13 n)))
+(let ((?x168 (ite (ite $x41 true (<= (ite (< ?x13 n) p2 q2) lower_i2)) lower_i2 ?x167)))
+(let ((?x172 (ite (< (* 2 rem_i2) n) lower_i2 (ite (> (* 2 rem_i2) n) ?x167 ?x168))))
+(let (($x194 (>= rem_m2 0)))
+(let (($x193 (= (+ (* p2 n) (* ?x51 (- q2 p2))) (+ (* n lower_m2) rem_m2))))
+(let ((?x96 (+ p1 q1)))
+(let ((?x118 (+ lower_m1 1)))
+(let ((?x119 (ite (ite $x55 true (<= (ite (< ?x52 n) p1 q1) lower_m1)) lower_m1 ?x118)))
+(let ((?x123 (ite (< (* 2 rem_m1) n) lower_m1 (ite (> (* 2 rem_m1) n) ?x118 ?x119))))
+(let ((?x108 (+ lower_i1 1)))
+(let ((?x109 (ite (ite $x41 true (<= (ite (< ?x13 n) p1 q1) lower_i1)) lower_i1 ?x108)))
+(let ((?x113 (ite (< (* 2 rem_i1) n) lower_i1 (ite (> (* 2 rem_i1) n) ?x108 ?x109))))
+(let (($x135 (>= rem_m1 0)))
+(let (($x134 (= (+ (* p1 n) (* ?x51 (- q1 p1))) (+ (* n lower_m1) rem_m1))))
+(let ((?x31 (+ p0 q0)))
+(let ((?x59 (+ lower_m0 1)))
+(let ((?x60 (ite (ite $x55 true (<= (ite (< ?x52 n) p0 q0) lower_m0)) lower_m0 ?x59)))
+(let ((?x64 (ite (< (* 2 rem_m0) n) lower_m0 (ite (> (* 2 rem_m0) n) ?x59 ?x60))))
+(let ((?x45 (+ lower_i0 1)))
+(let ((?x46 (ite (ite $x41 true (<= (ite (< ?x13 n) p0 q0) lower_i0)) lower_i0 ?x45)))
+(let ((?x50 (ite (< (* 2 rem_i0) n) lower_i0 (ite (> (* 2 rem_i0) n) ?x45 ?x46))))
+(let (($x76 (>= rem_m0 0)))
+(let (($x75 (= (+ (* p0 n) (* ?x51 (- q0 p0))) (+ (* n lower_m0) rem_m0))))
+(let (($x199 (and $x75 $x76 (< rem_m0 n) (= (+ ?x50 ?x64) ?x31) $x134 $x135 (< rem_m1 n) (= (+ ?x113 ?x123) ?x96) $x193 $x194 (< rem_m2 n) (= (+ ?x172 ?x182) ?x155))))
+(not $x199)))))))))))))))))))))))))))))))))))
+(check-sat)
