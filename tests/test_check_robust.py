@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -21,6 +20,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.clib import shared_library
 from voxline.cli import main
 from voxline.conformance import process
 
@@ -180,14 +180,7 @@ int64_t overruns(const int64_t p[3], const int64_t q[3], int64_t *out, int64_t c
 
 @pytest.fixture(scope="module")
 def bad_lib(tmp_path_factory):
-    cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.skip("no C compiler on this machine")
-    folder = tmp_path_factory.mktemp("badlib")
-    (folder / "bad.c").write_text(BAD_LIBS)
-    subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(folder / "bad.so"),
-                    str(folder / "bad.c")], check=True)
-    return folder / "bad.so"
+    return shared_library(tmp_path_factory, "bad", BAD_LIBS)
 
 
 def test_a_crashing_shared_library_does_not_crash_the_checker(bad_lib, tmp_path, capsys):

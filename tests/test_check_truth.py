@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.clib import shared_library
 from voxline import spec
 from voxline.cli import main
 from voxline.conformance import floattrap, policies, ties
@@ -259,14 +260,7 @@ int64_t empty(const int64_t p[2], const int64_t q[2], int64_t *out, int64_t capa
 
 @pytest.fixture(scope="module")
 def lib2d(tmp_path_factory):
-    cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.skip("no C compiler on this machine")
-    folder = tmp_path_factory.mktemp("lib2d")
-    (folder / "line2.c").write_text(LIB2D)
-    subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(folder / "line2.so"),
-                    str(folder / "line2.c")], check=True)
-    return folder / "line2.so"
+    return shared_library(tmp_path_factory, "line2", LIB2D)
 
 
 def test_lib_targets_work_in_2d(lib2d, tmp_path, capsys):
