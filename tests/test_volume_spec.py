@@ -1,4 +1,5 @@
-"""``spec.volume``: the readings of a volume along a line, judged from ``spec.line`` itself.
+"""``spec.volume``: the readings of a volume along a line, judged from ``spec.line`` itself
+(and from ``spec.walk``, ``spec.supercover`` for those families).
 
 The oracle here is the definition written out by filtering every voxel of
 ``spec.iter_line`` (the definition of the clipped line), so ``spec.volume``'s
@@ -17,8 +18,12 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 from voxline.spec import volume
 from voxline.spec.box import inside
+from voxline.spec.corners import CORNERS
 from voxline.spec.line import iter_line
+from voxline.spec.supercover import supercover
+from voxline.spec.walk import walk
 
+from tests.conftest import fewer_examples
 from tests.strategies import policies
 
 
@@ -118,10 +123,56 @@ def test_a_ray_from_far_outside_costs_its_kept_steps():
     assert volume.project(vol, p, q) == 1
 
 
-@pytest.mark.parametrize("family", ["walk", "supercover", "Line", None])
-def test_only_the_line_family_is_accepted_for_now(family):
-    with pytest.raises(ValueError, match="family must be one of 'line'"):
+@pytest.mark.parametrize("family", ["Line", "walks", None])
+def test_an_unknown_family_is_named(family):
+    with pytest.raises(ValueError, match="family must be one of 'line', 'walk', 'supercover'"):
         volume.first_hit([[1]], (0, 0), (0, 0), family=family)
+
+
+@pytest.mark.parametrize(("kwargs", "words"), [({"corners": "xy"}, "corners must be one of"),
+                                               ({"ties": "up"}, "ties must be one of")])
+def test_every_policy_is_checked_whatever_the_family(kwargs, words):
+    for family in ("line", "walk", "supercover"):
+        with pytest.raises(ValueError, match=words):
+            volume.project([[1]], (0, 0), (0, 0), family=family, **kwargs)
+
+
+def family_kept(family, p, q, shape, corners, endpoint=True):
+    """The definition for the traversal families: ``(i, V(i))`` of the whole sequence
+    (``spec.walk`` / ``spec.supercover`` as lists) with ``V(i)`` inside the volume."""
+    region = ((0,) * len(p), shape)
+    full = walk(p, q, corners=corners) if family == "walk" else supercover(p, q)
+    if not endpoint:
+        full = full[:-1]
+    return [(i, v) for i, v in enumerate(full) if inside(v, region)]
+
+
+families = st.sampled_from(["walk", "supercover"])
+
+
+@fewer_examples(0.5)
+@given(scenes(), families, st.sampled_from(CORNERS), st.booleans(),
+       st.sampled_from([None, 0, 6.5]))
+def test_the_traversal_families_read_their_kept_voxels(scene, family, corners, endpoint,
+                                                       threshold):
+    vol, shape, p, q = scene
+    kept_steps = family_kept(family, p, q, shape, corners, endpoint)
+    args = {"family": family, "corners": corners}
+    assert volume.values_along(vol, p, q, endpoint=endpoint, **args) == [
+        at(vol, v) for _, v in kept_steps]
+    assert volume.project(vol, p, q, endpoint=endpoint, weight=3, **args) == 3 * sum(
+        at(vol, v) for _, v in kept_steps)
+    hits = [(i, v) for i, v in kept_steps
+            if (at(vol, v) != 0 if threshold is None else at(vol, v) > threshold)]
+    assert volume.first_hit(vol, p, q, endpoint=endpoint, threshold=threshold, **args) == (
+        hits[0] if hits else (-1, None))
+    everything = family_kept(family, p, q, shape, corners)
+    last = len(walk(p, q, corners=corners) if family == "walk" else supercover(p, q)) - 1
+    for ends in (False, True):
+        between = [v for i, v in everything if ends or 0 < i < last]
+        assert volume.visible(vol, p, q, include_ends=ends, threshold=threshold, **args) is all(
+            not (at(vol, v) != 0 if threshold is None else at(vol, v) > threshold)
+            for v in between)
 
 
 def test_a_volume_of_the_wrong_dimension_is_named():
