@@ -130,6 +130,7 @@ setup(
             extra_link_args=THREAD_FLAGS,
         ),
         Extension("voxline.fast._volume", sources=["fast/_volume.c"],  # fast/volume.py
+                  depends=["fast/_raster.c", "fast/_walk.c"],  # it includes their cores
                   extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS, extra_link_args=THREAD_FLAGS),
     ],
     cmdclass={"build_ext": OptionalBuildExt},

@@ -175,6 +175,9 @@ static void fill_axes(Axis *axes, int dim, int64_t count, int64_t h0, int policy
     }
 }
 
+/* fast/_volume.c includes this file up to here for the DDA and clip above (one copy). */
+#ifndef VOXLINE_LINE_DDA_ONLY
+
 /* ------------------------------------------------------------ buffers */
 
 /* *res = a * b * c when every factor is >= 0 and the product fits Py_ssize_t; else 0 and
@@ -645,3 +648,4 @@ PyMODINIT_FUNC PyInit__raster(void)
 {
     return PyModule_Create(&module);
 }
+#endif /* VOXLINE_LINE_DDA_ONLY */

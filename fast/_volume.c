@@ -1,24 +1,28 @@
 /*
  * voxline.fast._volume: a volume read along lines (first hit, visibility, sums, values),
- * in plain C99, threads over rays, the GIL released.
+ * in plain C99 (plus the compiler's 128-bit integers), threads over rays, the GIL released.
  *
  * One idea: a line family is a generator of byte offsets into the volume, block by
  * block, and each reading (first_hit, project, gather) is a consumer of those blocks.
- * The family "line" (voxline.spec.line clipped to the volume) is the generator below;
- * another family is one more start/next pair behind the same Gen interface.
+ * The generators are the families' own stepping code, included from the files that
+ * define it (one copy of each):
  *
- * The line's DDA (the same arithmetic as fast/_raster.c, restated here so this module
- * stands alone): on axis k, with e = |q_k - p_k| and s the direction, the spec's value
- * at step i is the nearest integer to i*e/n in the frame, floor(N/2n) with
- * N = 2ie + n, except at a tie (N mod 2n == 0), where the policy picks that value or
- * the one below. The state is w = p_k + s*floor(N/2n) and r = N mod 2n; a step adds
- * 2e to r with one carry. The kept steps of the line in the volume [0, shape) are an
- * interval (voxline.spec.clip), found in O(D) from the crossings of each face.
+ * - "line" (voxline.spec.line clipped to the volume): fast/_raster.c's DDA and O(D) clip
+ *   (its state w, r per axis; see there), started at the first kept step;
+ * - "walk" (voxline.spec.walk) and "supercover" (voxline.spec.supercover), D = 2, 3:
+ *   fast/_walk.c's exact integer Amanatides-Woo, its O(D^2) clip (kept), walk_range
+ *   writing byte offsets (its rasterize's output) and supercover_range, run on windows
+ *   of the walk's indices so that first_hit can stop early.
  *
- * Range: coordinates |c| < 2**30 (checked; fast/volume.py takes the others in exact
- * Python integers), so n, e < 2**31 and every product below is < 2**63. Offsets are
- * sums of v_k * stride_k with 0 <= v_k < shape_k: inside the caller's buffer.
- * Inputs are copied before the GIL is released; the volume is only read.
+ * The index first_hit reports is the step of the family's full sequence: the line's step
+ * i; the walk's index (the number of moves made, sum_k |v_k - p_k|); the supercover's
+ * position (sc_index: in closed form from the voxel, counting the corners before it).
+ *
+ * Range: line coordinates |c| < 2**30, walk and supercover |c| < 2**59 (checked;
+ * fast/volume.py takes the others in exact Python integers), so every product below
+ * fits its type (int64 for the line, __int128 for the walk's times). Offsets are sums
+ * of v_k * stride_k with 0 <= v_k < shape_k: inside the caller's buffer. Inputs are
+ * copied before the GIL is released; the volume is only read.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -28,148 +32,79 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NPOLICIES };
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+/* The line's Axis, tie_up, axis_next, axis_at, first_reaching, clip_line, coords_ok. */
+#define VOXLINE_LINE_DDA_ONLY
+#include "_raster.c"
+/* The walk's Seg, seg_init, kept, walk_range, supercover_range, segment_length, ...; its
+ * first_reaching (the walk's own) renamed past the line's, its NPOLICIES (7) dropped. */
+#define VOXLINE_WALK_CORE_ONLY
+#define first_reaching walk_first_reaching
+#include "_walk.c"
+#undef first_reaching
+#undef NPOLICIES
+#undef CHUNK
+#pragma GCC diagnostic pop
 
-#define COORD_LIMIT ((int64_t)1 << 30)
-#define BOX_LIMIT ((int64_t)1 << 31)
-#define MAX_DIM 32
-#define MAX_THREADS 256
+/* The corner policies of the walk: fast/_walk.c's PERMS (0 symmetric, then axis orders). */
+#define NCORNERS ((int)(sizeof PERMS / sizeof PERMS[0]))
+/* Walk and supercover coordinates: |c| < WALK_LIMIT (fast/walks.py's C_LIMIT). */
+#define WALK_LIMIT ((int64_t)1 << 59)
+/* Box faces for the walk's clip (fast/_walk.c's Box: clamped to +-2**62). */
+#define WALK_BOX ((int64_t)1 << 62)
+#define MAX_THREADS_VOLUME MAX_THREADS
 /* The most steps generated per block. first_hit asks for FIRST_BLOCK steps, then twice
  * as many each block up to BLOCK, so a ray that hits early generates few steps past its
- * hit, and one that runs long pays for the block loop rarely. */
+ * hit, and one that runs long pays for the block loop rarely. A supercover block of
+ * BLOCK walk moves holds at most 1 + 7 * BLOCK / 3 voxels (7 per corner of 3 moves). */
 #define BLOCK 64
 #define FIRST_BLOCK 4
+#define BUFFER (3 * BLOCK + 8)
 /* Rays a thread takes at a time (thread t takes chunks t, t + T, t + 2T, ...). */
-#define CHUNK 512
+#define RAY_CHUNK 512
 
-/* ------------------------------------------------------------ the line's DDA */
+_Static_assert(sizeof(Py_ssize_t) == sizeof(int64_t), "offsets are 64-bit");
 
-typedef struct {
-    int64_t w, r, two_e, two_n, s;
-} Axis;
-
-/* Whether a tie (r == 0) goes to the upper candidate w (spec/line.py's table); h = 2i - n. */
-static inline int tie_up(int policy, int64_t w, int64_t s, int64_t h)
-{
-    switch (policy) {
-    case SYMMETRIC: return h > 0 ? 1 : (h < 0 ? 0 : s < 0);
-    case START: return 0;
-    case END: return 1;
-    case FLOOR: return s < 0;
-    case CEIL: return s > 0;
-    default: return w % 2 == 0; /* EVEN */
-    }
-}
-
-/* The axis's value at the current step (h = 2i - n). */
-static inline int64_t axis_value(const Axis *a, int policy, int64_t h)
-{
-    return (a->r == 0 && !tie_up(policy, a->w, a->s, h)) ? a->w - a->s : a->w;
-}
-
-static inline void axis_step(Axis *a)
-{
-    a->r += a->two_e;
-    int64_t carry = a->r >= a->two_n;
-    a->r -= carry * a->two_n;
-    a->w += carry * a->s;
-}
-
-/* The state of one axis at step i0 (0 <= i0 <= n). */
-static void axis_at(Axis *a, int64_t p, int64_t q, int64_t n, int64_t i0)
-{
-    int64_t e = q >= p ? q - p : p - q;
-    a->s = q >= p ? 1 : -1;
-    if (n == 0) { /* one voxel: r never reaches 0 or 2n */
-        *a = (Axis){p, 1, 0, 2, a->s};
-        return;
-    }
-    uint64_t num = 2 * (uint64_t)i0 * (uint64_t)e + (uint64_t)n, two_n = 2 * (uint64_t)n;
-    a->w = p + a->s * (int64_t)(num / two_n);
-    a->r = (int64_t)(num % two_n);
-    a->two_e = 2 * e;
-    a->two_n = (int64_t)two_n;
-}
-
-/* The first step in 0..n + 1 whose frame value is >= u (the crossing (2u - 1) n / 2e). */
-static int64_t first_reaching(int64_t u, int64_t e, int64_t n, int64_t p, int64_t s, int policy)
-{
-    if (u <= 0)
-        return 0;
-    if (u > e)
-        return n + 1;
-    uint64_t num = (uint64_t)(2 * u - 1) * (uint64_t)n, two_e = 2 * (uint64_t)e;
-    int64_t b = (int64_t)(num / two_e);
-    if (num % two_e != 0)
-        return b + 1;
-    return tie_up(policy, p + s * u, s, 2 * b - n) ? b : b + 1; /* a tie at step b */
-}
-
-static int64_t chebyshev(const int64_t *p, const int64_t *q, int dim)
-{
-    int64_t n = 0;
-    for (int k = 0; k < dim; k++) {
-        int64_t e = q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k];
-        n = e > n ? e : n;
-    }
-    return n;
-}
-
-/* The kept steps [*first, *first + count) of p..q inside [0, shape), within the step
- * window [skip_first, n - skip_last]. Returns count; *n_out = n. */
-static int64_t clip_line(const int64_t *p, const int64_t *q, int dim, const int64_t *shape,
-                         int policy, int skip_first, int skip_last, int64_t *first,
-                         int64_t *n_out)
-{
-    int64_t n = chebyshev(p, q, dim);
-    int64_t i0 = skip_first ? 1 : 0, i1 = skip_last ? n - 1 : n;
-    for (int k = 0; k < dim && i0 <= i1; k++) {
-        int64_t s = q[k] >= p[k] ? 1 : -1, e = s * (q[k] - p[k]);
-        int64_t hi = shape[k] < BOX_LIMIT ? shape[k] : BOX_LIMIT;
-        int64_t ylo = s > 0 ? -p[k] : p[k] - hi + 1; /* the frame's [ylo, yhi) */
-        int64_t yhi = s > 0 ? hi - p[k] : p[k] + 1;
-        if (n == 0) {
-            if (p[k] < 0 || p[k] >= hi)
-                i1 = -1;
-            continue;
-        }
-        int64_t f = first_reaching(ylo, e, n, p[k], s, policy);
-        int64_t l = first_reaching(yhi, e, n, p[k], s, policy) - 1;
-        i0 = f > i0 ? f : i0;
-        i1 = l < i1 ? l : i1;
-    }
-    *first = i0;
-    *n_out = n;
-    return i1 >= i0 ? i1 - i0 + 1 : 0;
-}
+enum { F_LINE, F_WALK, F_SUPERCOVER, NFAMILIES };
 
 /* ------------------------------------------------------------ generators */
 
-/* A family's walk through the volume: the next block of byte offsets, and the step of
- * the family's sequence (the index first_hit reports) of the block's first entry. */
+/* A family's walk through the volume: the next block of byte offsets, and what is needed
+ * to name the voxel and the index of an entry of the last block (gen_voxel). */
 typedef struct {
+    int family, dim, policy;
+    const Py_ssize_t *strides;
+    int64_t p[MAX_DIM];
+    /* the line */
     Axis axes[MAX_DIM];
-    const int64_t *strides;
     int64_t n, i, stop; /* next step i, one past the last kept step */
-    int dim, policy;
+    /* the walk and the supercover */
+    Seg seg;
+    Box box;
+    int64_t c[3], w, w1; /* counts at the next walk index w; the last index of the window */
+    int endpoint, first, ended, drop;
+    /* the last block: its start (counts, index), its end, and the entries it left out */
+    int64_t c0[3], w0, stop0, skipped;
 } Gen;
 
 /* Start the line p..q clipped to the volume; returns the kept count. */
-static int64_t line_start(Gen *g, const int64_t *p, const int64_t *q, int dim,
-                          const int64_t *shape, const int64_t *strides, int policy,
+static int64_t line_start(Gen *g, const int64_t *p, const int64_t *q, const int64_t *shape,
                           int skip_first, int skip_last)
 {
-    int64_t i0, n, count = clip_line(p, q, dim, shape, policy, skip_first, skip_last, &i0, &n);
-    g->dim = dim, g->policy = policy, g->strides = strides, g->n = n;
-    g->i = i0, g->stop = i0 + count;
-    for (int k = 0; k < dim && count > 0; k++)
+    int64_t lo[MAX_DIM] = {0}, i0, n;
+    int64_t count = clip_line(p, q, g->dim, lo, shape, g->policy, !skip_last, &i0, &n);
+    if (skip_first && i0 == 0 && count > 0)
+        i0 = 1, count -= 1;
+    g->n = n, g->i = i0, g->stop = i0 + count;
+    for (int k = 0; k < g->dim && count > 0; k++)
         axis_at(&g->axes[k], p[k], q[k], n, i0);
     return count;
 }
 
 /* Up to `want` (<= BLOCK) offsets into off; returns how many (0 at the end). Axis by
  * axis, so each axis's state stays in registers. */
-static int64_t line_next(Gen *g, int64_t *off, int64_t want)
+static int64_t line_next(Gen *g, Py_ssize_t *off, int64_t want)
 {
     int64_t len = g->stop - g->i < want ? g->stop - g->i : want;
     int64_t h0 = 2 * g->i - g->n;
@@ -177,26 +112,249 @@ static int64_t line_next(Gen *g, int64_t *off, int64_t want)
         off[j] = 0;
     for (int k = 0; k < g->dim; k++) {
         Axis a = g->axes[k];
-        int64_t stride = g->strides[k];
-        for (int64_t j = 0; j < len; j++) {
-            off[j] += axis_value(&a, g->policy, h0 + 2 * j) * stride;
-            axis_step(&a);
-        }
+        Py_ssize_t stride = g->strides[k];
+        for (int64_t j = 0; j < len; j++)
+            off[j] += axis_next(&a, g->policy, h0 + 2 * j) * stride;
         g->axes[k] = a;
     }
     g->i += len;
     return len;
 }
 
-/* The voxel at step i of the line p..q (coordinates into v). */
-static void line_voxel(const int64_t *p, const int64_t *q, int dim, int policy, int64_t n,
-                       int64_t i, int64_t *v)
+/* The walk (or the supercover) p..q in the volume: its segment and the box [0, shape). */
+static void seg_start(Gen *g, const int64_t *p, const int64_t *q, const int64_t *shape,
+                      int skip_last)
 {
-    for (int k = 0; k < dim; k++) {
-        Axis a;
-        axis_at(&a, p[k], q[k], n, i);
-        v[k] = axis_value(&a, policy, 2 * i - n);
+    seg_init(&g->seg, g->dim, g->policy, p, q); /* in range: |c| < WALK_LIMIT, checked */
+    g->box.on = 1;
+    for (int k = 0; k < 3; k++) {
+        g->box.lo[k] = 0;
+        g->box.hi[k] = k < g->dim ? (shape[k] < WALK_BOX ? shape[k] : WALK_BOX) : 1;
     }
+    g->endpoint = !skip_last;
+    g->first = 1;
+}
+
+static int64_t walk_start(Gen *g, const int64_t *p, const int64_t *q, const int64_t *shape,
+                          int skip_first, int skip_last)
+{
+    seg_start(g, p, q, shape, skip_last);
+    kept(&g->seg, &g->box, g->endpoint, &g->w, &g->w1, g->c);
+    int64_t count = g->w1 >= g->w ? g->w1 - g->w + 1 : 0;
+    g->ended = count == 0;
+    g->drop = skip_first && count > 0 && g->w == 0; /* the voxel p */
+    return count - g->drop;
+}
+
+/* The walk's voxels w .. w + want - 1 of the window as offsets. walk_range writes the
+ * voxels from the counts at its first index to its last, leaving the counts there: it
+ * is run one voxel further (unless at the window's end) so the next block starts with
+ * its own counts. */
+static int64_t walk_next(Gen *g, Py_ssize_t *off, int64_t want)
+{
+    int64_t last = g->w + want - 1 < g->w1 ? g->w + want - 1 : g->w1;
+    Rows rows = {0, {off, NULL, NULL}, g->strides};
+    memcpy(g->c0, g->c, sizeof g->c);
+    g->w0 = g->w, g->stop0 = last, g->skipped = 0;
+    walk_range(&g->seg, g->c, g->w, last < g->w1 ? last + 1 : last, &rows, 0);
+    g->ended = last == g->w1;
+    g->w = last + 1;
+    return last - g->w0 + 1;
+}
+
+static int64_t supercover_start(Gen *g, const int64_t *p, const int64_t *q,
+                                const int64_t *shape, int skip_first, int skip_last)
+{
+    seg_start(g, p, q, shape, skip_last);
+    int64_t count = segment_length(SUPERCOVER, &g->seg, &g->box, g->endpoint);
+    g->seg.policy = 1; /* the supercover is read off the walk "xyz" (supercover_clipped) */
+    Box grown = g->box;
+    for (int k = 0; k < g->dim; k++)
+        grown.lo[k] -= 1, grown.hi[k] += 1;
+    kept(&g->seg, &grown, 1, &g->w, &g->w1, g->c);
+    g->ended = count == 0;
+    int64_t v[3];
+    voxel_of(&g->seg, (int64_t[3]){0, 0, 0}, v);
+    g->drop = skip_first && count > 0 && inside(&g->box, g->dim, v) &&
+              (g->endpoint || g->seg.n > 0); /* p is kept, and first */
+    return count - g->drop;
+}
+
+/* The supercover's voxels of the walk window w .. w + want (supercover_range, which
+ * starts by the voxel at w: after the first block that voxel was the last block's
+ * last, and is left out). */
+static int64_t supercover_next(Gen *g, Py_ssize_t *off, int64_t want, Rows *rows)
+{
+    int64_t stop = g->w + want < g->w1 ? g->w + want : g->w1, v[3];
+    if (rows == NULL) { /* a new block (else: gen_voxel re-running the last one) */
+        memcpy(g->c0, g->c, sizeof g->c);
+        g->w0 = g->w, g->stop0 = stop;
+        voxel_of(&g->seg, g->c, v);
+        g->skipped = !g->first && inside(&g->box, g->dim, v) && (g->endpoint || g->w < g->seg.n);
+    }
+    Rows offsets = {0, {off, NULL, NULL}, g->strides};
+    Sink sink = {rows ? rows : &offsets, 0};
+    int64_t c[3];
+    memcpy(c, g->c0, sizeof c);
+    supercover_range(&sink, &g->seg, &g->box, g->endpoint, c, g->w0, g->stop0);
+    if (rows == NULL) {
+        int64_t w = c[0] + c[1] + c[2]; /* the walk "xyz"'s index: its moves */
+        memcpy(g->c, c, sizeof c);
+        g->ended = w >= g->w1 || w == g->w;
+        g->w = w, g->first = 0;
+        if (g->skipped)
+            memmove(off, off + 1, (size_t)(sink.at - 1) * sizeof *off);
+    }
+    return sink.at - g->skipped;
+}
+
+static int64_t gen_start(Gen *g, int family, const int64_t *p, const int64_t *q, int dim,
+                         const int64_t *shape, const Py_ssize_t *strides, int policy,
+                         int skip_first, int skip_last)
+{
+    g->family = family, g->dim = dim, g->policy = policy, g->strides = strides;
+    g->ended = 0, g->drop = 0;
+    memcpy(g->p, p, (size_t)dim * sizeof *p);
+    if (family == F_WALK)
+        return walk_start(g, p, q, shape, skip_first, skip_last);
+    if (family == F_SUPERCOVER)
+        return supercover_start(g, p, q, shape, skip_first, skip_last);
+    return line_start(g, p, q, shape, skip_first, skip_last);
+}
+
+/* The next block of up to `want` (<= BLOCK) steps' offsets (the supercover: the voxels of
+ * `want` walk moves, at most BUFFER); 0 at the end. */
+static int64_t gen_next(Gen *g, Py_ssize_t *off, int64_t want)
+{
+    if (g->family == F_LINE)
+        return line_next(g, off, want);
+    int64_t len = 0;
+    while (len == 0 && !g->ended) {
+        len = g->family == F_WALK ? walk_next(g, off, want) : supercover_next(g, off, want, NULL);
+        if (g->drop && len > 0) { /* skip_first: the voxel p, the first of the sequence */
+            memmove(off, off + 1, (size_t)(len - 1) * sizeof *off);
+            len -= 1, g->skipped += 1, g->drop = 0;
+        }
+    }
+    return len;
+}
+
+/* The number of crossings of a pair (or triple) of axes at one instant, at times up to
+ * num/den (strict: before it): the instants are m / 2G, m odd, G the gcd of the moves,
+ * when every a_k / G is odd (else the axes never cross together). */
+static int64_t gcd64(int64_t a, int64_t b)
+{
+    while (b != 0) {
+        int64_t t = a % b;
+        a = b, b = t;
+    }
+    return a;
+}
+
+static i128 together(const int64_t *a, const int *axes, int m, i128 num, i128 den, int strict)
+{
+    int64_t G = 0;
+    for (int r = 0; r < m; r++) {
+        if (a[axes[r]] == 0)
+            return 0;
+        G = gcd64(a[axes[r]], G);
+    }
+    for (int r = 0; r < m; r++)
+        if ((a[axes[r]] / G) % 2 == 0)
+            return 0;
+    i128 x = 2 * (i128)G * num - (strict ? 1 : 0); /* largest m with m*den <= x */
+    if (x < 0)
+        return 0;
+    i128 top = x / den;
+    return (top + 1) / 2;
+}
+
+/* E(t): the supercover's voxels beyond the walk's up to time t: one per instant where two
+ * axes cross together, four where three do, so the pairs' count plus the triples'. */
+static i128 extras(const Seg *g, i128 num, i128 den, int strict)
+{
+    static const int PAIRS[3][2] = {{0, 1}, {0, 2}, {1, 2}}, ALL[3] = {0, 1, 2};
+    i128 e = 0;
+    for (int r = 0; r < (g->dim == 3 ? 3 : 1); r++)
+        e += together(g->a, PAIRS[r], 2, num, den, strict);
+    if (g->dim == 3)
+        e += together(g->a, ALL, 3, num, den, strict);
+    return e;
+}
+
+/* The position of voxel v in the supercover of the segment g (v in it): with counts c_k
+ * = |v_k - p_k|, v follows its instant's group (the walk's voxel between corners) when
+ * every crossing done is earlier than every one pending: sum c + E(last done). Else v is
+ * one of the corner voxels of the instant t both fall on: after the voxel u before the
+ * corner (counts c less the axes done at t), in lexicographic order (corner_voxels). */
+static int64_t sc_index(const Seg *g, const int64_t *v)
+{
+    int64_t c[3] = {0, 0, 0}, sum = 0;
+    i128 dn = 0, dd = 1, nn = -1, nd = 1; /* last done (0 if none), next pending (none) */
+    for (int k = 0; k < g->dim; k++) {
+        c[k] = g->s[k] * (v[k] - g->p[k]);
+        sum += c[k];
+        if (c[k] >= 1 && (2 * (i128)c[k] - 1) * dd > dn * 2 * (i128)g->a[k])
+            dn = 2 * (i128)c[k] - 1, dd = 2 * (i128)g->a[k];
+        if (c[k] < g->a[k] && (nn < 0 || (2 * (i128)c[k] + 1) * nd < nn * 2 * (i128)g->a[k]))
+            nn = 2 * (i128)c[k] + 1, nd = 2 * (i128)g->a[k];
+    }
+    if (sum == 0)
+        return 0;
+    if (nn < 0 || dn * nd < nn * dd) /* after a group */
+        return sum + (int64_t)extras(g, dn, dd, 0);
+    int axes[3], m = 0;
+    int64_t u[3];
+    memcpy(u, c, sizeof u);
+    for (int k = 0; k < g->dim; k++) { /* the instant's axes, done (undone in u) or not */
+        int done = c[k] >= 1 && (2 * (i128)c[k] - 1) * dd == dn * 2 * (i128)g->a[k];
+        int pending = c[k] < g->a[k] && (2 * (i128)c[k] + 1) * dd == dn * 2 * (i128)g->a[k];
+        if (done)
+            u[k] -= 1;
+        if (done || pending)
+            axes[m++] = k;
+    }
+    int64_t base = u[0] + u[1] + u[2] + (int64_t)extras(g, dn, dd, 1), w[3];
+    int64_t rows[3][6];
+    Rows out = {8, {rows[0], rows[1], rows[2]}, NULL};
+    Sink sink = {&out, 0};
+    Box all = {0, {0, 0, 0}, {0, 0, 0}};
+    voxel_of(g, u, w);
+    corner_voxels(&sink, g, &all, w, axes, m);
+    for (int64_t r = 0; r < sink.at; r++) {
+        int same = 1;
+        for (int k = 0; k < g->dim; k++)
+            same &= rows[k][r] == v[k];
+        if (same)
+            return base + 1 + r;
+    }
+    return -1; /* not reached for v in the supercover */
+}
+
+/* The voxel (into v) and the family's index of entry `at` of the last block (of `len`). */
+static int64_t gen_voxel(Gen *g, const int64_t *q, int64_t len, int64_t at, int64_t *v)
+{
+    if (g->family == F_LINE) {
+        int64_t i = g->i - len + at;
+        for (int k = 0; k < g->dim; k++) {
+            Axis a;
+            axis_at(&a, g->p[k], q[k], g->n, i);
+            v[k] = axis_next(&a, g->policy, 2 * i - g->n);
+        }
+        return i;
+    }
+    int64_t rows[3][BUFFER], c[3];
+    Rows out = {8, {rows[0], rows[1], rows[2]}, NULL};
+    int64_t entry = at + g->skipped;
+    if (g->family == F_WALK) {
+        memcpy(c, g->c0, sizeof c);
+        walk_range(&g->seg, c, g->w0, g->w0 + entry, &out, 0);
+    } else {
+        supercover_next(g, NULL, 0, &out);
+    }
+    for (int k = 0; k < g->dim; k++)
+        v[k] = rows[k][entry];
+    return g->family == F_WALK ? g->w0 + entry : sc_index(&g->seg, v);
 }
 
 /* ------------------------------------------------------------ consumers, per dtype */
@@ -215,12 +373,12 @@ typedef struct {
     double tf;
 } Test;
 
-typedef int64_t (*hit_fn)(const char *base, const int64_t *off, int64_t len, const Test *t);
-typedef void (*sum_fn)(const char *base, const int64_t *off, int64_t len, void *acc);
+typedef int64_t (*hit_fn)(const char *base, const Py_ssize_t *off, int64_t len, const Test *t);
+typedef void (*sum_fn)(const char *base, const Py_ssize_t *off, int64_t len, void *acc);
 
 /* The first j in 0..len - 1 whose voxel is a hit, or -1. */
 #define HIT(SUFFIX, T, ABOVE)                                                                 \
-    static int64_t hit_##SUFFIX(const char *base, const int64_t *off, int64_t len,          \
+    static int64_t hit_##SUFFIX(const char *base, const Py_ssize_t *off, int64_t len,          \
                                 const Test *t)                                              \
     {                                                                                       \
         if (t->mode == T_ALWAYS)                                                            \
@@ -253,7 +411,7 @@ HIT(f64, double, x > t->tf)
 /* acc += every voxel, in order: integers in uint64 (wrapping modulo 2**64, the int64
  * result's own rule), floats converted exactly to double and added one by one. */
 #define SUM(SUFFIX, T, ACC, CAST)                                                             \
-    static void sum_##SUFFIX(const char *base, const int64_t *off, int64_t len, void *acc)  \
+    static void sum_##SUFFIX(const char *base, const Py_ssize_t *off, int64_t len, void *acc)  \
     {                                                                                       \
         ACC total = *(ACC *)acc;                                                            \
         for (int64_t j = 0; j < len; j++)                                                   \
@@ -286,9 +444,10 @@ enum { OP_FIRST_HIT, OP_PROJECT };
 typedef struct {
     const int64_t *st, *en;
     Py_ssize_t m;
-    int dim, policy, skip_first, skip_last, op, code, threads;
+    int family, dim, policy, skip_first, skip_last, op, code, threads;
     const char *base;
-    int64_t shape[MAX_DIM], strides[MAX_DIM];
+    int64_t shape[MAX_DIM];
+    Py_ssize_t strides[MAX_DIM];
     Test test;
     int64_t *index, *voxel; /* first_hit: m steps, (m, D) voxels */
     char *sums;             /* project: m accumulators of 8 bytes (uint64 or double) */
@@ -304,23 +463,22 @@ typedef struct {
 static int64_t first_hit_ray(const Job *b, Py_ssize_t j)
 {
     const int64_t *p = b->st + j * b->dim, *q = b->en + j * b->dim;
-    int64_t off[BLOCK], walked = 0, found = -1, len, want = FIRST_BLOCK;
+    Py_ssize_t off[BUFFER];
+    int64_t walked = 0, found = -1, len, want = FIRST_BLOCK;
+    int64_t *v = b->voxel + j * b->dim;
     Gen g;
-    line_start(&g, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
-               b->skip_last);
+    gen_start(&g, b->family, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
+              b->skip_last);
     hit_fn hit = HITS[b->code];
-    while (found < 0 && (len = line_next(&g, off, want)) > 0) {
+    while (found < 0 && (len = gen_next(&g, off, want)) > 0) {
         walked += len;
         want = 2 * want < BLOCK ? 2 * want : BLOCK;
         int64_t at = hit(b->base, off, len, &b->test);
         if (at >= 0)
-            found = g.i - len + at;
+            found = gen_voxel(&g, q, len, at, v);
     }
-    int64_t *v = b->voxel + j * b->dim;
     b->index[j] = found;
-    if (found >= 0)
-        line_voxel(p, q, b->dim, b->policy, g.n, found, v);
-    else
+    if (found < 0)
         for (int k = 0; k < b->dim; k++)
             v[k] = -1;
     return walked;
@@ -330,13 +488,14 @@ static int64_t first_hit_ray(const Job *b, Py_ssize_t j)
 static int64_t project_ray(const Job *b, Py_ssize_t j)
 {
     const int64_t *p = b->st + j * b->dim, *q = b->en + j * b->dim;
-    int64_t off[BLOCK], walked = 0, len;
+    Py_ssize_t off[BUFFER];
+    int64_t walked = 0, len;
     char acc[8] = {0}; /* all-zero bytes: 0 as uint64 and as double (IEEE 754) */
     Gen g;
-    line_start(&g, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
-               b->skip_last);
+    gen_start(&g, b->family, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
+              b->skip_last);
     sum_fn sum = SUMS[b->code];
-    while ((len = line_next(&g, off, BLOCK)) > 0) {
+    while ((len = gen_next(&g, off, BLOCK)) > 0) {
         walked += len;
         sum(b->base, off, len, acc);
     }
@@ -348,8 +507,9 @@ static void *run_worker(void *arg)
 {
     Worker *w = arg;
     const Job *b = w->job;
-    for (Py_ssize_t c = (Py_ssize_t)w->t * CHUNK; c < b->m; c += (Py_ssize_t)b->threads * CHUNK) {
-        Py_ssize_t stop = c + CHUNK < b->m ? c + CHUNK : b->m;
+    for (Py_ssize_t c = (Py_ssize_t)w->t * RAY_CHUNK; c < b->m;
+         c += (Py_ssize_t)b->threads * RAY_CHUNK) {
+        Py_ssize_t stop = c + RAY_CHUNK < b->m ? c + RAY_CHUNK : b->m;
         for (Py_ssize_t j = c; j < stop; j++)
             w->walked += b->op == OP_FIRST_HIT ? first_hit_ray(b, j) : project_ray(b, j);
     }
@@ -402,12 +562,24 @@ static int64_t *copy_int64(PyObject *obj, Py_ssize_t count, const char *name)
     return copy;
 }
 
-static int coords_ok(const int64_t *c, Py_ssize_t count)
+/* Every coordinate in the family's range of this file: (-2**30, 2**30) for the line,
+ * (-2**59, 2**59) for the walk and the supercover, whose D must be 2 or 3. */
+static int family_ok(int family, int dim, const int64_t *c, Py_ssize_t count)
 {
+    if (family == F_LINE)
+        return coords_ok(c, count);
+    if (dim != 2 && dim != 3)
+        return 0;
     for (Py_ssize_t j = 0; j < count; j++)
-        if (c[j] <= -COORD_LIMIT || c[j] >= COORD_LIMIT)
+        if (c[j] <= -WALK_LIMIT || c[j] >= WALK_LIMIT)
             return 0;
     return 1;
+}
+
+/* Whether `policy` names a policy of the family: a tie policy, or a corner policy. */
+static int policy_ok(int family, int policy)
+{
+    return policy >= 0 && policy < (family == F_LINE ? NPOLICIES : NCORNERS);
 }
 
 /* A writable C-contiguous buffer of exactly `len` bytes. */
@@ -442,11 +614,12 @@ static int load_volume(Job *b, PyObject *volume, Py_buffer *view)
 }
 
 /*
- * read(op, starts, ends, m, dim, ties, skip_first, skip_last, volume, code, mode, ti, tu,
- *      tf, threads, out_a, out_b) -> steps walked. op 0 (first_hit): out_a the (m,) int64
- * steps, out_b the (m, D) int64 voxels; op 1 (project): out_a m 8-byte sums (uint64 for
- * integer codes, double for float ones), out_b None. starts/ends: int64 (m, D),
- * |c| < 2**30. GIL released while the rays run.
+ * read(op, family, starts, ends, m, dim, policy, skip_first, skip_last, volume, code, mode,
+ *      ti, tu, tf, threads, out_a, out_b) -> steps walked. op 0 (first_hit): out_a the
+ * (m,) int64 indices, out_b the (m, D) int64 voxels; op 1 (project): out_a m 8-byte sums
+ * (uint64 for integer codes, double for float ones), out_b None. family 0 (line, policy:
+ * a tie policy), 1 (walk, policy: a corner policy), 2 (supercover). starts/ends: int64
+ * (m, D) in the family's range (family_ok). GIL released while the rays run.
  */
 static PyObject *py_read(PyObject *self, PyObject *args)
 {
@@ -456,15 +629,17 @@ static PyObject *py_read(PyObject *self, PyObject *args)
     unsigned long long tu;
     Job b = {0};
     (void)self;
-    if (!PyArg_ParseTuple(args, "iOOniippOiiLKdiOO:read", &b.op, &starts, &ends, &m, &b.dim,
-                          &b.policy, &b.skip_first, &b.skip_last, &volume, &b.code,
+    if (!PyArg_ParseTuple(args, "iiOOniippOiiLKdiOO:read", &b.op, &b.family, &starts, &ends,
+                          &m, &b.dim, &b.policy, &b.skip_first, &b.skip_last, &volume, &b.code,
                           &b.test.mode, &ti, &tu, &b.test.tf, &b.threads, &out_a, &out_b))
         return NULL;
     b.m = m, b.test.ti = (int64_t)ti, b.test.tu = (uint64_t)tu;
-    if (b.op < 0 || b.op > OP_PROJECT || b.policy < 0 || b.policy >= NPOLICIES || b.dim < 1 ||
-        b.dim > MAX_DIM || m < 0 || b.code < 0 || b.code >= NCODES || b.test.mode < 0 ||
-        b.test.mode > T_ALWAYS || b.threads < 1)
-        return PyErr_Format(PyExc_ValueError, "bad op, ties, D, m, code, test or threads");
+    if (b.op < 0 || b.op > OP_PROJECT || b.family < 0 || b.family >= NFAMILIES ||
+        !policy_ok(b.family, b.policy) || b.dim < 1 || b.dim > MAX_DIM || m < 0 ||
+        b.code < 0 || b.code >= NCODES || b.test.mode < 0 || b.test.mode > T_ALWAYS ||
+        b.threads < 1)
+        return PyErr_Format(PyExc_ValueError,
+                            "bad op, family, policy, D, m, code, test or threads");
     if (b.threads > MAX_THREADS)
         b.threads = MAX_THREADS;
     Py_buffer vol, va, vb;
@@ -476,8 +651,10 @@ static PyObject *py_read(PyObject *self, PyObject *args)
     en = st ? copy_int64(ends, m * b.dim, "ends") : NULL;
     if (en == NULL)
         goto release_volume;
-    if (!coords_ok(st, m * b.dim) || !coords_ok(en, m * b.dim)) {
-        PyErr_SetString(PyExc_ValueError, "starts and ends must lie in (-2**30, 2**30) here");
+    if (!family_ok(b.family, b.dim, st, m * b.dim) || !family_ok(b.family, b.dim, en, m * b.dim)) {
+        PyErr_SetString(PyExc_ValueError, "starts and ends must lie in the family's range here "
+                        "(the line: (-2**30, 2**30); the walk, the supercover: D = 2, 3 and "
+                        "(-2**59, 2**59))");
         goto release_volume;
     }
     b.st = st, b.en = en;
@@ -506,65 +683,84 @@ release_volume:
     return PyLong_FromLongLong((long long)walked);
 }
 
-/*
- * kept(p, q, dim, ties, skip_first, skip_last, shape) -> (first, count): the kept steps of
- * one line (p, q, shape: int64 (D,), |c| < 2**30) in the volume [0, shape).
- */
-static PyObject *py_kept(PyObject *self, PyObject *args)
+/* One ray's arguments (family, p, q, dim, policy, skip_first, skip_last) into b, p, q. */
+static int one_ray(Job *b, PyObject *p_obj, PyObject *q_obj, int64_t **p, int64_t **q)
 {
-    PyObject *p_obj, *q_obj, *shape_obj;
-    int dim, policy, skip_first, skip_last;
-    (void)self;
-    if (!PyArg_ParseTuple(args, "OOiippO:kept", &p_obj, &q_obj, &dim, &policy, &skip_first,
-                          &skip_last, &shape_obj))
-        return NULL;
-    if (dim < 1 || dim > MAX_DIM || policy < 0 || policy >= NPOLICIES)
-        return PyErr_Format(PyExc_ValueError, "bad D or ties");
-    int64_t *p = copy_int64(p_obj, dim, "p"), *q = p ? copy_int64(q_obj, dim, "q") : NULL;
-    int64_t *shape = q ? copy_int64(shape_obj, dim, "shape") : NULL, first = 0, n, count = 0;
-    if (shape != NULL && (!coords_ok(p, dim) || !coords_ok(q, dim)))
-        PyErr_SetString(PyExc_ValueError, "p and q must lie in (-2**30, 2**30) here");
-    else if (shape != NULL)
-        count = clip_line(p, q, dim, shape, policy, skip_first, skip_last, &first, &n);
-    free(p), free(q), free(shape);
-    if (PyErr_Occurred())
-        return NULL;
-    return Py_BuildValue("(LL)", (long long)first, (long long)count);
+    if (b->family < 0 || b->family >= NFAMILIES || !policy_ok(b->family, b->policy) ||
+        b->dim < 1 || b->dim > MAX_DIM || b->code < 0 || b->code >= NCODES) {
+        PyErr_SetString(PyExc_ValueError, "bad family, policy, D or code");
+        return -1;
+    }
+    *p = copy_int64(p_obj, b->dim, "p");
+    *q = *p ? copy_int64(q_obj, b->dim, "q") : NULL;
+    if (*q != NULL && (!family_ok(b->family, b->dim, *p, b->dim) ||
+                       !family_ok(b->family, b->dim, *q, b->dim)))
+        PyErr_SetString(PyExc_ValueError, "p and q must lie in the family's range here");
+    return PyErr_Occurred() ? -1 : 0;
 }
 
 /*
- * gather(p, q, dim, ties, skip_first, skip_last, volume, code, out): the volume's values
- * along one line (as kept() counts them) into out, a writable C-contiguous buffer of
- * count items of the volume's item size. GIL released while copying.
+ * kept(family, p, q, dim, policy, skip_first, skip_last, volume, code) -> count: the
+ * number of kept voxels of one ray (p, q: int64 (D,), in the family's range) in the
+ * volume, which gather() reads.
+ */
+static PyObject *py_kept(PyObject *self, PyObject *args)
+{
+    PyObject *p_obj, *q_obj, *volume;
+    Job b = {0};
+    int64_t *p = NULL, *q = NULL, count = 0;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "iOOiippOi:kept", &b.family, &p_obj, &q_obj, &b.dim, &b.policy,
+                          &b.skip_first, &b.skip_last, &volume, &b.code))
+        return NULL;
+    if (b.code < 0 || b.code >= NCODES)
+        return PyErr_Format(PyExc_ValueError, "bad code");
+    Py_buffer vol;
+    if (load_volume(&b, volume, &vol) < 0)
+        return NULL;
+    if (one_ray(&b, p_obj, q_obj, &p, &q) == 0) {
+        Gen g;
+        count = gen_start(&g, b.family, p, q, b.dim, b.shape, b.strides, b.policy,
+                          b.skip_first, b.skip_last);
+    }
+    PyBuffer_Release(&vol);
+    free(p), free(q);
+    if (PyErr_Occurred())
+        return NULL;
+    return PyLong_FromLongLong((long long)count);
+}
+
+/*
+ * gather(family, p, q, dim, policy, skip_first, skip_last, volume, code, out): the
+ * volume's values along one ray (as kept() counts them) into out, a writable C-contiguous
+ * buffer of count items of the volume's item size. GIL released while copying.
  */
 static PyObject *py_gather(PyObject *self, PyObject *args)
 {
     PyObject *p_obj, *q_obj, *volume, *out_obj;
     Job b = {0};
+    int64_t *p = NULL, *q = NULL;
     (void)self;
-    if (!PyArg_ParseTuple(args, "OOiippOiO:gather", &p_obj, &q_obj, &b.dim, &b.policy,
-                          &b.skip_first, &b.skip_last, &volume, &b.code, &out_obj))
+    if (!PyArg_ParseTuple(args, "iOOiippOiO:gather", &b.family, &p_obj, &q_obj, &b.dim,
+                          &b.policy, &b.skip_first, &b.skip_last, &volume, &b.code, &out_obj))
         return NULL;
-    if (b.dim < 1 || b.dim > MAX_DIM || b.policy < 0 || b.policy >= NPOLICIES || b.code < 0 ||
-        b.code >= NCODES)
-        return PyErr_Format(PyExc_ValueError, "bad D, ties or code");
+    if (b.code < 0 || b.code >= NCODES)
+        return PyErr_Format(PyExc_ValueError, "bad code");
     Py_buffer vol, out;
     if (load_volume(&b, volume, &vol) < 0)
         return NULL;
-    int64_t *p = copy_int64(p_obj, b.dim, "p"), *q = p ? copy_int64(q_obj, b.dim, "q") : NULL;
-    if (q != NULL && (!coords_ok(p, b.dim) || !coords_ok(q, b.dim)))
-        PyErr_SetString(PyExc_ValueError, "p and q must lie in (-2**30, 2**30) here");
-    if (!PyErr_Occurred()) {
+    if (one_ray(&b, p_obj, q_obj, &p, &q) == 0) {
         Gen g;
-        int64_t count = line_start(&g, p, q, b.dim, b.shape, b.strides, b.policy,
-                                   b.skip_first, b.skip_last);
+        int64_t count = gen_start(&g, b.family, p, q, b.dim, b.shape, b.strides, b.policy,
+                                  b.skip_first, b.skip_last);
         int size = SIZES[b.code];
         if (writable(out_obj, &out, (Py_ssize_t)(count * size), "out") == 0) {
-            char *dst = out.buf;
-            int64_t off[BLOCK], len;
+            char *dst = out.buf, *end = dst + count * size;
+            Py_ssize_t off[BUFFER];
+            int64_t len;
             Py_BEGIN_ALLOW_THREADS
-            while ((len = line_next(&g, off, BLOCK)) > 0)
-                for (int64_t j = 0; j < len; j++, dst += size)
+            while ((len = gen_next(&g, off, BLOCK)) > 0)
+                for (int64_t j = 0; j < len && dst < end; j++, dst += size)
                     memcpy(dst, b.base + off[j], (size_t)size);
             Py_END_ALLOW_THREADS
             PyBuffer_Release(&out);
@@ -579,13 +775,14 @@ static PyObject *py_gather(PyObject *self, PyObject *args)
 
 static PyMethodDef methods[] = {
     {"read", py_read, METH_VARARGS,
-     "read(op, starts, ends, m, dim, ties, skip_first, skip_last, volume, code, mode, ti, "
-     "tu, tf, threads, out_a, out_b) -> steps walked: first_hit (op 0) or project (op 1) "
-     "of every ray; GIL released, threads over rays."},
+     "read(op, family, starts, ends, m, dim, policy, skip_first, skip_last, volume, code, "
+     "mode, ti, tu, tf, threads, out_a, out_b) -> steps walked: first_hit (op 0) or project "
+     "(op 1) of every ray; GIL released, threads over rays."},
     {"kept", py_kept, METH_VARARGS,
-     "kept(p, q, dim, ties, skip_first, skip_last, shape) -> (first, count)."},
+     "kept(family, p, q, dim, policy, skip_first, skip_last, volume, code) -> count."},
     {"gather", py_gather, METH_VARARGS,
-     "gather(p, q, dim, ties, skip_first, skip_last, volume, code, out): one line's values."},
+     "gather(family, p, q, dim, policy, skip_first, skip_last, volume, code, out): one "
+     "ray's values."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "voxline.fast._volume",

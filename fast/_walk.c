@@ -530,6 +530,9 @@ static void segment_fill(int family, const Seg *g, const Box *box, int endpoint,
     supercover_clipped(&sink, g, box, endpoint);
 }
 
+/* fast/_volume.c includes this file up to here for the walk and the supercover. */
+#ifndef VOXLINE_WALK_CORE_ONLY
+
 /* ---- Python: buffers ---- */
 
 typedef struct {
@@ -1119,3 +1122,4 @@ PyMODINIT_FUNC PyInit__walk(void)
 {
     return PyModule_Create(&module);
 }
+#endif /* VOXLINE_WALK_CORE_ONLY */

@@ -3,15 +3,18 @@
 
 Meaning (exact; the definitions are :mod:`voxline.spec.volume`, per ray): the
 volume is read at the voxels of each ray's line clipped to the volume's shape
-(``voxline.lines(..., shape=volume.shape)``), in order; ``first_hit`` reports
-the step ``i`` on the full line (``voxel == voxline.spec.voxel(p, q, i)``).
+(``voxline.lines(..., shape=volume.shape, family=family)``), in order;
+``first_hit`` reports the index in the family's full sequence: the step ``i``
+on the full line (``voxel == voxline.spec.voxel(p, q, i)``), the walk's index
+(its moves, ``sum |v - p|``), the supercover's position (:mod:`.volume_index`).
 
-How. ``_volume.read`` (fast/_volume.c) clips each ray in O(D), walks only the
-kept steps from their exact DDA state, BLOCK (32) steps at a time as byte
+How. ``_volume.read`` (fast/_volume.c) clips each ray (the line in O(D), the
+walk and the supercover in O(D^2), with fast/_raster.c's and fast/_walk.c's own
+code), walks only the kept voxels from their exact state, in blocks of byte
 offsets into the volume (any strides), and tests or adds each block; first_hit
-stops at the block of its hit, so a ray costs what it walks. Threads take the
-rays in chunks of 512, the GIL released; every result is per ray, so any
-``threads`` gives the same bits.
+asks for 4, 8, ... 64 steps per block and stops at the block of its hit, so a
+ray costs what it walks. Threads take the rays in chunks of 512, the GIL
+released; every result is per ray, so any ``threads`` gives the same bits.
 
 Volumes: any NumPy numeric dtype (bool read as 0/1, float16 widened to float32:
 a copy, exact), any strides and order, non-native byte order or unaligned
@@ -25,9 +28,11 @@ uint64 volumes); float volumes in float64, each value converted exactly and
 added one by one in that order (no pairwise or compensated summation), then
 multiplied by the ray's weight under NumPy's type promotion.
 
-Rays with a coordinate outside ``(-2**30, 2**30)``, and every ray without the C
-extension, go through the exact Python path: clipped with Python integers
-(:mod:`.clip`), read by NumPy indexing, summed in the same order.
+Rays the kernel does not take (the line: a coordinate outside ``(-2**30,
+2**30)``; the walk and the supercover: D other than 2 and 3, or a coordinate
+outside ``(-2**59, 2**59)``), and every ray without the C extension, go
+through the exact Python path: clipped with Python integers (:mod:`.clip`,
+:mod:`.walks`), read by NumPy indexing, summed in the same order.
 """
 
 from __future__ import annotations
@@ -39,11 +44,13 @@ from typing import Any
 
 import numpy as np
 from voxline.spec.box import as_endpoint
+from voxline.spec.corners import CORNERS
 from voxline.spec.inputs import TIES
-from voxline.spec.volume import as_family
+from voxline.spec.volume import family_policy
 
-from . import batch, checks, clip
+from . import batch, checks, clip, walks
 from ._env import flag
+from .volume_index import supercover_index, walk_index
 
 _KERNEL: ModuleType | None = None
 _RASTER: ModuleType | None = None
@@ -61,8 +68,10 @@ CODES = {np.dtype(t): code for code, t in enumerate(
      np.float32, np.float64))}
 #: Test modes of the kernel: nonzero, above a threshold, every voxel.
 NONZERO, ABOVE, ALWAYS, NEVER = 0, 1, 2, 3
-#: Rays per chunk a thread takes in the kernel (its CHUNK): more threads than chunks idle.
+#: Rays per chunk a thread takes in the kernel (its RAY_CHUNK): more threads than chunks idle.
 CHUNK = 512
+#: The kernel's family codes.
+FAMILY_CODES = {"line": 0, "walk": 1, "supercover": 2}
 
 
 def as_volume(volume: object) -> tuple[np.ndarray, np.dtype]:
@@ -141,33 +150,73 @@ def _occupied(values: np.ndarray, test: tuple[int, int, int, float]) -> np.ndarr
     return values > (ti if values.dtype.kind == "i" else np.uint64(tu))
 
 
-def _rays(volume: np.ndarray, starts: object, ends: object,
-          ties: object) -> tuple[np.ndarray, np.ndarray, str]:
-    starts_, ends_, policy = checks.batch_args(starts, ends, ties)
-    if volume.ndim != starts_.shape[1]:
-        raise ValueError(f"volume must have D = {starts_.shape[1]} axes (one per coordinate "
-                         f"of the rays), got {volume.ndim}")
-    return starts_, ends_, policy
+class Rays:
+    """A checked batch: ``starts``, ``ends`` (int64 ``(m, D)``), the family and its policy
+    (by name, and by the kernel's code)."""
+
+    def __init__(self, volume: np.ndarray, starts: object, ends: object, ties: object,
+                 corners: object, family: object) -> None:
+        self.policy = family_policy(family, ties, corners)
+        self.family = str(family)
+        self.starts, self.ends, _ = checks.batch_args(starts, ends, ties)
+        if volume.ndim != self.starts.shape[1]:
+            raise ValueError(f"volume must have D = {self.starts.shape[1]} axes (one per "
+                             f"coordinate of the rays), got {volume.ndim}")
+        self.code = FAMILY_CODES[self.family]
+        self.policy_code = (TIES.index(self.policy) if self.family == "line" else
+                            CORNERS.index(self.policy) if self.family == "walk" else 0)
+
+    def near(self, kernel: ModuleType | None) -> np.ndarray:
+        """The rays the kernel takes: the line's with D <= 32 and every coordinate in
+        ``(-2**30, 2**30)``; the walk's and the supercover's with D = 2, 3 and every
+        coordinate in ``(-2**59, 2**59)``."""
+        dim = self.starts.shape[1]
+        if self.family == "line":
+            limit, fits = clip.C_LIMIT, dim <= clip.MAX_DIM
+        else:
+            limit, fits = walks.C_LIMIT, dim in (2, 3)
+        if kernel is None or not fits:
+            return np.zeros(len(self.starts), dtype=bool)
+        return ((np.abs(self.starts) < limit) & (np.abs(self.ends) < limit)).all(axis=1)
+
+    def kernel_args(self, near: np.ndarray) -> tuple[Any, ...]:
+        """``family, starts, ends, m, dim, policy``: the first arguments of ``read``."""
+        starts, ends = self.starts[near], self.ends[near]
+        return self.code, starts, ends, len(starts), starts.shape[1], self.policy_code
 
 
-def _near(starts: np.ndarray, ends: np.ndarray, kernel: ModuleType | None) -> np.ndarray:
-    """The rays the kernel takes: every coordinate in ``(-2**30, 2**30)``, D <= 32."""
-    if kernel is None or starts.shape[1] > clip.MAX_DIM:
-        return np.zeros(len(starts), dtype=bool)
-    return ((np.abs(starts) < clip.C_LIMIT) & (np.abs(ends) < clip.C_LIMIT)).all(axis=1)
+class _Indices:
+    """``steps[h]``: the family's index of column ``h`` of a block, computed when asked."""
+
+    def __init__(self, block: np.ndarray, index: Any) -> None:
+        self.block, self.index = block, index
+
+    def __getitem__(self, h: int) -> int:
+        return int(self.index(tuple(self.block[:, h].tolist())))
 
 
-def _python_ray(volume: np.ndarray, p: tuple[int, ...], q: tuple[int, ...], policy: str,
-                skip_first: bool, skip_last: bool) -> tuple[range, np.ndarray, np.ndarray]:
-    """One ray's kept steps, their ``(D, count)`` voxels and their values, with Python
-    integers (exact at any size)."""
-    n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+def _python_ray(volume: np.ndarray, p: tuple[int, ...], q: tuple[int, ...], rays: Rays,
+                skip_first: bool, skip_last: bool) -> tuple[Any, np.ndarray, np.ndarray]:
+    """One ray's kept voxels as a ``(D, count)`` block, their values, and ``steps``
+    (``steps[h]``: the family's index of column ``h``), with Python integers (exact at
+    any size)."""
     region = ((0,) * len(p), volume.shape)
-    steps = clip.kept(p, q, n, region, policy, not skip_last)
-    if skip_first:
-        steps = range(max(steps.start, 1), max(steps.stop, 1))
-    block = (clip.pure_block(p, q, n, steps, policy) if _RASTER is None
-             else clip.native_block(_RASTER, p, q, n, steps, policy))
+    if rays.family == "line":
+        n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+        steps = clip.kept(p, q, n, region, rays.policy, not skip_last)
+        if skip_first:
+            steps = range(max(steps.start, 1), max(steps.stop, 1))
+        block = (clip.pure_block(p, q, n, steps, rays.policy) if _RASTER is None
+                 else clip.native_block(_RASTER, p, q, n, steps, rays.policy))
+        return steps, block, volume[tuple(block.astype(np.intp))]
+    block = walks._block(rays.family, p, q, rays.policy or "symmetric", region,
+                         not skip_last)
+    if skip_first and block.shape[1] and tuple(block[:, 0].tolist()) == p:
+        block = block[:, 1:]  # p: the first voxel of the family's order, when kept
+    if rays.family == "walk":
+        steps = _Indices(block, lambda v: walk_index(p, v))
+    else:
+        steps = _Indices(block, lambda v: supercover_index(p, q, v))
     return steps, block, volume[tuple(block.astype(np.intp))]
 
 
@@ -177,32 +226,32 @@ def _threads(threads: object, m: int) -> int:
 
 def first_hits(volume: object, starts: object, ends: object, ties: object, family: object,
                threshold: object, skip_first: bool, skip_last: bool, threads: object,
-               kernel: ModuleType | None) -> tuple[np.ndarray, np.ndarray, int]:
-    """``(index, voxel, walked)``: every ray's first hit in the window of steps
-    ``[skip_first, n - skip_last]``, and the steps the kernel generated (early exit)."""
-    as_family(family)
+               kernel: ModuleType | None,
+               corners: object = "symmetric") -> tuple[np.ndarray, np.ndarray, int]:
+    """``(index, voxel, walked)``: every ray's first hit among its kept voxels (less ``p``
+    with ``skip_first``, less ``q`` with ``skip_last``), and the steps the kernel
+    generated (early exit)."""
     vol, _ = as_volume(volume)
-    starts_, ends_, policy = _rays(vol, starts, ends, ties)
-    count = _threads(threads, len(starts_))
-    m, dim = starts_.shape
+    rays = Rays(vol, starts, ends, ties, corners, family)
+    m, dim = rays.starts.shape
+    count = _threads(threads, m)
     test = occupancy(threshold, vol.dtype)
     index = np.full(m, -1, dtype=np.int64)
-    voxel = np.full((m, dim), -1, dtype=_voxel_dtype(starts_, ends_))
+    voxel = np.full((m, dim), -1, dtype=_voxel_dtype(rays.starts, rays.ends))
     walked = 0
     if test[0] == NEVER or m == 0:
         return index, voxel, walked
-    near = _near(starts_, ends_, kernel)
+    near = rays.near(kernel)
     if near.any():
         assert kernel is not None
         k = int(near.sum())
         idx, vox = np.empty(k, np.int64), np.empty((k, dim), np.int64)
-        walked = kernel.read(0, starts_[near], ends_[near], len(idx), dim, TIES.index(policy),
-                             skip_first, skip_last, vol, CODES[vol.dtype], *test, count,
-                             idx, vox)
+        walked = kernel.read(0, *rays.kernel_args(near), skip_first, skip_last, vol,
+                             CODES[vol.dtype], *test, count, idx, vox)
         index[near], voxel[near] = idx, vox
     for j in np.flatnonzero(~near).tolist():
-        p, q = tuple(starts_[j].tolist()), tuple(ends_[j].tolist())
-        steps, block, values = _python_ray(vol, p, q, policy, skip_first, skip_last)
+        p, q = tuple(rays.starts[j].tolist()), tuple(rays.ends[j].tolist())
+        steps, block, values = _python_ray(vol, p, q, rays, skip_first, skip_last)
         hits = np.flatnonzero(_occupied(values, test))
         if len(hits):
             index[j], voxel[j] = steps[int(hits[0])], block[:, int(hits[0])]
@@ -214,40 +263,44 @@ def _voxel_dtype(starts: np.ndarray, ends: np.ndarray) -> type:
 
 
 def first_hit(volume: object, starts: object, ends: object, *, ties: str = "symmetric",
-              family: str = "line", threshold: object = None, endpoint: bool = True,
+              family: str = "line", corners: str = "symmetric", threshold: object = None,
+              endpoint: bool = True,
               threads: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """For every ray, ``(index, voxel)`` of the first voxel of its line, clipped to the
-    volume, that is nonzero (or ``> threshold``); ``-1`` and ``(-1, ..., -1)`` if none.
+    """For every ray, ``(index, voxel)`` of the first voxel of its line (``family``:
+    ``"line"``, ``"walk"`` with ``corners``, ``"supercover"``), clipped to the volume,
+    that is nonzero (or ``> threshold``); ``-1`` and ``(-1, ..., -1)`` if none.
 
     Guarantee: ``index[j], voxel[j]`` equal ``voxline.spec.volume.first_hit(volume,
     starts[j], ends[j], ...)`` (``(-1, None)`` there), for any ``threads``; ``index`` is
-    the step on the full line. ``voxel`` is int32 when every endpoint coordinate fits
-    int32, else int64.
+    the position in the family's full sequence. ``voxel`` is int32 when every endpoint
+    coordinate fits int32, else int64.
 
     >>> vol = np.zeros((4, 4), np.uint8); vol[2, 2] = 1
     >>> first_hit(vol, [[0, 0], [0, 3]], [[3, 3], [3, 3]])
     (array([ 2, -1]), array([[ 2,  2],
            [-1, -1]], dtype=int32))
+    >>> first_hit(vol, [[0, 0]], [[3, 3]], family="walk")[0]
+    array([4])
     """
     ends_flag = as_endpoint(endpoint)
     index, voxel, _ = first_hits(volume, starts, ends, ties, family, threshold, False,
-                                 not ends_flag, threads, _KERNEL)
+                                 not ends_flag, threads, _KERNEL, corners)
     return index, voxel
 
 
 def visible(volume: object, starts: object, ends: object, *, ties: str = "symmetric",
-            family: str = "line", threshold: object = None, include_ends: bool = False,
-            threads: int | None = None) -> np.ndarray:
-    """For every ray, whether no voxel strictly between its ends (steps ``0 < i < n``;
-    every step with ``include_ends=True``) is occupied; voxels outside the volume are
-    empty. Guarantee: ``voxline.spec.volume.visible`` per ray.
+            family: str = "line", corners: str = "symmetric", threshold: object = None,
+            include_ends: bool = False, threads: int | None = None) -> np.ndarray:
+    """For every ray, whether no voxel strictly between its ends (every kept voxel but
+    ``p`` and ``q``; every kept voxel with ``include_ends=True``) is occupied; voxels
+    outside the volume are empty. Guarantee: ``voxline.spec.volume.visible`` per ray.
 
     >>> visible(np.eye(3, dtype=bool), [[0, 0], [0, 2]], [[2, 2], [2, 0]])
     array([False, False])
     """
     ends_flag = not as_endpoint(include_ends)
     index, _, _ = first_hits(volume, starts, ends, ties, family, threshold, ends_flag,
-                             ends_flag, threads, _KERNEL)
+                             ends_flag, threads, _KERNEL, corners)
     return index < 0
 
 
@@ -270,50 +323,50 @@ def _python_sum(values: np.ndarray, dtype: np.dtype) -> Any:
 
 
 def sums(volume: object, starts: object, ends: object, ties: object, family: object,
-         endpoint: bool, threads: object,
-         kernel: ModuleType | None) -> tuple[np.ndarray, int]:
+         endpoint: bool, threads: object, kernel: ModuleType | None,
+         corners: object = "symmetric") -> tuple[np.ndarray, int]:
     """Every ray's sum of the volume along its clipped line (see the module doc), and the
     steps the kernel walked."""
-    as_family(family)
     vol, _ = as_volume(volume)
-    starts_, ends_, policy = _rays(vol, starts, ends, ties)
-    count = _threads(threads, len(starts_))
-    m, dim = starts_.shape
+    rays = Rays(vol, starts, ends, ties, corners, family)
+    m = len(rays.starts)
+    count = _threads(threads, m)
     dtype = sum_dtype(vol.dtype)
     out = np.zeros(m, dtype=dtype)
-    near = _near(starts_, ends_, kernel)
+    near = rays.near(kernel)
     walked = 0
     if near.any():
         assert kernel is not None
         raw = np.empty(int(near.sum()), np.uint64 if dtype.kind != "f" else np.float64)
-        walked = kernel.read(1, starts_[near], ends_[near], len(raw), dim, TIES.index(policy),
-                             False, not endpoint, vol, CODES[vol.dtype], NONZERO, 0, 0, 0.0,
-                             count, raw, None)
+        walked = kernel.read(1, *rays.kernel_args(near), False, not endpoint, vol,
+                             CODES[vol.dtype], NONZERO, 0, 0, 0.0, count, raw, None)
         out[near] = raw.view(dtype)
     for j in np.flatnonzero(~near).tolist():
-        p, q = tuple(starts_[j].tolist()), tuple(ends_[j].tolist())
-        values = _python_ray(vol, p, q, policy, False, not endpoint)[2]
+        p, q = tuple(rays.starts[j].tolist()), tuple(rays.ends[j].tolist())
+        values = _python_ray(vol, p, q, rays, False, not endpoint)[2]
         out[j] = _python_sum(values, dtype)
     return out, walked
 
 
 def project(volume: object, starts: object, ends: object, *, ties: str = "symmetric",
-            family: str = "line", weights: object = None, endpoint: bool = True,
-            threads: int | None = None) -> np.ndarray:
-    """The forward projector: for every ray, the sum of the volume along its line clipped
-    to the volume, times ``weights[j]`` (``None``: 1; a scalar or ``m`` values).
+            family: str = "line", corners: str = "symmetric", weights: object = None,
+            endpoint: bool = True, threads: int | None = None) -> np.ndarray:
+    """The forward projector: for every ray, the sum of the volume along its line
+    (``family``, ``corners`` as :func:`first_hit`) clipped to the volume, times
+    ``weights[j]`` (``None``: 1; a scalar or ``m`` values).
 
-    Guarantee: the adjoint of :func:`voxline.rasterize`, ``sum(rasterize(starts, ends,
-    volume.shape, weights=w) * g) == sum(w * project(g, starts, ends))``, bit for bit for
-    integer dtypes (both wrap modulo 2**64); each ray's sum is
-    ``voxline.spec.volume.project`` exactly for integers (modulo 2**64) and, for floats,
-    that sum rounded by float64 additions in the ray's order (module doc).
+    Guarantee: the adjoint of :func:`voxline.rasterize` with the same family,
+    ``sum(rasterize(starts, ends, volume.shape, weights=w, family=f) * g) == sum(w *
+    project(g, starts, ends, family=f))``, bit for bit for integer dtypes (both wrap
+    modulo 2**64); each ray's sum is ``voxline.spec.volume.project`` exactly for
+    integers (modulo 2**64) and, for floats, that sum rounded by float64 additions in
+    the ray's order (module doc).
 
     >>> project(np.arange(16).reshape(4, 4), [[0, 0], [0, 3]], [[3, 3], [3, 3]])
     array([30, 36])
     """
     ends_flag = as_endpoint(endpoint)
-    out, _ = sums(volume, starts, ends, ties, family, ends_flag, threads, _KERNEL)
+    out, _ = sums(volume, starts, ends, ties, family, ends_flag, threads, _KERNEL, corners)
     if weights is None:
         return out
     w = np.asarray(weights)
@@ -326,26 +379,27 @@ def project(volume: object, starts: object, ends: object, *, ties: str = "symmet
 
 
 def values_along(volume: object, p: object, q: object, *, ties: str = "symmetric",
-                 family: str = "line", endpoint: bool = True) -> np.ndarray:
-    """The volume's values along the line ``p -> q`` clipped to it, in order, as a 1-D
-    array of the volume's dtype. Guarantee: ``voxline.spec.volume.values_along``.
+                 family: str = "line", corners: str = "symmetric",
+                 endpoint: bool = True) -> np.ndarray:
+    """The volume's values along the line ``p -> q`` (``family``, ``corners`` as
+    :func:`first_hit`) clipped to it, in order, as a 1-D array of the volume's dtype.
+    Guarantee: ``voxline.spec.volume.values_along``.
 
     >>> values_along(np.arange(16).reshape(4, 4), (0, 0), (3, 3)).tolist()
     [0, 5, 10, 15]
+    >>> values_along(np.arange(16).reshape(4, 4), (0, 0), (1, 1), family="supercover").tolist()
+    [0, 1, 4, 5]
     """
-    as_family(family)
     vol, original = as_volume(volume)
-    starts_, ends_, policy = _rays(vol, [p], [q], ties)
+    rays = Rays(vol, [p], [q], ties, corners, family)
     skip_last = not as_endpoint(endpoint)
-    if _KERNEL is not None and _near(starts_, ends_, _KERNEL)[0]:
-        dim = starts_.shape[1]
-        shape = np.array(vol.shape, dtype=np.int64)
-        _, count = _KERNEL.kept(starts_[0], ends_[0], dim, TIES.index(policy), False,
-                                skip_last, shape)
-        out = np.empty(count, dtype=vol.dtype)
-        _KERNEL.gather(starts_[0], ends_[0], dim, TIES.index(policy), False, skip_last, vol,
-                       CODES[vol.dtype], out)
+    if rays.near(_KERNEL)[0]:
+        assert _KERNEL is not None
+        args = (rays.code, rays.starts[0], rays.ends[0], vol.ndim, rays.policy_code, False,
+                skip_last, vol, CODES[vol.dtype])
+        out = np.empty(_KERNEL.kept(*args), dtype=vol.dtype)
+        _KERNEL.gather(*args, out)
     else:
-        p_, q_ = tuple(starts_[0].tolist()), tuple(ends_[0].tolist())
-        out = _python_ray(vol, p_, q_, policy, False, skip_last)[2]
+        p_, q_ = tuple(rays.starts[0].tolist()), tuple(rays.ends[0].tolist())
+        out = _python_ray(vol, p_, q_, rays, False, skip_last)[2]
     return out.view(original) if original.kind == "b" else out.astype(original, copy=False)

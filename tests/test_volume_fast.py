@@ -28,9 +28,9 @@ DTYPES = ("bool", "int8", "int16", "int32", "int64", "uint8", "uint16", "uint32"
           "float16", "float32", "float64")
 
 
-@pytest.fixture(params=("pure", "native"), scope="module")
-def path(request):
-    """The C kernel, or the exact Python path (``_KERNEL`` switched off)."""
+def switch_paths(request):
+    """The C kernel, or the exact Python path (``_KERNEL`` switched off): the body of the
+    ``path`` fixtures of the volume tests."""
     if request.param == "native" and fast_volume._KERNEL is None:
         if REQUIRE_NATIVE:
             pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._volume is not built")
@@ -39,6 +39,12 @@ def path(request):
         if request.param == "pure":
             patch.setattr(fast_volume, "_KERNEL", None)
         yield request.param
+
+
+@pytest.fixture(params=("pure", "native"), scope="module")
+def path(request):
+    """The C kernel, or the exact Python path (``_KERNEL`` switched off)."""
+    yield from switch_paths(request)
 
 
 def layout(array: np.ndarray, how: str) -> np.ndarray:
@@ -284,12 +290,13 @@ def test_int32_rays_and_the_voxel_dtype(path):
 
 
 @pytest.mark.parametrize(("call", "error", "words"), [
-    (lambda: voxline.first_hit(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="walk"),
-     ValueError, "family must be one of 'line'"),
-    (lambda: voxline.project(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="supercover"),
-     ValueError, "'walk' and 'supercover' is not built yet"),
-    (lambda: voxline.values_along(np.ones((2, 2)), (0, 0), (1, 1), family="walk"),
-     ValueError, "family must be one of 'line'"),
+    (lambda: voxline.first_hit(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="walks"),
+     ValueError, "family must be one of 'line', 'walk', 'supercover', got str 'walks'"),
+    (lambda: voxline.project(np.ones((2, 2)), [[0, 0]], [[1, 1]], family=None),
+     ValueError, "family must be one of 'line', 'walk', 'supercover'"),
+    (lambda: voxline.values_along(np.ones((2, 2)), (0, 0), (1, 1), family="walk",
+                                  corners="zz"),
+     ValueError, "corners must be one of"),
     (lambda: voxline.project(np.ones((2, 2), complex), [[0, 0]], [[1, 1]]),
      TypeError, "volume must have a real numeric dtype"),
     (lambda: voxline.project(np.ones((2, 2)), [[0, 0, 0]], [[1, 1, 1]]),
