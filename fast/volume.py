@@ -180,8 +180,10 @@ class Rays:
         return ((np.abs(self.starts) < limit) & (np.abs(self.ends) < limit)).all(axis=1)
 
     def kernel_args(self, near: np.ndarray) -> tuple[Any, ...]:
-        """``family, starts, ends, m, dim, policy``: the first arguments of ``read``."""
-        starts, ends = self.starts[near], self.ends[near]
+        """``family, starts, ends, m, dim, policy``: the first arguments of ``read`` (every
+        ray without a copy when the kernel takes them all, the usual case)."""
+        starts, ends = ((self.starts, self.ends) if near.all() else
+                        (self.starts[near], self.ends[near]))
         return self.code, starts, ends, len(starts), starts.shape[1], self.policy_code
 
 
@@ -244,11 +246,16 @@ def first_hits(volume: object, starts: object, ends: object, ties: object, famil
     near = rays.near(kernel)
     if near.any():
         assert kernel is not None
-        k = int(near.sum())
-        idx, vox = np.empty(k, np.int64), np.empty((k, dim), np.int64)
+        every = bool(near.all())
+        k = m if every else int(near.sum())
+        idx = index if every else np.empty(k, np.int64)
+        vox = voxel if every and voxel.dtype == np.int64 else np.empty((k, dim), np.int64)
         walked = kernel.read(0, *rays.kernel_args(near), skip_first, skip_last, vol,
                              CODES[vol.dtype], *test, count, idx, vox)
-        index[near], voxel[near] = idx, vox
+        if every:
+            voxel = vox.astype(voxel.dtype, copy=False)
+        else:
+            index[near], voxel[near] = idx, vox
     for j in np.flatnonzero(~near).tolist():
         p, q = tuple(rays.starts[j].tolist()), tuple(rays.ends[j].tolist())
         steps, block, values = _python_ray(vol, p, q, rays, skip_first, skip_last)
@@ -340,7 +347,10 @@ def sums(volume: object, starts: object, ends: object, ties: object, family: obj
         raw = np.empty(int(near.sum()), np.uint64 if dtype.kind != "f" else np.float64)
         walked = kernel.read(1, *rays.kernel_args(near), False, not endpoint, vol,
                              CODES[vol.dtype], NONZERO, 0, 0, 0.0, count, raw, None)
-        out[near] = raw.view(dtype)
+        if near.all():
+            out = raw.view(dtype)
+        else:
+            out[near] = raw.view(dtype)
     for j in np.flatnonzero(~near).tolist():
         p, q = tuple(rays.starts[j].tolist()), tuple(rays.ends[j].tolist())
         values = _python_ray(vol, p, q, rays, False, not endpoint)[2]
