@@ -27,6 +27,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <math.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -773,6 +774,78 @@ static PyObject *py_gather(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
+/* ------------------------------------------------------------ the benchmark's baseline */
+
+/*
+ * The baseline a user would write (voxline bench --volume): first_hit by Amanatides-Woo
+ * in double precision on a C-contiguous uint8 3D volume, for rays from p toward q (both
+ * inside the volume). t runs over [0, 1] along the segment between voxel centres; axis k
+ * first crosses at t = 1/(2 a_k), then every 1/a_k; the smallest tMax moves (strict `<`:
+ * the walk "zyx" when the sums are exact). It makes the known N = sum a_k moves. Not
+ * exact: a tMax rounded the wrong way misorders a corner. Never used for a result, only
+ * timed and compared with first_hit(family="walk", corners="zyx").
+ */
+static int64_t float_first_hit(const uint8_t *vol, const int64_t *shape, const int64_t *p,
+                               const int64_t *q)
+{
+    int64_t v[3], step[3], n = 0;
+    double tmax[3], tdelta[3];
+    for (int k = 0; k < 3; k++) {
+        int64_t d = q[k] - p[k];
+        v[k] = p[k];
+        step[k] = d > 0 ? 1 : -1;
+        n += d > 0 ? d : -d;
+        tdelta[k] = d != 0 ? 1.0 / (double)(d > 0 ? d : -d) : HUGE_VAL;
+        tmax[k] = d != 0 ? 0.5 * tdelta[k] : HUGE_VAL;
+    }
+    for (int64_t i = 0;; i++) {
+        if (vol[(v[0] * shape[1] + v[1]) * shape[2] + v[2]] != 0)
+            return i;
+        if (i == n)
+            return -1;
+        int k = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
+        v[k] += step[k];
+        tmax[k] += tdelta[k];
+    }
+}
+
+/* float_first_hit(starts, ends, m, volume, out_index): the baseline on every ray (int64
+ * (m, 3), both ends inside the C-contiguous uint8 volume), one thread, the GIL released. */
+static PyObject *py_float_first_hit(PyObject *self, PyObject *args)
+{
+    PyObject *starts, *ends, *volume, *out_obj;
+    Py_ssize_t m;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOnOO:float_first_hit", &starts, &ends, &m, &volume, &out_obj))
+        return NULL;
+    Py_buffer vol, out;
+    if (PyObject_GetBuffer(volume, &vol, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    int64_t *st = copy_int64(starts, m * 3, "starts");
+    int64_t *en = st ? copy_int64(ends, m * 3, "ends") : NULL;
+    if (en != NULL && (vol.ndim != 3 || vol.itemsize != 1))
+        PyErr_SetString(PyExc_ValueError, "volume must be a C-contiguous 3D uint8 array");
+    if (en != NULL && !PyErr_Occurred()) {
+        int64_t shape[3] = {vol.shape[0], vol.shape[1], vol.shape[2]};
+        for (Py_ssize_t j = 0; j < 3 * m && !PyErr_Occurred(); j++)
+            if (st[j] < 0 || en[j] < 0 || st[j] >= shape[j % 3] || en[j] >= shape[j % 3])
+                PyErr_SetString(PyExc_ValueError, "both ends must lie inside the volume");
+        if (!PyErr_Occurred() && writable(out_obj, &out, m * 8, "out_index") == 0) {
+            int64_t *index = out.buf;
+            Py_BEGIN_ALLOW_THREADS
+            for (Py_ssize_t j = 0; j < m; j++)
+                index[j] = float_first_hit(vol.buf, shape, st + 3 * j, en + 3 * j);
+            Py_END_ALLOW_THREADS
+            PyBuffer_Release(&out);
+        }
+    }
+    PyBuffer_Release(&vol);
+    free(st), free(en);
+    if (PyErr_Occurred())
+        return NULL;
+    Py_RETURN_NONE;
+}
+
 static PyMethodDef methods[] = {
     {"read", py_read, METH_VARARGS,
      "read(op, family, starts, ends, m, dim, policy, skip_first, skip_last, volume, code, "
@@ -783,6 +856,9 @@ static PyMethodDef methods[] = {
     {"gather", py_gather, METH_VARARGS,
      "gather(family, p, q, dim, policy, skip_first, skip_last, volume, code, out): one "
      "ray's values."},
+    {"float_first_hit", py_float_first_hit, METH_VARARGS,
+     "float_first_hit(starts, ends, m, volume, out_index): the benchmark's float "
+     "Amanatides-Woo baseline (not exact)."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "voxline.fast._volume",

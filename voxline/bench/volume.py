@@ -44,6 +44,9 @@ from voxline.spec import volume as spec_volume
 
 #: Rays per ``voxline.lines`` call in the NumPy candidates.
 CHUNK = 20_000
+#: The walk's rows of table 1: the exact walk and its float twin (strict-< order: "zyx").
+WALK = 'first_hit(family="walk", corners="zyx"), 1 thread'
+FLOAT_AW = "float Amanatides-Woo in C (a user's walk), 1 thread"
 OCCUPANCIES = (0.01, 0.10, 0.50)
 
 
@@ -141,12 +144,33 @@ def octomap_first_hit(tree: Any, starts: np.ndarray, ends: np.ndarray) -> int:
     return hits
 
 
+def float_first_hit(vol: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """The float Amanatides-Woo baseline in C (``_volume.float_first_hit``): each ray's
+    first hit's index on its walk, as a user would write it (not exact)."""
+    out = np.empty(len(starts), np.int64)
+    _float_kernel().float_first_hit(np.ascontiguousarray(starts, np.int64),
+                                    np.ascontiguousarray(ends, np.int64), len(starts),
+                                    np.ascontiguousarray(vol, np.uint8), out)
+    return out
+
+
+def _float_kernel() -> Any:
+    from voxline.fast import volume as fast_volume
+
+    if fast_volume._KERNEL is None:
+        raise ImportError("voxline.fast._volume is not built")
+    return fast_volume._KERNEL
+
+
 def _spec_mismatches(vol: np.ndarray, starts: np.ndarray, ends: np.ndarray,
-                     index: np.ndarray | None, sums: np.ndarray | None) -> int:
+                     index: np.ndarray | None, sums: np.ndarray | None,
+                     family: str = "line") -> int:
     bad = 0
+    corners = "zyx" if family == "walk" else "symmetric"
     for j, (p, q) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
         if index is not None:
-            bad += int(spec_volume.first_hit(vol, p, q)[0] != index[j])
+            bad += int(spec_volume.first_hit(vol, p, q, family=family,
+                                             corners=corners)[0] != index[j])
         if sums is not None:
             total = 0.0  # the kernel's stated order: float64, along the ray
             for x in spec_volume.values_along(vol, p, q):
@@ -180,7 +204,14 @@ def hit_table(args: argparse.Namespace, note: Callable[[str], None]) -> dict[str
                 v, starts, ends, threads=many)[0]),
             "lines + indexing + argmax": (args.rays, lambda v=vol: numpy_first_hit(
                 v, starts, ends)),
+            WALK: (args.rays, lambda v=vol: voxline.first_hit(
+                v, starts, ends, family="walk", corners="zyx", threads=1)[0]),
         }
+        try:
+            _float_kernel()
+            candidates[FLOAT_AW] = (args.rays, lambda v=vol: float_first_hit(v, starts, ends))
+        except ImportError:
+            note("voxline.fast._volume is not built: no float Amanatides-Woo row")
         try:
             tree = octomap_tree(vol)
             candidates[f"octomap castRay ({k} rays)"] = (
@@ -189,7 +220,7 @@ def hit_table(args: argparse.Namespace, note: Callable[[str], None]) -> dict[str
             note("pyoctomap is not installed: no castRay row (pip install pyoctomap)")
         seconds: dict[str, list[float]] = {name: [] for name in candidates}
         cpu: dict[str, list[float]] = {name: [] for name in candidates}
-        disagree = 0
+        disagree = float_wrong = 0
         for r in range(args.repeat):
             for name, (_, fn) in candidates.items():
                 note(f"volume {fraction:.0%} round {r + 1}/{args.repeat}: {name}")
@@ -197,6 +228,10 @@ def hit_table(args: argparse.Namespace, note: Callable[[str], None]) -> dict[str
                 seconds[name].append(elapsed)
                 if name == "first_hit, 1 thread":
                     reference = got
+                elif name == WALK:
+                    walk_reference = got
+                elif name == FLOAT_AW:
+                    float_wrong += int((got != walk_reference).sum())
                 elif not name.startswith("octomap"):
                     disagree += int((got != reference).sum())
         c = min(args.check, args.rays)
@@ -205,6 +240,9 @@ def hit_table(args: argparse.Namespace, note: Callable[[str], None]) -> dict[str
             "rays_per_candidate": {n: v[0] for n, v in candidates.items()},
             "disagreeing_rays": disagree, "spec_checked": c,
             "spec_mismatches": _spec_mismatches(vol, starts[:c], ends[:c], reference[:c], None),
+            "walk_spec_mismatches": _spec_mismatches(vol, starts[:c], ends[:c],
+                                                     walk_reference[:c], None, "walk"),
+            "float_rays_wrong": float_wrong,
             "hits": int((reference >= 0).sum())}
     return result
 
@@ -293,6 +331,15 @@ def format_hits(result: dict[str, Any]) -> str:
         lines.append(f"exact: {table['disagreeing_rays']} rays disagree with the NumPy path "
                      f"(all rounds), {table['spec_mismatches']} of {table['spec_checked']} "
                      "with spec.volume")
+        if WALK in rate:
+            walk = rate[WALK]
+            lines.append(f"the walk: exact first_hit {walk / base:.1f}x the NumPy path (of "
+                         f"the line); {table['walk_spec_mismatches']} of "
+                         f"{table['spec_checked']} differ from spec.volume")
+        if FLOAT_AW in rate:
+            lines.append(f"float Amanatides-Woo / exact walk: {rate[FLOAT_AW] / walk:.2f}x the "
+                         f"rays/s; its first hit is wrong on {table['float_rays_wrong']} rays "
+                         f"(all rounds, of {result['rays']} x rounds)")
         lines.append("")
     return "\n".join(lines)
 
