@@ -38,6 +38,19 @@ def test_integer_volumes_and_no_rays():
     assert empty.compute().shape == (0,)
 
 
+@pytest.mark.parametrize("family", ["walk", "supercover"])
+def test_the_traversal_families_project_chunk_by_chunk(family):
+    rng = np.random.default_rng(5)
+    vol = rng.integers(0, 9, size=(12, 10, 8))
+    starts, ends = rng.integers(-3, 15, size=(200, 3)), rng.integers(-3, 15, size=(200, 3))
+    lazy = vdask.project(vol, da.from_array(starts, chunks=(37, 3)), ends, family=family,
+                         corners="yzx")
+    want = voxline.project(vol, starts, ends, family=family, corners="yzx")
+    np.testing.assert_array_equal(lazy.compute(), want)
+    with pytest.raises(ValueError, match="family must be one of"):
+        vdask.project(vol, starts, ends, family="walks")
+
+
 def test_mismatched_rays_are_named():
     with pytest.raises(ValueError, match="starts and ends must have the same shape"):
         vdask.project(np.ones((2, 2)), np.zeros((3, 2), np.int64), np.zeros((2, 2), np.int64))

@@ -103,27 +103,31 @@ def rasterize(starts: object, ends: object, shape: object, *, ties: str = "symme
 
 def _project_part(volume: np.ndarray, starts: np.ndarray, ends: np.ndarray,
                   weights: np.ndarray | None, ties: str, endpoint: bool,
-                  threads: int | None) -> np.ndarray:
+                  threads: int | None, family: str = "line",
+                  corners: str = "symmetric") -> np.ndarray:
     """One chunk of rays projected (runs on a worker)."""
     from voxline.fast import project as forward
 
     return forward(volume, starts, ends, ties=ties, weights=weights, endpoint=endpoint,
-                   threads=threads)
+                   threads=threads, family=family, corners=corners)
 
 
 def project(volume: object, starts: object, ends: object, *, ties: str = "symmetric",
-            weights: object = None, endpoint: bool = True,
-            threads: int | None = None) -> da.Array:
+            weights: object = None, endpoint: bool = True, threads: int | None = None,
+            family: str = "line", corners: str = "symmetric") -> da.Array:
     """:func:`voxline.project` for rays in Dask arrays, as a lazy 1-D Dask array.
 
     ``volume``: a NumPy array (or anything :func:`voxline.project` reads; a Dask
     array is computed once, here), broadcast to every chunk. ``starts``, ``ends``:
     ``(m, D)`` Dask or NumPy integer arrays, ``ends`` and ``weights`` rechunked to
-    ``starts``' chunks along the rays. ``threads``: per chunk.
+    ``starts``' chunks along the rays. ``threads``: per chunk. ``family``, ``corners``:
+    as :func:`voxline.project` (checked here, before any chunk runs).
     """
     from voxline.fast.volume import as_volume, sum_dtype
+    from voxline.spec.volume import family_policy
 
     policy = as_policy(ties)
+    family_policy(family, ties, corners)
     vol = np.asarray(volume.compute()) if isinstance(volume, da.Array) else as_volume(volume)[0]
     starts_, ends_ = _as_rays(starts, "starts"), _as_rays(ends, "ends")
     if starts_.shape != ends_.shape:
@@ -139,7 +143,8 @@ def project(volume: object, starts: object, ends: object, *, ties: str = "symmet
                 w.rechunk((starts_.chunks[0],)).to_delayed().ravel() if w.ndim == 1 else
                 [w.compute()] * len(starts_.chunks[0]))
     part = dask.delayed(_project_part, pure=True)
-    pieces = [da.from_delayed(part(shared, s, e, wb, policy, endpoint, threads),
+    pieces = [da.from_delayed(part(shared, s, e, wb, policy, endpoint, threads, family,
+                                   corners),
                               shape=(size,), dtype=dtype)
               for s, e, wb, size in zip(starts_.to_delayed().ravel(), ends_.to_delayed().ravel(),
                                         w_blocks, starts_.chunks[0], strict=True)]
