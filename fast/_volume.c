@@ -76,7 +76,6 @@ enum { F_LINE, F_WALK, F_SUPERCOVER, NFAMILIES };
 typedef struct {
     int family, dim, policy;
     const Py_ssize_t *strides;
-    int64_t p[MAX_DIM];
     /* the line */
     Axis axes[MAX_DIM];
     int64_t n, i, stop; /* next step i, one past the last kept step */
@@ -93,8 +92,9 @@ typedef struct {
 static int64_t line_start(Gen *g, const int64_t *p, const int64_t *q, const int64_t *shape,
                           int skip_first, int skip_last)
 {
-    int64_t lo[MAX_DIM] = {0}, i0, n;
-    int64_t count = clip_line(p, q, g->dim, lo, shape, g->policy, !skip_last, &i0, &n);
+    static const int64_t ZEROS[MAX_DIM]; /* the volume's lower faces */
+    int64_t i0, n;
+    int64_t count = clip_line(p, q, g->dim, ZEROS, shape, g->policy, !skip_last, &i0, &n);
     if (skip_first && i0 == 0 && count > 0)
         i0 = 1, count -= 1;
     g->n = n, g->i = i0, g->stop = i0 + count;
@@ -215,7 +215,6 @@ static int64_t gen_start(Gen *g, int family, const int64_t *p, const int64_t *q,
 {
     g->family = family, g->dim = dim, g->policy = policy, g->strides = strides;
     g->ended = 0, g->drop = 0;
-    memcpy(g->p, p, (size_t)dim * sizeof *p);
     if (family == F_WALK)
         return walk_start(g, p, q, shape, skip_first, skip_last);
     if (family == F_SUPERCOVER)
@@ -333,13 +332,14 @@ static int64_t sc_index(const Seg *g, const int64_t *v)
 }
 
 /* The voxel (into v) and the family's index of entry `at` of the last block (of `len`). */
-static int64_t gen_voxel(Gen *g, const int64_t *q, int64_t len, int64_t at, int64_t *v)
+static int64_t gen_voxel(Gen *g, const int64_t *p, const int64_t *q, int64_t len, int64_t at,
+                         int64_t *v)
 {
     if (g->family == F_LINE) {
         int64_t i = g->i - len + at;
         for (int k = 0; k < g->dim; k++) {
             Axis a;
-            axis_at(&a, g->p[k], q[k], g->n, i);
+            axis_at(&a, p[k], q[k], g->n, i);
             v[k] = axis_next(&a, g->policy, 2 * i - g->n);
         }
         return i;
@@ -476,7 +476,7 @@ static int64_t first_hit_ray(const Job *b, Py_ssize_t j)
         want = 2 * want < BLOCK ? 2 * want : BLOCK;
         int64_t at = hit(b->base, off, len, &b->test);
         if (at >= 0)
-            found = gen_voxel(&g, q, len, at, v);
+            found = gen_voxel(&g, p, q, len, at, v);
     }
     b->index[j] = found;
     if (found < 0)
