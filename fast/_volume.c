@@ -163,22 +163,29 @@ static int64_t walk_next(Gen *g, Py_ssize_t *off, int64_t want)
     return last - g->w0 + 1;
 }
 
+/* Start the supercover; its kept count is not known without walking it (supercover_count),
+ * so this returns 0. */
 static int64_t supercover_start(Gen *g, const int64_t *p, const int64_t *q,
                                 const int64_t *shape, int skip_first, int skip_last)
 {
     seg_start(g, p, q, shape, skip_last);
-    int64_t count = segment_length(SUPERCOVER, &g->seg, &g->box, g->endpoint);
     g->seg.policy = 1; /* the supercover is read off the walk "xyz" (supercover_clipped) */
     Box grown = g->box;
     for (int k = 0; k < g->dim; k++)
         grown.lo[k] -= 1, grown.hi[k] += 1;
     kept(&g->seg, &grown, 1, &g->w, &g->w1, g->c);
-    g->ended = count == 0;
+    g->ended = g->w1 < g->w;
     int64_t v[3];
     voxel_of(&g->seg, (int64_t[3]){0, 0, 0}, v);
-    g->drop = skip_first && count > 0 && inside(&g->box, g->dim, v) &&
+    g->drop = skip_first && inside(&g->box, g->dim, v) &&
               (g->endpoint || g->seg.n > 0); /* p is kept, and first */
-    return count - g->drop;
+    return 0;
+}
+
+/* The kept count of a started supercover: one counting pass (segment_length). */
+static int64_t supercover_count(const Gen *g)
+{
+    return segment_length(SUPERCOVER, &g->seg, &g->box, g->endpoint) - g->drop;
 }
 
 /* The supercover's voxels of the walk window w .. w + want (supercover_range, which
@@ -209,6 +216,8 @@ static int64_t supercover_next(Gen *g, Py_ssize_t *off, int64_t want, Rows *rows
     return sink.at - g->skipped;
 }
 
+/* Start the family's generator; returns the kept count for the line and the walk (O(D)
+ * and O(D^2)), 0 for the supercover (first_hit and project never need it). */
 static int64_t gen_start(Gen *g, int family, const int64_t *p, const int64_t *q, int dim,
                          const int64_t *shape, const Py_ssize_t *strides, int policy,
                          int skip_first, int skip_last)
@@ -723,6 +732,8 @@ static PyObject *py_kept(PyObject *self, PyObject *args)
         Gen g;
         count = gen_start(&g, b.family, p, q, b.dim, b.shape, b.strides, b.policy,
                           b.skip_first, b.skip_last);
+        if (b.family == F_SUPERCOVER)
+            count = supercover_count(&g);
     }
     PyBuffer_Release(&vol);
     free(p), free(q);
@@ -754,6 +765,8 @@ static PyObject *py_gather(PyObject *self, PyObject *args)
         Gen g;
         int64_t count = gen_start(&g, b.family, p, q, b.dim, b.shape, b.strides, b.policy,
                                   b.skip_first, b.skip_last);
+        if (b.family == F_SUPERCOVER)
+            count = supercover_count(&g);
         int size = SIZES[b.code];
         if (writable(out_obj, &out, (Py_ssize_t)(count * size), "out") == 0) {
             char *dst = out.buf, *end = dst + count * size;
