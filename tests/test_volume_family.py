@@ -27,7 +27,12 @@ from voxline.spec.walk import walk
 
 import voxline
 from tests.conftest import fewer_examples
+from tests.fast_paths import REQUIRE_NATIVE
 from tests.test_volume_fast import scenes, spec_hit, switch_paths, wrapped
+
+#: The kernel, taken at import: the ``path`` fixture switches ``_KERNEL`` off for a
+#: module's worth of tests, and under pytest-xdist other tests may run meanwhile.
+NATIVE = fast_volume._KERNEL
 
 families = st.sampled_from(["walk", "supercover"])
 
@@ -36,6 +41,17 @@ families = st.sampled_from(["walk", "supercover"])
 def path(request):
     """The C kernel, or the exact Python path (``_KERNEL`` switched off)."""
     yield from switch_paths(request)
+
+
+@pytest.fixture
+def native(monkeypatch):
+    """The C kernel, switched on for this test whatever ``path`` did."""
+    if NATIVE is None:
+        if REQUIRE_NATIVE:
+            pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._volume is not built")
+        pytest.skip("voxline.fast._volume is not built here")
+    monkeypatch.setattr(fast_volume, "_KERNEL", NATIVE)
+    return NATIVE
 corner_policies = st.sampled_from(CORNERS)
 
 
@@ -170,9 +186,7 @@ def test_project_is_the_exact_adjoint_of_rasterize_for_integers(path, scene, fam
     assert left == voxline.project(g, starts, ends, weights=w, **args).sum(dtype=np.int64)
 
 
-def test_native_results_do_not_depend_on_the_thread_count():
-    if fast_volume._KERNEL is None:
-        pytest.skip("voxline.fast._volume is not built here")
+def test_native_results_do_not_depend_on_the_thread_count(native):
     rng = np.random.default_rng(9)
     starts = rng.integers(-10, 50, size=(1500, 3))
     ends = rng.integers(-10, 50, size=(1500, 3))
@@ -187,27 +201,23 @@ def test_native_results_do_not_depend_on_the_thread_count():
 
 
 @pytest.mark.parametrize("family", ["walk", "supercover"])
-def test_native_first_hit_stops_at_the_block_of_its_hit(family):
-    if fast_volume._KERNEL is None:
-        pytest.skip("voxline.fast._volume is not built here")
+def test_native_first_hit_stops_at_the_block_of_its_hit(native, family):
     vol = np.zeros((3, 1_000_000), np.uint8)
     vol[1, 100] = 1
     starts, ends = [[1, -5]], [[1, 2_000_000]]
     index, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", family, None,
-                                              False, False, 1, fast_volume._KERNEL)
+                                              False, False, 1, native)
     assert index.tolist() == [105]
     assert 101 <= walked <= 101 + 64  # the kept voxels up to the hit's block
     vol[1, 100] = 0
     _, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", family, None,
-                                          False, False, 1, fast_volume._KERNEL)
+                                          False, False, 1, native)
     assert walked == 1_000_000  # no hit: every kept voxel, none of the outside ones
 
 
-def test_native_first_hit_along_a_long_diagonal_supercover():
+def test_native_first_hit_along_a_long_diagonal_supercover(native):
     """The supercover of a diagonal has 2^D - 1 voxels per corner: its blocks (walk
     windows) hold more voxels than steps, and the hit is found at the right position."""
-    if fast_volume._KERNEL is None:
-        pytest.skip("voxline.fast._volume is not built here")
     vol = np.zeros((300, 300, 300), np.uint8)
     vol[200, 201, 200] = 7  # a corner voxel of the diagonal's supercover
     p, q = (0, 0, 0), (299, 299, 299)

@@ -215,20 +215,27 @@ def test_results_do_not_depend_on_the_thread_count(path):
         assert sums.tobytes() == runs[0][1].tobytes()
 
 
+#: The kernel, taken at import (the ``path`` fixture switches ``_KERNEL`` off for a
+#: module's worth of tests; under pytest-xdist other tests may run meanwhile).
+NATIVE = fast_volume._KERNEL
+
+
 def test_native_first_hit_stops_at_the_block_of_its_hit():
-    if fast_volume._KERNEL is None:
+    if NATIVE is None:
+        if REQUIRE_NATIVE:
+            pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._volume is not built")
         pytest.skip("voxline.fast._volume is not built here")
     vol = np.zeros((1, 1, 1_000_000), np.uint8)
     vol[0, 0, 100] = 1
     starts, ends = [[0, 0, -5]], [[0, 0, 2_000_000]]
     index, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", "line", None,
-                                              False, False, 1, fast_volume._KERNEL)
+                                              False, False, 1, NATIVE)
     assert index.tolist() == [105]
     # the kept steps from the face up to the hit's block (blocks of 4, 8, ... 64 steps)
     assert 101 <= walked <= 101 + 64
     vol[0, 0, 100] = 0
     _, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", "line", None,
-                                          False, False, 1, fast_volume._KERNEL)
+                                          False, False, 1, NATIVE)
     assert walked == 1_000_000  # no hit: every kept step, none of the outside ones
 
 
