@@ -131,6 +131,8 @@ setup(
         ),
         Extension("voxline.fast._volume", sources=["fast/_volume.c"],  # fast/volume.py
                   extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS, extra_link_args=THREAD_FLAGS),
+        Extension("voxline.fast._real", sources=["fast/_real.c"],  # real endpoints, fast/real.py
+                  extra_compile_args=KERNEL_FLAGS),
     ],
     cmdclass={"build_ext": OptionalBuildExt},
 )

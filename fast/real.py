@@ -1,0 +1,300 @@
+"""Real endpoints for ``voxline.line / lines / indices / walk / supercover / rasterize``.
+
+A call whose endpoints hold a float (Python ``float``, NumPy float16/32/64 scalars or
+arrays) or a ``fractions.Fraction`` comes here from the integer functions; integer
+calls never do (their path and speed are unchanged). Every coordinate is read as its
+exact rational value (a float is ``X * 2**e`` exactly; float32 converts exactly);
+NaN and infinities raise ``ValueError`` naming the argument and position. No float
+arithmetic is done on the way to the answer.
+
+Paths. A segment in the C domain (:func:`domain`: D = 2 or 3, every coordinate a
+multiple of ``2**-F`` for some ``1 <= F <= 61`` with every ``|x| * 2**F < 2**62``)
+runs ``fast/_real.c`` in fixed point; any other segment (D = 1 or D >= 4, tiny
+magnitudes next to large ones, subnormals, Fractions like 1/3, the extension not
+built) runs :mod:`.real_fixed`, the same algorithms on Python integers: the caller
+sees one result either way. The supercover with real endpoints has no C path yet:
+it is the exact definition of :mod:`voxline.spec.supercover` evaluated in Python.
+
+Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
+``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
+voxels of the full segment's result as the definitions do, by filtering (so a
+segment far larger than its box costs its full length).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from fractions import Fraction
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+from voxline.spec.box import as_box, as_endpoint
+from voxline.spec.corners import CORNERS, as_corners
+from voxline.spec.inputs import TIES, as_policy, check_point_type, is_array, shown
+
+from . import batch, checks, real_fixed
+from ._env import flag
+
+_KERNEL: ModuleType | None = None
+if not flag("VOXLINE_PUREPYTHON"):
+    try:
+        from . import _real as _KERNEL
+    except ImportError:  # no compiler at install: the exact Python twin
+        if flag("VOXLINE_REQUIRE_NATIVE"):
+            raise
+
+#: The C kernel's domain: shifts 1..MAX_SHIFT, fixed-point coordinates below COORD_LIMIT.
+MAX_SHIFT = 61
+COORD_LIMIT = 2**62
+#: Where the C path applies (``voxline.fast.build_info()["real"]``; docs/real-fast.md).
+DOMAIN = ("D = 2 or 3, and a shift 1 <= F <= 61 with every coordinate of the segment a "
+          "multiple of 2**-F and every |x| * 2**F < 2**62 (float64 rays with every "
+          "|x| in [0.5, 2**9) or 0 qualify, and more); the line and the walk; anything "
+          "else runs the exact Python path")
+
+Rational = int | Fraction
+_FAMILY_CODE = {"line": 0, "walk": 1}
+
+
+def _is_real_scalar(c: object) -> bool:
+    return isinstance(c, (float, Fraction, np.floating))
+
+
+def takes(*points: object) -> bool:
+    """Whether a point (or a batch) holds a real, non-integer-typed coordinate: the
+    calls this module serves. Never raises; integers and bad input answer False."""
+    for value in points:
+        if is_array(value):
+            kind = getattr(getattr(value, "dtype", None), "kind", "")
+            if kind == "f" or (kind == "O" and any(_is_real_scalar(c) for c in
+                                                   np.asarray(value).ravel()[:4096])):
+                return True
+        elif type(value) in (tuple, list):
+            for c in value:
+                if _is_real_scalar(c) or (type(c) in (tuple, list) and takes(c)) or (
+                        is_array(c) and takes(c)):
+                    return True
+    return False
+
+
+def as_real(value: object, name: str) -> Rational:
+    """``value`` as its exact rational value (int or Fraction); ``ValueError`` for NaN and
+    infinities, ``TypeError`` for anything that is not a real number."""
+    if isinstance(value, bool) or type(value).__name__ in ("bool_", "bool"):
+        raise TypeError(f"{name} must be a real number (int, float, Fraction), got "
+                        f"{type(value).__name__} {shown(value)}")
+    if isinstance(value, (float, np.floating)):
+        if not math.isfinite(float(value)):
+            raise ValueError(f"{name} must be finite, got {type(value).__name__} {value!r}")
+        return Fraction(float(value))  # exact: float32/float16 widen exactly
+    if isinstance(value, Fraction):
+        return value
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    raise TypeError(f"{name} must be a real number (int, float, Fraction), got "
+                    f"{type(value).__name__} {shown(value)}")
+
+
+def as_real_point(value: object, name: str) -> tuple[Rational, ...]:
+    """A point of real coordinates, checked as :func:`voxline.spec.inputs.as_point`."""
+    check_point_type(value, name)
+    if getattr(value, "ndim", 1) != 1:
+        raise TypeError(f"{name} must be a one-dimensional sequence of numbers, got an "
+                        f"array of shape {getattr(value, 'shape', '?')}")
+    point = tuple(as_real(c, f"{name}[{k}]") for k, c in enumerate(value))  # type: ignore[attr-defined]
+    if not point:
+        raise ValueError(f"{name} must have at least one coordinate, got none")
+    return point
+
+
+def as_real_points(p: object, q: object) -> tuple[tuple[Rational, ...], tuple[Rational, ...]]:
+    p_, q_ = as_real_point(p, "p"), as_real_point(q, "q")
+    if len(p_) != len(q_):
+        raise ValueError(f"p and q must have the same dimension, got {len(p_)} and {len(q_)}")
+    return p_, q_
+
+
+def as_real_batch(values: object, name: str) -> np.ndarray:
+    """An ``(m, D)`` batch as float64 (floats and integers below 2**53, exact) or as an
+    object array of exact rationals (Fractions, big integers)."""
+    array = np.asarray(values)
+    if array.ndim != 2:
+        raise ValueError(f"{name} must have shape (m, D), got shape {array.shape}")
+    if array.shape[1] < 1:
+        raise ValueError(f"{name} must have at least one coordinate per point, got none")
+    if array.dtype.kind in "fiu" and array.dtype.itemsize <= 8:
+        wide = array.dtype.kind in "iu" and array.size and int(np.abs(array).max()) >= 2**53
+        if not wide:
+            floats = array.astype(np.float64)
+            bad = ~np.isfinite(floats)
+            if bad.any():
+                j, k = (int(i) for i in np.argwhere(bad)[0])
+                raise ValueError(f"{name}[{j}][{k}] must be finite, got {floats[j, k]!r}")
+            return floats
+    rows = [[as_real(c, f"{name}[{j}][{k}]") for k, c in enumerate(row)]
+            for j, row in enumerate(array.tolist() if array.dtype.kind != "O" else array)]
+    out = np.empty(array.shape, dtype=object)
+    for j, row in enumerate(rows):
+        out[j, :] = row
+    return out
+
+
+def _shift_bits(x: np.ndarray) -> np.ndarray:
+    """Per float64 entry, the least ``F`` with ``x * 2**F`` an integer (0 for integers)."""
+    mant, exp = np.frexp(x)
+    ints = np.ldexp(mant, 53).astype(np.int64)  # exact, |ints| < 2**53
+    low = ints & -ints  # the lowest set bit, a power of two (0 for x == 0)
+    tz = np.frexp(low.astype(np.float64))[1] - 1
+    return np.where(x == 0, 0, np.maximum(53 - exp - tz, 0)).astype(np.int64)
+
+
+def domain(starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                          np.ndarray]:
+    """``(P, Q, F, inside)``: the batch of float64 segments in fixed point, and which rows
+    the C kernel takes (rows outside hold zeros and ``F = 0``)."""
+    both = np.concatenate([starts, ends], axis=1)
+    shifts = np.maximum(_shift_bits(both).max(axis=1, initial=0), 1) if both.size else (
+        np.ones(len(both), dtype=np.int64))
+    inside = shifts <= MAX_SHIFT
+    scaled = np.ldexp(both, np.where(inside, shifts, 0)[:, None])  # exact: powers of two
+    inside &= (np.abs(scaled) < COORD_LIMIT).all(axis=1)
+    fixed = np.where(inside[:, None], scaled, 0).astype(np.int64)
+    dim = starts.shape[1]
+    return (np.ascontiguousarray(fixed[:, :dim]), np.ascontiguousarray(fixed[:, dim:]),
+            np.where(inside, shifts, 0).astype(np.int64), inside)
+
+
+def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
+                 policy: str) -> np.ndarray:
+    """One segment's voxels as a ``(D, count)`` int64 block, in Python integers."""
+    if family == "supercover":
+        from voxline.spec.supercover import supercover as spec_supercover
+
+        voxels = spec_supercover(p, q)
+    else:
+        g = real_fixed.fixed(p, q)
+        make = real_fixed.iter_line if family == "line" else real_fixed.iter_walk
+        voxels = list(make(g, policy))
+    block = np.empty((len(p), len(voxels)), dtype=np.int64)
+    for i, v in enumerate(voxels):
+        block[:, i] = v
+    return block
+
+
+def _policy_code(family: str, policy: str) -> int:
+    return TIES.index(policy) if family == "line" else CORNERS.index(policy)
+
+
+def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray,
+                policy: str) -> tuple[np.ndarray, np.ndarray]:
+    """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest."""
+    m, dim = starts.shape
+    lengths = np.full(m, -1, dtype=np.int64)
+    use_c = (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
+             and starts.dtype == np.float64)
+    if use_c:
+        P, Q, F, _ = domain(starts, ends)
+        code, pol = _FAMILY_CODE[family], _policy_code(family, policy)
+        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths, None)  # type: ignore[union-attr]
+    exact: dict[int, np.ndarray] = {}
+    for j in np.flatnonzero(lengths < 0).tolist():
+        p = [as_real(c, "") for c in starts[j].tolist()]
+        q = [as_real(c, "") for c in ends[j].tolist()]
+        exact[j] = _exact_block(family, p, q, policy)
+        lengths[j] = exact[j].shape[1]
+    offsets = batch.offsets_of(lengths)
+    total = int(offsets[-1])
+    checks.check_length(total, dim, f"the batch of {m} segments" if m != 1 else
+                        f"the {family} from p to q")
+    block = np.empty((dim, total), dtype=np.int64)
+    if use_c:
+        _KERNEL.fill(code, P, Q, F, m, dim, pol, offsets, block)  # type: ignore[union-attr]
+    for j, b in exact.items():
+        block[:, offsets[j]:offsets[j + 1]] = b
+    return block, offsets
+
+
+def _kept(block: np.ndarray, offsets: np.ndarray, region: Any,
+          endpoint: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The voxels the definitions keep: the last of each segment dropped when
+    ``endpoint`` is False, then those inside ``region`` (in order)."""
+    keep = np.ones(block.shape[1], dtype=bool)
+    if not endpoint:
+        keep[offsets[1:][np.diff(offsets) > 0] - 1] = False
+    if region is not None:
+        lo, hi = (np.array(face, dtype=object) for face in region)
+        for k in range(block.shape[0]):
+            keep &= (block[k] >= int(lo[k])) & (block[k] < int(hi[k]))
+    counts = np.add.reduceat(keep, offsets[:-1]) if len(offsets) > 1 and keep.size else (
+        np.zeros(len(offsets) - 1, dtype=np.int64))
+    counts = np.where(np.diff(offsets) > 0, counts, 0)
+    return block[:, keep], batch.offsets_of(counts.astype(np.int64))
+
+
+def _policy(family: str, ties: object, corners: object) -> str:
+    if family == "line":
+        return as_policy(ties)
+    as_policy(ties)
+    return as_corners(corners) if family == "walk" else "symmetric"
+
+
+def _as_family(family: object) -> str:
+    if isinstance(family, str) and family in ("line", "walk", "supercover"):
+        return family
+    raise ValueError(f"family must be one of 'line', 'walk', 'supercover', got "
+                     f"{type(family).__name__} {family!r}")
+
+
+def segment(family: str, p: object, q: object, *, ties: object = "symmetric",
+            corners: object = "symmetric", box: object = None, shape: object = None,
+            endpoint: object = True) -> np.ndarray:
+    """One real segment's kept voxels as a ``(D, count)`` int64 block."""
+    kind = _as_family(family)
+    p_, q_ = as_real_points(p, q)
+    policy = _policy(kind, ties, corners)
+    region = as_box(box, shape, len(p_))
+    keep_end = as_endpoint(endpoint)
+    if all(type(c) is int or c.denominator == 1 or
+           c.denominator & (c.denominator - 1) == 0 for c in (*p_, *q_)):
+        starts = _float_row(p_)
+        ends = _float_row(q_)
+        if starts is not None and ends is not None:
+            block, offsets = _full_batch(kind, starts, ends, policy)
+            return _kept(block, offsets, region, keep_end)[0]
+    block = _exact_block(kind, p_, q_, policy)
+    return _kept(block, batch.offsets_of(np.array([block.shape[1]], dtype=np.int64)),
+                 region, keep_end)[0]
+
+
+def _float_row(point: tuple[Rational, ...]) -> np.ndarray | None:
+    """The point as a (1, D) float64 array when every coordinate is a float64 exactly."""
+    row = np.array([float(c) for c in point], dtype=np.float64)
+    if any(Fraction(float(x)) != c for x, c in zip(row.tolist(), point, strict=True)):
+        return None
+    return row[None, :]
+
+
+def lines(starts: object, ends: object, *, ties: object = "symmetric", out: object = None,
+          box: object = None, shape: object = None, endpoint: object = True,
+          family: object = "line", corners: object = "symmetric") -> tuple[np.ndarray,
+                                                                             np.ndarray]:
+    """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``."""
+    kind = _as_family(family)
+    starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
+    if starts_.shape != ends_.shape:
+        raise ValueError(f"starts and ends must have the same shape, got {starts_.shape} "
+                         f"and {ends_.shape}")
+    policy = _policy(kind, ties, corners)
+    region = as_box(box, shape, starts_.shape[1])
+    keep_end = as_endpoint(endpoint)
+    if starts_.dtype == object or ends_.dtype == object:
+        starts_, ends_ = starts_.astype(object), ends_.astype(object)
+    block, offsets = _full_batch(kind, starts_, ends_, policy)
+    block, offsets = _kept(block, offsets, region, keep_end)
+    if out is not None:
+        target = batch.batch_out(out, block.shape[0], block.shape[1], True)
+        batch.write_into(block, target)
+        block = target
+    return block.T, offsets
