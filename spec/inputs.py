@@ -13,6 +13,7 @@ float 1.5``.
 
 from __future__ import annotations
 
+import math
 import operator
 import re
 import sys
@@ -175,3 +176,97 @@ def chebyshev_length(p: Point, q: Point) -> int:
         d = distance(a, b)
         n = select(n < d, d, n)
     return n  # type: ignore[no-any-return]
+
+
+#: What a real coordinate may be, for error messages.
+ACCEPTED_REALS = "a real number (int, float, fractions.Fraction, NumPy integer or float)"
+
+
+def _exact_ratio(value: object, name: str) -> tuple[int, int] | None:
+    """``(numerator, denominator)`` of a float-like ``value``, exactly; ``None`` if it has none.
+
+    Python and NumPy floats (``float``, ``float64``, ``float32``, ``float16``,
+    ``longdouble``) and ``decimal.Decimal`` give their exact value through
+    ``as_integer_ratio``: no float arithmetic. NaN and the infinities have no
+    ratio and raise ``ValueError`` naming ``name``.
+    """
+    ratio = getattr(value, "as_integer_ratio", None)
+    if ratio is None or isinstance(value, (int, str, bytes)):
+        return None
+    try:
+        num, den = ratio()
+    except (ValueError, OverflowError):
+        raise ValueError(f"{name} must be finite, got {_describe(value)}") from None
+    return operator.index(num), operator.index(den)
+
+
+def as_real(value: object, name: str) -> tuple[int, int]:
+    """``value`` as the exact reduced pair ``(numerator, denominator)``, ``denominator > 0``.
+
+    Accepts what :func:`as_integer` accepts (``(v, 1)``), ``fractions.Fraction``
+    and anything with an exact ``as_integer_ratio`` (:func:`_exact_ratio`);
+    ``-0.0`` is ``(0, 1)``. ``bool``, ``str``, ``complex`` and ``None`` raise
+    ``TypeError`` naming ``name``; NaN and infinities raise ``ValueError``.
+    """
+    if _is_boolean(value):
+        raise TypeError(f"{name} must be {ACCEPTED_REALS}, got {_describe(value)}")
+    try:
+        return as_integer(value, name), 1
+    except TypeError:
+        pass
+    num = getattr(value, "numerator", None)
+    den = getattr(value, "denominator", None)
+    if type(num) is int and type(den) is int and den > 0:  # fractions.Fraction
+        return num, den
+    ratio = _exact_ratio(value, name)
+    if ratio is None:
+        raise TypeError(f"{name} must be {ACCEPTED_REALS}, got {_describe(value)}")
+    return ratio
+
+
+def as_real_point(value: PointLike, name: str) -> tuple[tuple[int, int], ...]:
+    """``value`` as a tuple of exact ``(numerator, denominator)`` pairs; ``name`` in errors.
+
+    The same containers as :func:`as_point` (sequences, 1-D arrays of any
+    real dtype), each coordinate read by :func:`as_real`.
+    """
+    check_point_type(value, name)
+    if getattr(value, "ndim", 1) != 1:
+        raise TypeError(
+            f"{name} must be a one-dimensional sequence of numbers, "
+            f"got an array of shape {getattr(value, 'shape', '?')}"
+        )
+    point = tuple(as_real(c, f"{name}[{k}]") for k, c in enumerate(value))
+    if not point:
+        raise ValueError(f"{name} must have at least one coordinate, got none")
+    return point
+
+
+def common_scale(*points: tuple[tuple[int, int], ...]) -> tuple[tuple[Point, ...], int]:
+    """The points as integer points over one common denominator: ``((P, Q, ...), L)``.
+
+    ``L`` is the least common multiple of every coordinate's denominator
+    (a power of two when every coordinate is a float), so coordinate ``k``
+    of the ``j``-th point is exactly ``points[j][k] == scaled[j][k] / L``.
+    """
+    scale = 1
+    for point in points:
+        for _, den in point:
+            scale = scale * den // math.gcd(scale, den)
+    scaled = tuple(tuple(num * (scale // den) for num, den in point) for point in points)
+    return scaled, scale
+
+
+def as_real_points(p: PointLike, q: PointLike) -> tuple[Point, Point, int]:
+    """Validate both real endpoints; return them scaled: ``(P, Q, L)``, ``p == P/L``, ``q == Q/L``.
+
+    Same dimension ``D >= 1``; :func:`as_real_point` for each; :func:`common_scale`.
+    For integer endpoints ``L == 1`` and ``(P, Q) == as_points(p, q)``.
+    """
+    p_, q_ = as_real_point(p, "p"), as_real_point(q, "q")
+    if len(p_) != len(q_):
+        raise ValueError(
+            f"p and q must have the same dimension, got {len(p_)} and {len(q_)}"
+        )
+    (big_p, big_q), scale = common_scale(p_, q_)
+    return big_p, big_q, scale
