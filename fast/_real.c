@@ -52,71 +52,102 @@ static const int RANKS[NCORNERS][3] = { /* the rank of axis k in each order */
     {0, 1, 2}, {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {2, 0, 1}, {1, 2, 0}, {2, 1, 0}};
 
 typedef struct {
-    int dim, F;
+    int dim, F, ties, a; /* a: the line's driving axis */
     int64_t P[3], Q[3], v0[3], vn[3];
 } RSeg;
 
-static int64_t voxel1(int64_t X, int F)
+static int64_t abs64(int64_t x) { return x < 0 ? -x : x; }
+
+/* floor(X / 2**F) and ceil(X / 2**F); gcc and clang shift negative numbers arithmetically */
+static int64_t floor_shift(int64_t X, int F) { return X >> F; }
+static int64_t ceil_shift(int64_t X, int F) { return -((-X) >> F); }
+
+/* Whether a tie at the plane of time u/A on an axis moving by dk goes down (spec.real:
+ * tie_goes_down); "toward p" is down when dk > 0; equal: |dk| == A. */
+static int tie_down(int ties, i128 u, i128 A, int64_t dk, int equal, i128 lower)
 {
-    /* floor((X + S/2) / S); gcc and clang shift negative numbers arithmetically */
-    return (X + ((int64_t)1 << (F - 1))) >> F;
+    switch (ties) {
+    case SYMMETRIC: {
+        int first = equal ? dk < 0 : dk > 0, second = equal ? dk > 0 : dk < 0;
+        return 2 * u < A ? first : (2 * u > A ? second : 1);
+    }
+    case START: return dk > 0;
+    case END: return dk < 0;
+    case FLOOR: return 1;
+    case CEIL: return 0;
+    default: return lower % 2 == 0; /* EVEN */
+    }
 }
 
-/* Fill g from row j; 0 when the row is outside the domain. */
-static int rseg_init(RSeg *g, int dim, const int64_t *P, const int64_t *Q, int64_t F)
+/* An end voxel's coordinate (spec.real.end_coordinate): the nearest integer to X/S; on a
+ * face the side the segment is on (at p: down iff dk < 0; at q: down iff dk > 0; dk == 0:
+ * the policy's tie at t = 0 on a still axis). */
+static int64_t end_coordinate(int ties, int64_t X, int64_t dk, int F, int at_q)
+{
+    int64_t shifted = X + ((int64_t)1 << (F - 1)), up = floor_shift(shifted, F);
+    if (shifted & (((int64_t)1 << F) - 1))
+        return up;
+    int down = dk == 0 ? tie_down(ties, 0, 1, 0, 0, up - 1) : (at_q ? dk > 0 : dk < 0);
+    return down ? up - 1 : up;
+}
+
+/* The walk's start voxel on one axis and its planes strictly inside the segment
+ * (spec.real_walk.axis_crossings): *count planes, the first at time *first / |dk|. */
+static int64_t axis_start(int64_t P, int64_t Q, int F, int64_t *count, i128 *first)
+{
+    int64_t S = (int64_t)1 << F, H = S / 2, j0, j1;
+    if (Q > P) {
+        j0 = floor_shift(P - H, F) + 1;
+        j1 = ceil_shift(Q - H, F) - 1;
+        *count = j1 >= j0 ? j1 - j0 + 1 : 0;
+        *first = (i128)j0 * S + H - P;
+        return j0;
+    }
+    if (Q < P) {
+        j1 = ceil_shift(P - H, F) - 1;
+        j0 = floor_shift(Q - H, F) + 1;
+        *count = j1 >= j0 ? j1 - j0 + 1 : 0;
+        *first = P - ((i128)j1 * S + H);
+        return j1 + 1;
+    }
+    *count = 0;
+    *first = 0;
+    return floor_shift(P + H, F);
+}
+
+/* Fill g from a row; 0 when the row is outside the domain. */
+static int rseg_init(RSeg *g, int dim, int ties, const int64_t *P, const int64_t *Q, int64_t F)
 {
     if (F < 1 || F > MAX_SHIFT)
         return 0;
     g->dim = dim;
     g->F = (int)F;
+    g->ties = ties;
+    g->a = 0;
     for (int k = 0; k < 3; k++) {
         g->P[k] = k < dim ? P[k] : 0;
         g->Q[k] = k < dim ? Q[k] : 0;
         if (g->P[k] <= -COORD_LIMIT || g->P[k] >= COORD_LIMIT || g->Q[k] <= -COORD_LIMIT ||
             g->Q[k] >= COORD_LIMIT)
             return 0;
-        g->v0[k] = voxel1(g->P[k], g->F);
-        g->vn[k] = voxel1(g->Q[k], g->F);
+        if (abs64(g->Q[k] - g->P[k]) > abs64(g->Q[g->a] - g->P[g->a]))
+            g->a = k;
     }
     return 1;
-}
-
-static int64_t abs64(int64_t x) { return x < 0 ? -x : x; }
-
-static int driving_axis(const RSeg *g)
-{
-    int a = 0;
-    for (int k = 1; k < g->dim; k++)
-        if (abs64(g->Q[k] - g->P[k]) > abs64(g->Q[a] - g->P[a]))
-            a = k;
-    return a;
-}
-
-static int same_voxel(const RSeg *g)
-{
-    return g->v0[0] == g->vn[0] && g->v0[1] == g->vn[1] && g->v0[2] == g->vn[2];
-}
-
-/* The voxels of the line: V0, one per plane strictly between, VN when it differs. */
-static int64_t line_length(const RSeg *g)
-{
-    int a = driving_axis(g);
-    int64_t between = abs64(g->vn[a] - g->v0[a]) - 1;
-    return 1 + (between > 0 ? between : 0) + !same_voxel(g);
-}
-
-static int64_t walk_length(const RSeg *g)
-{
-    int64_t n = 1;
-    for (int k = 0; k < g->dim; k++)
-        n += abs64(g->vn[k] - g->v0[k]);
-    return n;
 }
 
 static void put(int64_t *const *rows, int dim, const int64_t *v, int64_t at)
 {
     for (int k = 0; k < dim; k++)
         rows[k][at] = v[k];
+}
+
+static int same(int dim, const int64_t *u, const int64_t *v)
+{
+    for (int k = 0; k < dim; k++)
+        if (u[k] != v[k])
+            return 0;
+    return 1;
 }
 
 static i128 floor_div(i128 n, i128 d, i128 *rem) /* d > 0 */
@@ -128,65 +159,140 @@ static i128 floor_div(i128 n, i128 d, i128 *rem) /* d > 0 */
     return q;
 }
 
-/* Whether a tie between lower and lower + 1 at t = u/A goes to lower (real_fixed.py). */
-static int tie_down(int ties, i128 twice_u, i128 A, i128 lower, const RSeg *g, int k)
+/* ---- the nearest-voxel line ---- */
+
+/* The line's planes: the integers m strictly between p_a and q_a, from m0 in steps s. */
+static int64_t planes(const RSeg *g, int64_t *m0, int64_t *s)
 {
-    i128 point = lower * ((i128)1 << g->F) + ((i128)1 << (g->F - 1));
-    switch (ties) {
-    case SYMMETRIC:
-        if (twice_u == A)
-            return 1;
-        return (twice_u < A ? g->P[k] : g->Q[k]) < point;
-    case START: return g->P[k] < point;
-    case END: return g->Q[k] < point;
-    case FLOOR: return 1;
-    case CEIL: return 0;
-    default: return lower % 2 == 0; /* EVEN */
-    }
+    int64_t pa = g->P[g->a], qa = g->Q[g->a], last;
+    if (pa <= qa)
+        *s = 1, *m0 = floor_shift(pa, g->F) + 1, last = ceil_shift(qa, g->F) - 1;
+    else
+        *s = -1, *m0 = ceil_shift(pa, g->F) - 1, last = floor_shift(qa, g->F) + 1;
+    int64_t n = (last - *m0) * *s + 1;
+    return n > 0 ? n : 0;
 }
 
 typedef struct {
     i128 lower, rem, step_q, step_r;
 } Minor;
 
-static void line_fill(const RSeg *g, int ties, int64_t *const *rows, int64_t at)
-{
-    int a = driving_axis(g);
-    int64_t v[3];
-    put(rows, g->dim, g->v0, at++);
-    if (line_length(g) == 1)
-        return;
-    int64_t s = g->vn[a] > g->v0[a] ? 1 : -1;
-    i128 S = (i128)1 << g->F, A = abs64(g->Q[a] - g->P[a]), den = S * A;
-    int64_t m = g->v0[a] + s;
-    i128 u = s * ((i128)m * S - g->P[a]);
+/* The state of the line on the plane x_a = m: every minor axis's (lower, rem). */
+typedef struct {
+    i128 S, A, den, u;
+    int64_t m, s;
     Minor axis[3];
+} Planes;
+
+static void planes_at(const RSeg *g, Planes *w, int64_t m, int64_t s)
+{
+    int a = g->a;
+    w->S = (i128)1 << g->F;
+    w->A = abs64(g->Q[a] - g->P[a]);
+    w->den = w->S * w->A;
+    w->m = m;
+    w->s = s;
+    w->u = s * ((i128)m * w->S - g->P[a]);
     for (int k = 0; k < g->dim; k++) {
         if (k == a)
             continue;
         i128 d = (i128)g->Q[k] - g->P[k];
-        axis[k].lower = floor_div((i128)g->P[k] * A + u * d, den, &axis[k].rem);
-        axis[k].step_q = floor_div(S * d, den, &axis[k].step_r);
+        w->axis[k].lower = floor_div((i128)g->P[k] * w->A + w->u * d, w->den, &w->axis[k].rem);
+        w->axis[k].step_q = floor_div(w->S * d, w->den, &w->axis[k].step_r);
     }
-    for (int64_t left = abs64(g->vn[a] - g->v0[a]) - 1; left > 0; left--, m += s, u += S) {
-        for (int k = 0; k < g->dim; k++) {
-            if (k == a) {
-                v[k] = m;
-                continue;
-            }
-            Minor *x = &axis[k];
-            i128 twice = 2 * x->rem;
-            int up = twice > den || (twice == den && !tie_down(ties, 2 * u, A, x->lower, g, k));
-            v[k] = (int64_t)(x->lower + up);
-            x->lower += x->step_q;
-            x->rem += x->step_r;
-            if (x->rem >= den)
-                x->rem -= den, x->lower += 1;
+}
+
+static void plane_voxel(const RSeg *g, const Planes *w, int64_t *v)
+{
+    for (int k = 0; k < g->dim; k++) {
+        if (k == g->a) {
+            v[k] = w->m;
+            continue;
         }
-        put(rows, g->dim, v, at++);
+        const Minor *x = &w->axis[k];
+        int64_t dk = g->Q[k] - g->P[k];
+        i128 twice = 2 * x->rem;
+        int up = twice > w->den ||
+                 (twice == w->den &&
+                  !tie_down(g->ties, w->u, w->A, dk, (i128)abs64(dk) == w->A, x->lower));
+        v[k] = (int64_t)(x->lower + up);
     }
-    if (!same_voxel(g))
-        put(rows, g->dim, g->vn, at);
+}
+
+static void planes_next(const RSeg *g, Planes *w)
+{
+    w->m += w->s;
+    w->u += w->S;
+    for (int k = 0; k < g->dim; k++) {
+        if (k == g->a)
+            continue;
+        Minor *x = &w->axis[k];
+        x->lower += x->step_q;
+        x->rem += x->step_r;
+        if (x->rem >= w->den)
+            x->rem -= w->den, x->lower += 1;
+    }
+}
+
+static void end_voxels(const RSeg *g, int64_t *start, int64_t *end)
+{
+    for (int k = 0; k < g->dim; k++) {
+        int64_t dk = g->Q[k] - g->P[k];
+        start[k] = end_coordinate(g->ties, g->P[k], dk, g->F, 0);
+        end[k] = end_coordinate(g->ties, g->Q[k], dk, g->F, 1);
+    }
+}
+
+/* V_start, the plane voxels, V_end, a voxel equal to the one before dropped. */
+static int64_t line_length(const RSeg *g)
+{
+    int64_t start[3], end[3], v[3], m0, s;
+    end_voxels(g, start, end);
+    int64_t n = planes(g, &m0, &s);
+    if (n == 0)
+        return 1 + !same(g->dim, start, end);
+    Planes w;
+    planes_at(g, &w, m0, s);
+    plane_voxel(g, &w, v);
+    int64_t count = 2 + n - same(g->dim, start, v);
+    planes_at(g, &w, m0 + s * (n - 1), s);
+    plane_voxel(g, &w, v);
+    return count - same(g->dim, end, v);
+}
+
+static int64_t line_fill(const RSeg *g, int64_t *const *rows, int64_t at)
+{
+    int64_t start[3], end[3], v[3], last[3], m0, s;
+    end_voxels(g, start, end);
+    put(rows, g->dim, start, at++);
+    memcpy(last, start, sizeof last);
+    int64_t n = planes(g, &m0, &s);
+    Planes w;
+    if (n)
+        planes_at(g, &w, m0, s);
+    for (int64_t i = 0; i < n; i++) {
+        plane_voxel(g, &w, v);
+        if (i > 0 || !same(g->dim, v, last))
+            put(rows, g->dim, v, at++);
+        memcpy(last, v, sizeof last);
+        planes_next(g, &w);
+    }
+    if (!same(g->dim, end, last))
+        put(rows, g->dim, end, at++);
+    return at;
+}
+
+/* ---- the 6-connected walk ---- */
+
+static int64_t walk_length(const RSeg *g)
+{
+    int64_t n = 1, count;
+    i128 first;
+    for (int k = 0; k < g->dim; k++) {
+        axis_start(g->P[k], g->Q[k], g->F, &count, &first);
+        n += count;
+    }
+    return n;
 }
 
 /* Whether axis l moves before axis k at a corner at time num_k / A_k (spec/corners.py). */
@@ -207,18 +313,16 @@ static int lex_forward(const RSeg *g)
     return 1;
 }
 
-static void walk_fill(const RSeg *g, int corners, int64_t *const *rows, int64_t at)
+static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
 {
-    i128 S = (i128)1 << g->F, H = S / 2, num[3], A[3], E[3][3];
-    int64_t left[3], s[3], v[3];
-    int forward = lex_forward(g), dim = g->dim;
+    i128 S = (i128)1 << g->F, num[3] = {0, 0, 0}, A[3] = {0, 0, 0}, E[3][3];
+    int64_t left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0};
+    int forward = lex_forward(g), dim = g->dim, corners = g->ties;
     int64_t total = 0;
-    for (int k = 0; k < 3; k++) {
-        v[k] = g->v0[k];
+    for (int k = 0; k < dim; k++) {
+        v[k] = axis_start(g->P[k], g->Q[k], g->F, &left[k], &num[k]);
         s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
-        left[k] = k < dim ? abs64(g->vn[k] - g->v0[k]) : 0;
-        A[k] = k < dim ? abs64(g->Q[k] - g->P[k]) : 0;
-        num[k] = s[k] * ((i128)g->v0[k] * S + s[k] * H - g->P[k]);
+        A[k] = abs64(g->Q[k] - g->P[k]);
         total += left[k];
     }
     for (int k = 0; k < 3; k++)
@@ -244,6 +348,7 @@ static void walk_fill(const RSeg *g, int corners, int64_t *const *rows, int64_t 
         }
         put(rows, dim, v, at++);
     }
+    return at;
 }
 
 /* ---- the Python entry points ---- */
@@ -309,7 +414,7 @@ static void release_batch(Batch *b)
 static int row(const Batch *b, Py_ssize_t j, RSeg *g)
 {
     const int64_t *P = b->P.view.buf, *Q = b->Q.view.buf, *F = b->F.view.buf;
-    return rseg_init(g, b->dim, P + j * b->dim, Q + j * b->dim, F[j]);
+    return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
 }
 
 /* lengths(family, P, Q, F, m, dim, policy, lengths, _): voxels per row; -1 for a row
@@ -364,10 +469,11 @@ static PyObject *py_fill(PyObject *self, PyObject *args)
             bad = 1;
             break;
         }
-        if (b.family == LINE)
-            line_fill(&g, b.policy, rows, offs[j]);
-        else
-            walk_fill(&g, b.policy, rows, offs[j]);
+        int64_t stop = b.family == LINE ? line_fill(&g, rows, offs[j]) : walk_fill(&g, rows, offs[j]);
+        if (stop != offs[j + 1]) { /* cannot happen: the lengths are the same computation */
+            bad = 1;
+            break;
+        }
     }
     Py_END_ALLOW_THREADS
     if (bad)

@@ -15,7 +15,7 @@ import os
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import _native, _raster, batch, checks, clip, pure, walks
+from . import _native, _raster, batch, checks, clip, pure, real, walks
 
 #: The kernel ``line`` and ``lines`` use: per line, ``kaufman`` for short lines and
 #: ``spans2`` for long ones (the rule and its calibration: docs/fast.md).
@@ -86,6 +86,8 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     >>> line((0, 0, 0), (27, 11, 4))[:5].tolist()
     [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 1, 0], [4, 2, 1]]
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.line(p, q, ties=ties, out=out, box=box, shape=shape, endpoint=endpoint)
     if box is None and shape is None and endpoint is True:
         if out is not None:
             return _line_into(p, q, ties, out, True)
@@ -117,6 +119,9 @@ def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     ``family``: ``"line"``, ``"walk"`` (``corners``) or ``"supercover"``
     (:func:`voxline.fast.walks.indices_of`).
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.indices(p, q, ties=ties, out=out, box=box, shape=shape,
+                            endpoint=endpoint, family=family, corners=corners)
     if family != "line":
         return walks.indices_of(family, p, q, ties, corners, box, shape, endpoint, out,
                                native=True)
@@ -149,7 +154,12 @@ def lines(
     (``total`` from :func:`voxline.fast.batch.line_lengths`). With ``box``,
     ``shape`` or ``endpoint=False``: :func:`voxline.fast.clip.lines`. ``family="walk"``
     (``corners``) or ``"supercover"``: :func:`voxline.fast.walks.lines_of`.
+    Float or Fraction endpoints: :func:`voxline.fast.real.lines`.
     """
+    if real.takes(starts, ends):  # float or Fraction endpoints: fast/real.py
+        batch.thread_count(threads)
+        return real.lines(starts, ends, ties=ties, out=out, box=box, shape=shape,
+                          endpoint=endpoint, family=family, corners=corners)
     if family != "line":
         return walks.lines_of(family, starts, ends, ties, corners, box, shape, endpoint, out,
                              threads, native=True)

@@ -21,7 +21,7 @@ from collections.abc import Callable
 import numpy as np
 from voxline.spec.inputs import Point, PointLike
 
-from . import batch, checks, clip, walks
+from . import batch, checks, clip, real, walks
 from .spans import change_points, run_lengths
 
 
@@ -63,6 +63,8 @@ def line(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     ``box``, ``shape``, ``endpoint``: the spec's clipped, half-open line,
     only the kept steps generated (:mod:`voxline.fast.clip`).
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.line(p, q, ties=ties, out=out, box=box, shape=shape, endpoint=endpoint)
     if box is not None or shape is not None or endpoint is not True:
         return clip.block(p, q, ties, box, shape, endpoint, None, out).T
     p_, q_, policy, n = checks.line_args(p, q, ties)
@@ -87,6 +89,9 @@ def indices(p: PointLike, q: PointLike, *, ties: str = "symmetric",
     ``family``: ``"line"``, ``"walk"`` (``corners``) or ``"supercover"``
     (:func:`voxline.fast.walks.indices_of`).
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.indices(p, q, ties=ties, out=out, box=box, shape=shape,
+                            endpoint=endpoint, family=family, corners=corners)
     if family != "line":
         return walks.indices_of(family, p, q, ties, corners, box, shape, endpoint, out,
                                native=False)
@@ -145,6 +150,10 @@ def lines(
     With ``box``, ``shape`` or ``endpoint=False`` every line is clipped (:mod:`.clip`).
     ``family="walk"`` (``corners``) or ``"supercover"``: :func:`voxline.fast.walks.lines_of`.
     """
+    if real.takes(starts, ends):  # float or Fraction endpoints: fast/real.py
+        batch.thread_count(threads)
+        return real.lines(starts, ends, ties=ties, out=out, box=box, shape=shape,
+                          endpoint=endpoint, family=family, corners=corners)
     if family != "line":
         return walks.lines_of(family, starts, ends, ties, corners, box, shape, endpoint, out,
                              threads, native=False)

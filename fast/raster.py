@@ -39,7 +39,7 @@ from voxline.spec.box import as_box, as_endpoint
 from voxline.spec.corners import as_corners
 from voxline.spec.inputs import TIES
 
-from . import batch, checks, clip, walks
+from . import batch, checks, clip, real, walks
 from ._env import flag, kernel_problem
 
 _KERNEL: ModuleType | None = None
@@ -108,6 +108,9 @@ def _run(starts: object, ends: object, shape: object, ties: object, weights: obj
          out: object, endpoint: object, threads: object,
          kernel: ModuleType | None, family: object = "line",
          corners: object = "symmetric") -> np.ndarray:
+    if real.takes(starts, ends):  # float or Fraction endpoints: fast/real.py
+        return _run_real(starts, ends, shape, ties, weights, out, endpoint, threads, family,
+                         corners)
     starts_, ends_, policy = checks.batch_args(starts, ends, ties)
     m, dim = starts_.shape
     kind = family if family == "line" else walks.as_family(family)
@@ -137,6 +140,22 @@ def _run(starts: object, ends: object, shape: object, ties: object, weights: obj
         for i in range(j, stop):
             _add_in_python(grid, tuple(starts_[i].tolist()), tuple(ends_[i].tolist()),
                            policy, ends_flag, 1 if w is None else w[i], kernel)
+    return grid
+
+
+def _run_real(starts: object, ends: object, shape: object, ties: object, weights: object,
+              out: object, endpoint: object, threads: object, family: object,
+              corners: object) -> np.ndarray:
+    """Real rays: the meaning in the module doc, literally (their voxels from
+    :func:`voxline.fast.real.lines` clipped to the grid, added by ``np.add.at``)."""
+    dim = real.as_real_batch(starts, "starts").shape[1]
+    batch.thread_count(threads)
+    w0 = None if weights is None else np.asarray(weights)
+    grid = _grid(out, shape, dim, w0)
+    voxels, offsets = real.lines(starts, ends, ties=ties, shape=grid.shape, endpoint=endpoint,
+                                 family=family, corners=corners)
+    w = _weights(weights, len(offsets) - 1, grid.dtype)
+    np.add.at(grid, tuple(voxels.T), 1 if w is None else np.repeat(w, np.diff(offsets)))
     return grid
 
 

@@ -23,18 +23,19 @@ segment far larger than its box costs its full length).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from fractions import Fraction
 from types import ModuleType
 from typing import Any
 
 import numpy as np
+from voxline.spec import real as spec_real
+from voxline.spec import real_supercover, real_walk
 from voxline.spec.box import as_box, as_endpoint
 from voxline.spec.corners import CORNERS, as_corners
-from voxline.spec.inputs import TIES, as_policy, check_point_type, is_array, shown
+from voxline.spec.inputs import TIES, as_policy, as_real, as_real_point, is_array
 
-from . import batch, checks, real_fixed
+from . import batch, checks
 from ._env import flag
 
 _KERNEL: ModuleType | None = None
@@ -79,65 +80,31 @@ def takes(*points: object) -> bool:
     return False
 
 
-def as_real(value: object, name: str) -> Rational:
-    """``value`` as its exact rational value (int or Fraction); ``ValueError`` for NaN and
-    infinities, ``TypeError`` for anything that is not a real number."""
-    if isinstance(value, bool) or type(value).__name__ in ("bool_", "bool"):
-        raise TypeError(f"{name} must be a real number (int, float, Fraction), got "
-                        f"{type(value).__name__} {shown(value)}")
-    if isinstance(value, (float, np.floating)):
-        if not math.isfinite(float(value)):
-            raise ValueError(f"{name} must be finite, got {type(value).__name__} {value!r}")
-        return Fraction(float(value))  # exact: float32/float16 widen exactly
-    if isinstance(value, Fraction):
-        return value
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    raise TypeError(f"{name} must be a real number (int, float, Fraction), got "
-                    f"{type(value).__name__} {shown(value)}")
-
-
-def as_real_point(value: object, name: str) -> tuple[Rational, ...]:
-    """A point of real coordinates, checked as :func:`voxline.spec.inputs.as_point`."""
-    check_point_type(value, name)
-    if getattr(value, "ndim", 1) != 1:
-        raise TypeError(f"{name} must be a one-dimensional sequence of numbers, got an "
-                        f"array of shape {getattr(value, 'shape', '?')}")
-    point = tuple(as_real(c, f"{name}[{k}]") for k, c in enumerate(value))  # type: ignore[attr-defined]
-    if not point:
-        raise ValueError(f"{name} must have at least one coordinate, got none")
-    return point
-
-
-def as_real_points(p: object, q: object) -> tuple[tuple[Rational, ...], tuple[Rational, ...]]:
-    p_, q_ = as_real_point(p, "p"), as_real_point(q, "q")
-    if len(p_) != len(q_):
-        raise ValueError(f"p and q must have the same dimension, got {len(p_)} and {len(q_)}")
-    return p_, q_
+def _fraction(pair: tuple[int, int]) -> Rational:
+    num, den = pair
+    return num if den == 1 else Fraction(num, den)
 
 
 def as_real_batch(values: object, name: str) -> np.ndarray:
-    """An ``(m, D)`` batch as float64 (floats and integers below 2**53, exact) or as an
-    object array of exact rationals (Fractions, big integers)."""
+    """An ``(m, D)`` batch as float64 (float arrays and integers below 2**53: exact) or as
+    an object array of exact rationals (each read by :func:`voxline.spec.inputs.as_real`)."""
     array = np.asarray(values)
     if array.ndim != 2:
         raise ValueError(f"{name} must have shape (m, D), got shape {array.shape}")
     if array.shape[1] < 1:
         raise ValueError(f"{name} must have at least one coordinate per point, got none")
-    if array.dtype.kind in "fiu" and array.dtype.itemsize <= 8:
-        wide = array.dtype.kind in "iu" and array.size and int(np.abs(array).max()) >= 2**53
-        if not wide:
-            floats = array.astype(np.float64)
-            bad = ~np.isfinite(floats)
-            if bad.any():
-                j, k = (int(i) for i in np.argwhere(bad)[0])
-                raise ValueError(f"{name}[{j}][{k}] must be finite, got {floats[j, k]!r}")
-            return floats
-    rows = [[as_real(c, f"{name}[{j}][{k}]") for k, c in enumerate(row)]
-            for j, row in enumerate(array.tolist() if array.dtype.kind != "O" else array)]
+    if array.dtype.kind == "f" and array.dtype.itemsize <= 8 or (
+            array.dtype.kind in "iu" and (array.size == 0 or
+                                         int(np.abs(array).max()) < 2**53)):
+        floats = array.astype(np.float64)
+        bad = ~np.isfinite(floats)
+        if bad.any():
+            j, k = (int(i) for i in np.argwhere(bad)[0])
+            as_real(float(floats[j, k]), f"{name}[{j}][{k}]")  # raises the spec's ValueError
+        return floats
     out = np.empty(array.shape, dtype=object)
-    for j, row in enumerate(rows):
-        out[j, :] = row
+    for j, row in enumerate(array):
+        out[j, :] = [_fraction(as_real(c, f"{name}[{j}][{k}]")) for k, c in enumerate(row)]
     return out
 
 
@@ -167,16 +134,15 @@ def domain(starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 
 def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
-                 policy: str) -> np.ndarray:
-    """One segment's voxels as a ``(D, count)`` int64 block, in Python integers."""
-    if family == "supercover":
-        from voxline.spec.supercover import supercover as spec_supercover
-
-        voxels = spec_supercover(p, q)
+                 policy: str, endpoint: bool = True) -> np.ndarray:
+    """One segment's voxels as a ``(D, count)`` int64 block, by the definition itself
+    (``endpoint`` is the supercover's: it drops every voxel touched at ``t = 1``)."""
+    if family == "line":
+        voxels = spec_real.line(p, q, ties=policy)
+    elif family == "walk":
+        voxels = real_walk.walk(p, q, corners=policy)
     else:
-        g = real_fixed.fixed(p, q)
-        make = real_fixed.iter_line if family == "line" else real_fixed.iter_walk
-        voxels = list(make(g, policy))
+        voxels = real_supercover.supercover(p, q, endpoint=endpoint)
     block = np.empty((len(p), len(voxels)), dtype=np.int64)
     for i, v in enumerate(voxels):
         block[:, i] = v
@@ -187,8 +153,8 @@ def _policy_code(family: str, policy: str) -> int:
     return TIES.index(policy) if family == "line" else CORNERS.index(policy)
 
 
-def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray,
-                policy: str) -> tuple[np.ndarray, np.ndarray]:
+def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
+                endpoint: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest."""
     m, dim = starts.shape
     lengths = np.full(m, -1, dtype=np.int64)
@@ -200,9 +166,7 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray,
         _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths, None)  # type: ignore[union-attr]
     exact: dict[int, np.ndarray] = {}
     for j in np.flatnonzero(lengths < 0).tolist():
-        p = [as_real(c, "") for c in starts[j].tolist()]
-        q = [as_real(c, "") for c in ends[j].tolist()]
-        exact[j] = _exact_block(family, p, q, policy)
+        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
         lengths[j] = exact[j].shape[1]
     offsets = batch.offsets_of(lengths)
     total = int(offsets[-1])
@@ -216,12 +180,13 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray,
     return block, offsets
 
 
-def _kept(block: np.ndarray, offsets: np.ndarray, region: Any,
-          endpoint: bool) -> tuple[np.ndarray, np.ndarray]:
-    """The voxels the definitions keep: the last of each segment dropped when
-    ``endpoint`` is False, then those inside ``region`` (in order)."""
+def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
+          family: str) -> tuple[np.ndarray, np.ndarray]:
+    """The voxels the definitions keep: the last of each line or walk dropped when
+    ``endpoint`` is False (the supercover has done its own), then those inside
+    ``region``, in order."""
     keep = np.ones(block.shape[1], dtype=bool)
-    if not endpoint:
+    if not endpoint and family != "supercover":
         keep[offsets[1:][np.diff(offsets) > 0] - 1] = False
     if region is not None:
         lo, hi = (np.array(face, dtype=object) for face in region)
@@ -252,28 +217,31 @@ def segment(family: str, p: object, q: object, *, ties: object = "symmetric",
             endpoint: object = True) -> np.ndarray:
     """One real segment's kept voxels as a ``(D, count)`` int64 block."""
     kind = _as_family(family)
-    p_, q_ = as_real_points(p, q)
+    p_ = tuple(_fraction(c) for c in as_real_point(p, "p"))
+    q_ = tuple(_fraction(c) for c in as_real_point(q, "q"))
+    if len(p_) != len(q_):
+        raise ValueError(f"p and q must have the same dimension, got {len(p_)} and {len(q_)}")
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, len(p_))
     keep_end = as_endpoint(endpoint)
-    if all(type(c) is int or c.denominator == 1 or
-           c.denominator & (c.denominator - 1) == 0 for c in (*p_, *q_)):
-        starts = _float_row(p_)
-        ends = _float_row(q_)
-        if starts is not None and ends is not None:
-            block, offsets = _full_batch(kind, starts, ends, policy)
-            return _kept(block, offsets, region, keep_end)[0]
-    block = _exact_block(kind, p_, q_, policy)
-    return _kept(block, batch.offsets_of(np.array([block.shape[1]], dtype=np.int64)),
-                 region, keep_end)[0]
+    starts, ends = _float_row(p_), _float_row(q_)
+    if starts is not None and ends is not None:
+        block, offsets = _full_batch(kind, starts, ends, policy, keep_end)
+    else:
+        block = _exact_block(kind, p_, q_, policy, keep_end)
+        offsets = batch.offsets_of(np.array([block.shape[1]], dtype=np.int64))
+    return _kept(block, offsets, region, keep_end, kind)[0]
 
 
 def _float_row(point: tuple[Rational, ...]) -> np.ndarray | None:
-    """The point as a (1, D) float64 array when every coordinate is a float64 exactly."""
-    row = np.array([float(c) for c in point], dtype=np.float64)
-    if any(Fraction(float(x)) != c for x, c in zip(row.tolist(), point, strict=True)):
+    """The point as a ``(1, D)`` float64 array when every coordinate is a float64 exactly."""
+    try:
+        row = [float(c) for c in point]
+    except OverflowError:
         return None
-    return row[None, :]
+    if any(Fraction(x) != c for x, c in zip(row, point, strict=True)):
+        return None
+    return np.array([row], dtype=np.float64)
 
 
 def lines(starts: object, ends: object, *, ties: object = "symmetric", out: object = None,
@@ -289,12 +257,51 @@ def lines(starts: object, ends: object, *, ties: object = "symmetric", out: obje
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, starts_.shape[1])
     keep_end = as_endpoint(endpoint)
-    if starts_.dtype == object or ends_.dtype == object:
+    if object in (starts_.dtype, ends_.dtype):
         starts_, ends_ = starts_.astype(object), ends_.astype(object)
-    block, offsets = _full_batch(kind, starts_, ends_, policy)
-    block, offsets = _kept(block, offsets, region, keep_end)
+    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end)
+    block, offsets = _kept(block, offsets, region, keep_end, kind)
     if out is not None:
         target = batch.batch_out(out, block.shape[0], block.shape[1], True)
         batch.write_into(block, target)
         block = target
     return block.T, offsets
+
+
+def line(p: object, q: object, *, ties: object = "symmetric", out: object = None,
+         box: object = None, shape: object = None, endpoint: object = True) -> np.ndarray:
+    """``voxline.line`` for real endpoints: ``spec.real.line`` as a ``(count, D)`` int64
+    array (``out``: an int64 array of that shape to write into)."""
+    block = segment("line", p, q, ties=ties, box=box, shape=shape, endpoint=endpoint)
+    return _into(block, out, True)
+
+
+def indices(p: object, q: object, *, ties: object = "symmetric", out: object = None,
+            box: object = None, shape: object = None, endpoint: object = True,
+            family: object = "line", corners: object = "symmetric") -> tuple[np.ndarray, ...]:
+    """``voxline.indices`` for real endpoints: the ``D`` coordinate arrays of the family."""
+    block = segment(_as_family(family), p, q, ties=ties, corners=corners, box=box,
+                    shape=shape, endpoint=endpoint)
+    return tuple(_into(block, out, False))
+
+
+def _into(block: np.ndarray, out: object, transposed: bool) -> np.ndarray:
+    """``block`` (``(D, count)``) as the result: its transpose, or written into ``out``."""
+    if out is None:
+        return block.T if transposed else block
+    target = batch.line_out(out, block.shape[0], block.shape[1], True, transposed)
+    batch.write_into(block, target.T if transposed else target)
+    return target
+
+
+def walk(p: object, q: object, *, corners: object = "symmetric", box: object = None,
+         shape: object = None, endpoint: object = True) -> np.ndarray:
+    """``voxline.walk`` for real endpoints: ``spec.real_walk.walk`` as ``(N + 1, D)`` int64."""
+    return segment("walk", p, q, corners=corners, box=box, shape=shape, endpoint=endpoint).T
+
+
+def supercover(p: object, q: object, *, box: object = None, shape: object = None,
+               endpoint: object = True) -> np.ndarray:
+    """``voxline.supercover`` for real endpoints: ``spec.real_supercover.supercover`` as
+    ``(count, D)`` int64 (the exact Python path: no C kernel yet)."""
+    return segment("supercover", p, q, box=box, shape=shape, endpoint=endpoint).T

@@ -33,7 +33,7 @@ from voxline.spec.box import as_box, as_endpoint
 from voxline.spec.corners import CORNERS, as_corners
 from voxline.spec.inputs import PointLike, as_points, as_policy
 
-from . import batch, checks
+from . import batch, checks, real
 from ._env import flag
 from .walk_pure import Segment, segment, supercover_block, walk_block
 
@@ -117,6 +117,8 @@ def walk(p: PointLike, q: PointLike, *, corners: str = "symmetric", box: object 
     >>> walk((0, 0), (3, 1)).tolist()
     [[0, 0], [1, 0], [2, 0], [2, 1], [3, 1]]
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.walk(p, q, corners=corners, box=box, shape=shape, endpoint=endpoint)
     p_, q_ = as_points(p, q)
     policy = as_corners(corners)
     region = as_box(box, shape, len(p_))
@@ -133,6 +135,8 @@ def supercover(p: PointLike, q: PointLike, *, box: object = None, shape: object 
     >>> supercover((0, 0), (2, 2)).tolist()
     [[0, 0], [0, 1], [1, 0], [1, 1], [1, 2], [2, 1], [2, 2]]
     """
+    if real.takes(p, q):  # a float or Fraction endpoint: fast/real.py
+        return real.supercover(p, q, box=box, shape=shape, endpoint=endpoint)
     p_, q_ = as_points(p, q)
     region = as_box(box, shape, len(p_))
     return _block("supercover", p_, q_, "symmetric", region, as_endpoint(endpoint)).T
