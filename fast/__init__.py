@@ -58,6 +58,7 @@ from .batch import line_lengths
 from .checks import MAX_VALUES, MAX_VOXELS
 from .polyline import polyline
 from .raster import rasterize
+from .ray import ray
 from .volume import first_hit, project, values_along, visible
 from .walks import supercover, walk
 
@@ -65,6 +66,7 @@ __all__ = ["MAX_VALUES", "MAX_VOXELS", "NATIVE", "NativeUnavailableWarning", "bu
            "indices", "line", "line_lengths", "lines", "polyline", "rasterize", "supercover",
            "walk"]
 __all__ += ["first_hit", "project", "values_along", "visible"]  # a volume read along rays
+__all__ += ["ray"]  # real endpoints (issue 20): every call above takes floats too, fast/real.py
 
 
 class NativeUnavailableWarning(RuntimeWarning):
@@ -118,10 +120,14 @@ else:
 
 def build_info() -> dict[str, Any]:
     """Which path runs and how it was built: ``native`` (bool), ``reason`` (why not, or
-    None), and for the C kernel its ``compiler``, ``version`` and ``cflags``."""
+    None), and for the C kernel its ``compiler``, ``version`` and ``cflags``; ``real``:
+    where the real-endpoint kernel applies (``domain``) and whether it is built."""
     info: dict[str, Any] = {"native": NATIVE, "reason": _FALLBACK}
     if NATIVE:
         from . import _native
 
         info.update(_native.build_info())
+    from . import real
+
+    info["real"] = {"native": real._KERNEL is not None, "domain": real.DOMAIN}
     return info

@@ -154,14 +154,18 @@ def _policy_code(family: str, policy: str) -> int:
 
 
 def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
-                endpoint: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest."""
+                endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest.
+
+    ``starts``, ``ends``: float64, or object arrays of exact rationals (then ``fixed``,
+    their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes)."""
     m, dim = starts.shape
     lengths = np.full(m, -1, dtype=np.int64)
     use_c = (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
-             and starts.dtype == np.float64)
+             and (fixed is not None or starts.dtype == np.float64))
     if use_c:
-        P, Q, F, _ = domain(starts, ends)
+        P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
         code, pol = _FAMILY_CODE[family], _policy_code(family, policy)
         _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths, None)  # type: ignore[union-attr]
     exact: dict[int, np.ndarray] = {}
@@ -189,13 +193,11 @@ def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
     if not endpoint and family != "supercover":
         keep[offsets[1:][np.diff(offsets) > 0] - 1] = False
     if region is not None:
-        lo, hi = (np.array(face, dtype=object) for face in region)
+        lo, hi = ([min(max(c, -2**63), 2**63 - 1) for c in face] for face in region)
         for k in range(block.shape[0]):
-            keep &= (block[k] >= int(lo[k])) & (block[k] < int(hi[k]))
-    counts = np.add.reduceat(keep, offsets[:-1]) if len(offsets) > 1 and keep.size else (
-        np.zeros(len(offsets) - 1, dtype=np.int64))
-    counts = np.where(np.diff(offsets) > 0, counts, 0)
-    return block[:, keep], batch.offsets_of(counts.astype(np.int64))
+            keep &= (block[k] >= lo[k]) & (block[k] < hi[k])
+    kept_before = np.concatenate([[0], np.cumsum(keep, dtype=np.int64)])
+    return block[:, keep], kept_before[offsets]
 
 
 def _policy(family: str, ties: object, corners: object) -> str:
@@ -224,24 +226,25 @@ def segment(family: str, p: object, q: object, *, ties: object = "symmetric",
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, len(p_))
     keep_end = as_endpoint(endpoint)
-    starts, ends = _float_row(p_), _float_row(q_)
-    if starts is not None and ends is not None:
-        block, offsets = _full_batch(kind, starts, ends, policy, keep_end)
-    else:
-        block = _exact_block(kind, p_, q_, policy, keep_end)
-        offsets = batch.offsets_of(np.array([block.shape[1]], dtype=np.int64))
+    starts, ends = np.empty((1, len(p_)), dtype=object), np.empty((1, len(p_)), dtype=object)
+    starts[0, :], ends[0, :] = p_, q_
+    block, offsets = _full_batch(kind, starts, ends, policy, keep_end, fixed_rows(p_, q_))
     return _kept(block, offsets, region, keep_end, kind)[0]
 
 
-def _float_row(point: tuple[Rational, ...]) -> np.ndarray | None:
-    """The point as a ``(1, D)`` float64 array when every coordinate is a float64 exactly."""
-    try:
-        row = [float(c) for c in point]
-    except OverflowError:
-        return None
-    if any(Fraction(x) != c for x, c in zip(row, point, strict=True)):
-        return None
-    return np.array([row], dtype=np.float64)
+def fixed_rows(p: tuple[Rational, ...], q: tuple[Rational, ...]) -> tuple[np.ndarray, ...]:
+    """``(P, Q, F)`` of one exact segment for the kernel: ``F = 0`` (no kernel) unless every
+    coordinate is dyadic and the segment is in the :data:`DOMAIN`."""
+    dens = [Fraction(c).denominator for c in (*p, *q)]
+    shift = max(1, *(d.bit_length() - 1 for d in dens))
+    scaled = [int(c * 2**shift) for c in (*p, *q)]
+    inside = (shift <= MAX_SHIFT and all(d & (d - 1) == 0 for d in dens)
+              and all(abs(x) < COORD_LIMIT for x in scaled))
+    if not inside:
+        scaled, shift = [0] * len(scaled), 0
+    dim = len(p)
+    return (np.array([scaled[:dim]], dtype=np.int64), np.array([scaled[dim:]], dtype=np.int64),
+            np.array([shift], dtype=np.int64))
 
 
 def lines(starts: object, ends: object, *, ties: object = "symmetric", out: object = None,

@@ -9,7 +9,6 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -19,14 +18,12 @@ from tests.fast_paths import fast  # noqa: F401 - the fixture
 from voxline import spec
 from voxline.cli import main
 
+# floats and Fractions are real endpoints for voxline.fast (issue 20, tests/test_real_fast.py)
 SPEC_REJECTS = [
-    ((0, 0, 0), (1.5, 0, 0), {}),
-    ((0, 0, 0), (2.0, 0, 0), {}),
     ((True, 0), (1, 0), {}),
     ((0, 0), (1, np.bool_(True)), {}),
     ((0, "1"), (1, 0), {}),
     ((0, None), (1, 0), {}),
-    ((Fraction(1, 2), 0), (1, 0), {}),
     ((0, 0), (1, 0, 0), {}),
     ((), (), {}),
     (5, (1, 2), {}),
@@ -179,8 +176,6 @@ BAD_BATCHES = [
      r"ends must have shape \(m, D\)"),
     (np.zeros((2, 0), np.int64), np.zeros((2, 0), np.int64), ValueError,
      "starts must have at least one coordinate"),
-    (np.zeros((2, 3)), np.zeros((2, 3), np.int64), TypeError,
-     "starts must be an array of integers, got dtype float64"),
     (np.zeros((2, 3), np.int64), np.zeros((2, 3), bool), TypeError,
      "ends must be an array of integers, got dtype bool"),
     (np.zeros((2, 3), np.int64), np.zeros((2, 3), complex), TypeError, "got dtype complex128"),
@@ -188,8 +183,6 @@ BAD_BATCHES = [
     (np.zeros((2, 3), np.int64), np.zeros((3, 3), np.int64), ValueError,
      r"starts and ends must have the same shape, got \(2, 3\) and \(3, 3\)"),
     (np.zeros((2, 3), np.int64), np.zeros((2, 2), np.int64), ValueError, "same shape"),
-    (np.array([[0, 1.5]], dtype=object), np.zeros((1, 2), np.int64), TypeError,
-     r"starts\[0\]\[1\] must be an integer, got float 1.5"),
     (np.zeros((1, 2), np.int64), np.array([[0, True]], dtype=object), TypeError,
      r"ends\[0\]\[1\] must be an integer, got bool True"),
     (np.zeros((1, 2), np.uint64), np.array([[0, 2**64 - 1]], dtype=np.uint64), OverflowError,

@@ -297,8 +297,8 @@ def test_errors_name_the_argument_and_the_accepted_values(native):
         walks.walk((0, 0), (1, 1), corners="xy")
     with pytest.raises(ValueError, match="family must be one of 'line', 'walk', 'supercover'"):
         walks.lines_of("lines", [[0, 0]], [[1, 1]])
-    with pytest.raises(TypeError, match=r"q\[0\] must be an integer, got float 1.5"):
-        walks.walk((0, 0), (1.5, 1))
+    with pytest.raises(TypeError, match=r"q\[0\] must be an integer, got str '1'"):
+        walks.walk((0, 0), ("1", 1))
     with pytest.raises(OverflowError, match="outside the int64 range"):
         walks.supercover((0, 0), (2**63, 1))
     with pytest.raises(ValueError, match="MAX_VALUES"):

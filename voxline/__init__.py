@@ -24,11 +24,13 @@ from voxline.spec import CORNERS, TIES
 __all__ = ["CORNERS", "TIES", "indices", "line", "line_lengths", "lines", "polyline",
            "rasterize", "supercover", "walk"]
 __all__ += ["first_hit", "project", "values_along", "visible"]
+__all__ += ["ray"]  # a ray through a grid, real endpoints (issue 20)
 __version__ = "0.1.0"
 
 _FAST = ("line", "indices", "lines", "line_lengths", "polyline", "rasterize", "supercover",
          "walk")
 _FAST += ("first_hit", "visible", "project", "values_along")
+_FAST += ("ray",)
 
 
 def __getattr__(name: str) -> Any:

@@ -1,0 +1,290 @@
+"""Real endpoints in voxline.fast (issue 20): the C kernel and the API against the spec.
+
+The truth is ``voxline.spec.real`` (line), ``spec.real_walk`` (walk) and
+``spec.real_supercover``; ``fast/_real.c`` must equal them bit for bit on every
+segment of its domain, and every other segment must reach the spec's exact path.
+Tests whose name holds ``native`` run under the sanitizers too (make test-sanitize).
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import assume, example, given
+from hypothesis import strategies as st
+from voxline.fast import real
+from voxline.spec import real as spec_real
+from voxline.spec import real_supercover, real_walk
+
+import voxline
+from tests.conftest import fewer_examples
+from voxline import fast, spec
+
+needs_kernel = pytest.mark.skipif(real._KERNEL is None, reason="fast._real is not built")
+
+
+def _ties_and_faces(scale: int = 4, reach: int = 12) -> st.SearchStrategy[float]:
+    """Coordinates on the quarter grid (faces at .5, ties in between) and their float
+    neighbours one or two ulps away: the places float arithmetic rounds the wrong way."""
+    grid = st.integers(-reach * scale, reach * scale).map(lambda i: i / scale)
+    nudge = st.sampled_from([0, 1, 2, -1, -2])
+
+    def nudged(pair: tuple[float, int]) -> float:
+        x, steps = pair
+        for _ in range(abs(steps) if x else 0):  # next to 0 are the subnormals: OUTSIDE
+            x = math.nextafter(x, math.inf if steps > 0 else -math.inf)
+        return x
+
+    return st.tuples(grid, nudge).map(nudged)
+
+
+coordinates = st.one_of(
+    _ties_and_faces(),
+    st.floats(-20, 20, allow_nan=False, allow_infinity=False),
+    st.integers(-20, 20).map(float),
+)
+
+
+@st.composite
+def float_segments(draw: st.DrawFn, dim: int | None = None) -> tuple[list[float], list[float]]:
+    d = dim or draw(st.sampled_from([2, 3]))
+    p = draw(st.lists(coordinates, min_size=d, max_size=d))
+    if draw(st.booleans()):  # a short segment from p: ties and faces near both ends
+        q = [c + draw(_ties_and_faces(reach=3)) for c in p]
+    else:
+        q = draw(st.lists(coordinates, min_size=d, max_size=d))
+    return p, q
+
+
+def _in_kernel(p: list[float], q: list[float]) -> bool:
+    inside = real.domain(np.array([p]), np.array([q]))[3]
+    return bool(inside[0])
+
+
+def _rows(array: np.ndarray) -> list[tuple[int, ...]]:
+    return [tuple(v) for v in array.tolist()]
+
+
+@needs_kernel
+@fewer_examples(0.5)
+@given(float_segments(), st.sampled_from(spec.TIES))
+@example(([0.0, 0.5], [3.0, 3.5]), "symmetric")  # an axis as steep as the driving axis
+@example(([0.5, 0.25], [3.75, 2.0]), "symmetric")  # p on a face
+@example(([0.7, 0.4], [5.7, 5.4]), "even")
+@example(([0.5, 0.5, 0.5], [0.5, 0.5, 0.5]), "floor")  # one point on a vertex
+def test_native_line_is_the_spec(segment, ties):
+    p, q = segment
+    assume(_in_kernel(p, q))  # a float in (0, 0.5) needs F > 53: the test below takes those
+    assert _rows(voxline.line(p, q, ties=ties)) == spec_real.line(p, q, ties=ties)
+
+
+@needs_kernel
+@fewer_examples(0.5)
+@given(float_segments(), st.sampled_from(spec.CORNERS))
+@example(([0.5, 0.5], [-1.0, 2.0]), "symmetric")  # p on an edge
+@example(([0.0, 0.0], [2.5, 1.0]), "xyz")  # q on a face, arriving from below
+@example(([0.5, 0.5, 0.5], [2.5, 2.5, 2.5]), "symmetric")  # vertices all along
+def test_native_walk_is_the_spec(segment, corners):
+    p, q = segment
+    assume(_in_kernel(p, q))
+    assert _rows(voxline.walk(p, q, corners=corners)) == real_walk.walk(p, q, corners=corners)
+
+
+def _random_rays(rng: np.random.Generator, m: int, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    return rng.uniform(0.5, 60, (m, dim)), rng.uniform(0.5, 60, (m, dim))
+
+
+@needs_kernel
+@pytest.mark.parametrize("dim", [2, 3])
+def test_native_batch_of_random_float64_rays_is_the_spec(dim):
+    rng = np.random.default_rng(20 + dim)
+    starts, ends = _random_rays(rng, 300, dim)
+    assert real.domain(starts, ends)[3].all()
+    for family, policy in (("line", "symmetric"), ("walk", "symmetric"), ("line", "even"),
+                           ("walk", "zyx")):
+        kw = {"ties": policy} if family == "line" else {"corners": policy}
+        voxels, offsets = voxline.lines(starts, ends, family=family, **kw)
+        make = spec_real.line if family == "line" else real_walk.walk
+        for j in range(0, len(starts), 7):
+            got = _rows(voxels[offsets[j]:offsets[j + 1]])
+            assert got == make(starts[j].tolist(), ends[j].tolist(), **kw), (family, j)
+
+
+#: Rows the kernel does not take, beside rows it does: a subnormal next to a large
+#: coordinate (no shift fits), beyond 2**62 / 2**F, a coordinate of 2**61.
+OUTSIDE = [
+    ([5e-324, 1.0], [3.0, 2.0]),
+    ([2.0**-60, 3.0], [100.0, 2.5]),
+    ([2.0**61, 0.0], [2.0**61 + 64, 3.0]),
+]
+
+
+@needs_kernel
+@pytest.mark.parametrize("family", ["line", "walk"])
+def test_native_mixed_batch_in_and_out_of_the_domain_is_the_spec(family):
+    inside = [([0.25, 0.5], [7.75, 3.5]), ([1.5, -2.5], [-3.0, 4.0])]
+    rows = [inside[0], OUTSIDE[0], inside[1], *OUTSIDE[1:], inside[0]]
+    starts = np.array([r[0] for r in rows])
+    ends = np.array([r[1] for r in rows])
+    assert real.domain(starts, ends)[3].tolist() == [True, False, True, False, False, True]
+    voxels, offsets = voxline.lines(starts, ends, family=family)
+    make = spec_real.line if family == "line" else real_walk.walk
+    for j, (p, q) in enumerate(rows):
+        assert _rows(voxels[offsets[j]:offsets[j + 1]]) == make(p, q), j
+
+
+@needs_kernel
+def test_native_kernel_refuses_rows_outside_its_domain():
+    P = np.array([[0, 0], [2**62, 0], [4, 4]], dtype=np.int64)
+    Q = np.array([[8, 8], [0, 0], [8, 8]], dtype=np.int64)
+    F = np.array([1, 1, 62], dtype=np.int64)
+    lengths = np.zeros(3, dtype=np.int64)
+    real._KERNEL.lengths(0, P, Q, F, 3, 2, 0, lengths, None)
+    assert lengths.tolist() == [len(spec_real.line((0, 0), (4, 4))), -1, -1]
+
+
+def test_exact_fractions_and_any_dimension_are_the_spec():
+    p, q = (Fraction(1, 3), 0, Fraction(5, 2), 1), (Fraction(22, 7), 2, -1, Fraction(1, 2))
+    assert _rows(voxline.line(p, q, ties="end")) == spec_real.line(p, q, ties="end")
+    assert _rows(voxline.walk(p[:3], q[:3])) == real_walk.walk(p[:3], q[:3])
+    assert _rows(voxline.walk([0.25], [9.5])) == real_walk.walk([0.25], [9.5])
+
+
+def test_supercover_is_the_spec():
+    for p, q in (([0.5, 0.25], [3.75, 2.0]), ([0.5, 0.0], [0.5, 3.0]),
+                 ([0.2, 0.5, 0.5], [2.5, 2.5, 1.0])):
+        assert _rows(voxline.supercover(p, q)) == real_supercover.supercover(p, q)
+        assert (_rows(voxline.supercover(p, q, endpoint=False))
+                == real_supercover.supercover(p, q, endpoint=False))
+
+
+@pytest.mark.parametrize("p, q", [((0, 0, 0), (27, 11, 4)), ((3, -2), (-5, 7))])
+def test_integer_valued_floats_give_the_integer_result(p, q):
+    floats = [float(c) for c in p], [float(c) for c in q]
+    for ties in spec.TIES:
+        assert voxline.line(*floats, ties=ties).tolist() == voxline.line(p, q, ties=ties).tolist()
+    for corners in spec.CORNERS:
+        assert (voxline.walk(*floats, corners=corners).tolist()
+                == voxline.walk(p, q, corners=corners).tolist())
+
+
+def test_integer_calls_keep_their_path_and_dtype():
+    assert voxline.line((0, 0), (3, 1)).dtype == np.int32
+    assert voxline.line((0.0, 0.0), (3.0, 1.0)).dtype == np.int64
+
+
+CLIPS = [{"shape": (4, 3)}, {"box": ((1, 0), (3, 2))}, {"endpoint": False},
+         {"shape": (4, 3), "endpoint": False}]
+
+
+@pytest.mark.parametrize("clip", CLIPS)
+def test_clipping_and_endpoint_filter_the_spec(clip):
+    p, q = [0.5, 0.25], [5.75, 2.5]
+    assert _rows(voxline.line(p, q, **clip)) == spec_real.line(p, q, **clip)
+    assert _rows(voxline.walk(p, q, **clip)) == real_walk.walk(p, q, **clip)
+    assert _rows(voxline.supercover(p, q, **clip)) == real_supercover.supercover(p, q, **clip)
+    starts, ends = np.array([p, [4.0, 0.5]]), np.array([q, [0.25, 2.75]])
+    voxels, offsets = voxline.lines(starts, ends, family="walk", **clip)
+    assert _rows(voxels[offsets[1]:]) == real_walk.walk([4.0, 0.5], [0.25, 2.75], **clip)
+    ind = voxline.indices(p, q, family="walk", corners="yxz", **clip)
+    assert list(zip(*(a.tolist() for a in ind), strict=True)) == real_walk.walk(
+        p, q, corners="yxz", **clip)
+
+
+def test_rasterize_adds_the_clipped_voxels():
+    starts = np.array([[0.5, 0.25], [3.9, -1.2], [-2.0, 1.5]])
+    ends = np.array([[3.75, 2.0], [0.1, 3.3], [5.0, 1.6]])
+    for family in ("line", "walk", "supercover"):
+        grid = voxline.rasterize(starts, ends, (4, 4), family=family, weights=[1.0, 2.0, 4.0])
+        expected = np.zeros((4, 4))
+        make = {"line": spec_real.line, "walk": real_walk.walk,
+                "supercover": real_supercover.supercover}[family]
+        for (p, q), w in zip(zip(starts.tolist(), ends.tolist(), strict=True), [1.0, 2.0, 4.0],
+                             strict=True):
+            for v in make(p, q, shape=(4, 4)):
+                expected[v] += w
+        assert grid.tolist() == expected.tolist(), family
+
+
+@pytest.mark.parametrize("bad, error, message", [
+    ((0.0, math.nan), ValueError, r"q\[1\] must be finite, got float nan"),
+    ((math.inf, 0.0), ValueError, r"q\[0\] must be finite, got float inf"),
+    ((0.5, "a"), TypeError, r"q\[1\] must be a real number"),
+    ((0.5, 1.0, 2.0), ValueError, "same dimension"),
+])
+def test_bad_real_points_are_named(bad, error, message):
+    with pytest.raises(error, match=message):
+        voxline.line((0.5, 0.5), bad)
+    with pytest.raises(error, match=message):
+        voxline.walk((0.5, 0.5), bad)
+
+
+def test_bad_real_batches_are_named():
+    good = np.zeros((2, 3))
+    with pytest.raises(ValueError, match=r"ends\[1\]\[2\] must be finite, got float nan"):
+        voxline.lines(good, np.array([[1.0, 2, 3], [1, 2, np.nan]]))
+    with pytest.raises(ValueError, match=r"starts\[0\]\[0\] must be finite, got float -inf"):
+        voxline.lines(np.array([[-np.inf, 0, 0]]), np.ones((1, 3)))
+    with pytest.raises(ValueError, match=r"starts must have shape \(m, D\)"):
+        voxline.lines(np.zeros(3), np.ones(3) + 0.5)
+    with pytest.raises(ValueError, match="same shape"):
+        voxline.lines(good + 0.5, np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="ties must be one of"):
+        voxline.lines(good + 0.5, good, ties="round")
+    with pytest.raises(ValueError, match="family must be one of"):
+        voxline.lines(good + 0.5, good, family="spiral")
+
+
+def test_float32_is_read_exactly():
+    p = np.array([0.1, 0.7], dtype=np.float32)
+    q = np.array([5.3, 2.5], dtype=np.float32)
+    exact_p, exact_q = [Fraction(float(c)) for c in p], [Fraction(float(c)) for c in q]
+    assert _rows(voxline.line(p, q)) == spec_real.line(exact_p, exact_q)
+    voxels, _ = voxline.lines(p[None, :], q[None, :], family="walk")
+    assert _rows(voxels) == real_walk.walk(exact_p, exact_q)
+
+
+# ---- voxline.ray ----
+
+@fewer_examples(0.15)
+@given(st.lists(coordinates, min_size=3, max_size=3),
+       st.lists(st.floats(-3, 3, allow_nan=False), min_size=3, max_size=3),
+       st.floats(0, 8, allow_nan=False), st.sampled_from(spec.CORNERS))
+def test_ray_is_the_walk_of_its_segment(origin, direction, t_max, corners):
+    end = [Fraction(o) + Fraction(t_max) * Fraction(d) for o, d in zip(origin, direction, strict=True)]
+    expected = real_walk.walk(origin, end, corners=corners, shape=(6, 5, 4))
+    got = voxline.ray(origin, direction, t_max=t_max, shape=(6, 5, 4), corners=corners)
+    assert _rows(got) == expected
+
+
+@fewer_examples(0.15)
+@given(st.lists(_ties_and_faces(reach=8), min_size=2, max_size=2),
+       st.lists(_ties_and_faces(reach=2), min_size=2, max_size=2))
+@example([0.25, 2.5], [1.0, 1.0])  # leaves through the grid's corner (5.5, 5.5)... at y
+@example([4.5, 4.5], [1.0, 1.0])  # leaves through the vertex (5.5, 5.5) at once
+def test_ray_to_the_grid_edge_is_every_longer_walk_clipped(origin, direction):
+    shape = (6, 6)
+    got = _rows(voxline.ray(origin, direction, shape=shape))
+    far = [Fraction(o) + 64 * Fraction(d) for o, d in zip(origin, direction, strict=True)]
+    assert got == real_walk.walk(origin, far, shape=shape)
+
+
+def test_ray_without_a_grid_needs_t_max():
+    with pytest.raises(ValueError, match="give shape"):
+        voxline.ray((0.5, 0.5), (1.0, 0.0))
+    with pytest.raises(ValueError, match="t_max must be None or >= 0"):
+        voxline.ray((0.5, 0.5), (1.0, 0.0), t_max=-1.0)
+    with pytest.raises(ValueError, match=r"direction\[1\] must be finite"):
+        voxline.ray((0.5, 0.5), (1.0, math.nan), shape=(3, 3))
+    assert voxline.ray((1.0, 1.0), (0.0, 0.0), shape=(3, 3)).tolist() == [[1, 1]]
+    assert voxline.ray((1.0, 1.0), (-1.0, 0.0), shape=(3, 3)).tolist() == [[1, 1], [0, 1]]
+    assert voxline.ray((-1.0, 1.0), (-1.0, 0.0), shape=(3, 3)).shape == (0, 2)
+
+
+def test_build_info_says_where_the_real_kernel_applies():
+    info = fast.build_info()["real"]
+    assert info["native"] is (real._KERNEL is not None)
+    assert "2**62" in info["domain"] and "2**-F" in info["domain"]
