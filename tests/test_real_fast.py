@@ -254,7 +254,8 @@ def test_float32_is_read_exactly():
        st.lists(st.floats(-3, 3, allow_nan=False), min_size=3, max_size=3),
        st.floats(0, 8, allow_nan=False), st.sampled_from(spec.CORNERS))
 def test_ray_is_the_walk_of_its_segment(origin, direction, t_max, corners):
-    end = [Fraction(o) + Fraction(t_max) * Fraction(d) for o, d in zip(origin, direction, strict=True)]
+    end = [Fraction(o) + Fraction(t_max) * Fraction(d)
+           for o, d in zip(origin, direction, strict=True)]
     expected = real_walk.walk(origin, end, corners=corners, shape=(6, 5, 4))
     got = voxline.ray(origin, direction, t_max=t_max, shape=(6, 5, 4), corners=corners)
     assert _rows(got) == expected
