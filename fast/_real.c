@@ -28,6 +28,7 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -173,32 +174,46 @@ static int64_t planes(const RSeg *g, int64_t *m0, int64_t *s)
     return n > 0 ? n : 0;
 }
 
+/* A minor axis on the planes, in 64 bits. Its coordinate is (lower*den + rem)/den with
+ * den = S*A; every step adds S*d_k, a multiple of S, so rem = c + S*w with c = rem mod S
+ * fixed and 0 <= w < A: a step is w += dw (mod A, the carry into lower) and lower += dq,
+ * dq = floor(d_k / A). With e = 2c/S in [0, 2), 2*rem vs den is 2w + e vs A: the
+ * coordinate rounds up when 2w >= thr (thr = A + 1, A or A - 1 for c = 0, 0 < 2c <= S,
+ * 2c > S) and is a tie when 2w == tie (A for c = 0, A - 1 for 2c == S, else never). */
 typedef struct {
-    i128 lower, rem, step_q, step_r;
+    int64_t lower, dq;
+    uint64_t w, dw, thr, tie;
 } Minor;
 
-/* The state of the line on the plane x_a = m: every minor axis's (lower, rem). */
+/* The state of the line on the plane x_a = m. */
 typedef struct {
-    i128 S, A, den, u;
     int64_t m, s;
+    uint64_t A;
     Minor axis[3];
 } Planes;
+
+#define NO_TIE UINT64_MAX
 
 static void planes_at(const RSeg *g, Planes *w, int64_t m, int64_t s)
 {
     int a = g->a;
-    w->S = (i128)1 << g->F;
-    w->A = abs64(g->Q[a] - g->P[a]);
-    w->den = w->S * w->A;
+    i128 S = (i128)1 << g->F, A = abs64(g->Q[a] - g->P[a]), den = S * A;
+    i128 u = s * ((i128)m * S - g->P[a]);
     w->m = m;
     w->s = s;
-    w->u = s * ((i128)m * w->S - g->P[a]);
+    w->A = (uint64_t)A;
     for (int k = 0; k < g->dim; k++) {
         if (k == a)
             continue;
-        i128 d = (i128)g->Q[k] - g->P[k];
-        w->axis[k].lower = floor_div((i128)g->P[k] * w->A + w->u * d, w->den, &w->axis[k].rem);
-        w->axis[k].step_q = floor_div(w->S * d, w->den, &w->axis[k].step_r);
+        Minor *x = &w->axis[k];
+        i128 d = (i128)g->Q[k] - g->P[k], rem, dw;
+        x->lower = (int64_t)floor_div((i128)g->P[k] * A + u * d, den, &rem);
+        x->dq = (int64_t)floor_div(d, A, &dw);
+        x->dw = (uint64_t)dw;
+        i128 c = rem % S; /* rem >= 0 */
+        x->w = (uint64_t)(rem / S);
+        x->thr = c == 0 ? w->A + 1 : (2 * c <= S ? w->A : w->A - 1);
+        x->tie = c == 0 ? w->A : (2 * c == S ? w->A - 1 : NO_TIE);
     }
 }
 
@@ -210,27 +225,28 @@ static void plane_voxel(const RSeg *g, const Planes *w, int64_t *v)
             continue;
         }
         const Minor *x = &w->axis[k];
-        int64_t dk = g->Q[k] - g->P[k];
-        i128 twice = 2 * x->rem;
-        int up = twice > w->den ||
-                 (twice == w->den &&
-                  !tie_down(g->ties, w->u, w->A, dk, (i128)abs64(dk) == w->A, x->lower));
-        v[k] = (int64_t)(x->lower + up);
+        uint64_t twice = 2 * x->w;
+        int up = twice >= x->thr;
+        if (twice == x->tie) { /* the time of this plane, u/A, only for the policy */
+            i128 u = w->s * ((i128)w->m * ((i128)1 << g->F) - g->P[g->a]);
+            int64_t dk = g->Q[k] - g->P[k];
+            up = !tie_down(g->ties, u, (i128)w->A, dk, (uint64_t)abs64(dk) == w->A, x->lower);
+        }
+        v[k] = x->lower + up;
     }
 }
 
 static void planes_next(const RSeg *g, Planes *w)
 {
     w->m += w->s;
-    w->u += w->S;
     for (int k = 0; k < g->dim; k++) {
         if (k == g->a)
             continue;
         Minor *x = &w->axis[k];
-        x->lower += x->step_q;
-        x->rem += x->step_r;
-        if (x->rem >= w->den)
-            x->rem -= w->den, x->lower += 1;
+        x->lower += x->dq;
+        x->w += x->dw;
+        if (x->w >= w->A)
+            x->w -= w->A, x->lower += 1;
     }
 }
 
@@ -351,8 +367,6 @@ static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
-/* ---- the Python entry points ---- */
-
 typedef struct {
     Py_buffer view;
     int held;
@@ -377,6 +391,142 @@ static void release(Buf *b)
         PyBuffer_Release(&b->view);
     b->held = 0;
 }
+
+/* ---- float baselines: timed and compared by `voxline bench --endpoints float64`, never
+ * used for a result ----
+ *
+ * float_line: the definition's structure written in doubles as a user would: end voxels
+ * floor(x + 0.5), the planes strictly inside, each minor coordinate stepped by
+ * d_k / |d_a| per plane and rounded by floor(x + 0.5) (a tie goes up: the "ceil"
+ * policy), a voxel equal to the one before dropped. float_walk: Amanatides-Woo in
+ * doubles: start voxel floor(p + 0.5), tMax_k the time of the first plane, tDelta_k =
+ * 1/|d_k|, move the smallest tMax while it is < 1 (`<` comparisons: a tie moves the
+ * later axis, the policy "zyx"). Both write through `emit` (rows NULL: count only). */
+static int64_t emit(int64_t *const *rows, int dim, const int64_t *v, int64_t *last, int64_t at,
+                    int dedupe)
+{
+    if (dedupe && at > 0 && same(dim, v, last))
+        return at;
+    if (rows)
+        put(rows, dim, v, at);
+    memcpy(last, v, 3 * sizeof(int64_t));
+    return at + 1;
+}
+
+static int64_t float_line(const double *p, const double *q, int dim, int64_t *const *rows)
+{
+    int64_t v[3] = {0, 0, 0}, last[3] = {0, 0, 0}, n = 0;
+    double d[3] = {0, 0, 0}, x[3] = {0, 0, 0}, slope[3] = {0, 0, 0};
+    int a = 0;
+    for (int k = 0; k < dim; k++) {
+        d[k] = q[k] - p[k];
+        if (fabs(d[k]) > fabs(d[a]))
+            a = k;
+        v[k] = (int64_t)floor(p[k] + 0.5);
+    }
+    n = emit(rows, dim, v, last, n, 0);
+    if (d[a] != 0) {
+        int64_t s = d[a] > 0 ? 1 : -1;
+        int64_t m0 = s > 0 ? (int64_t)floor(p[a]) + 1 : (int64_t)ceil(p[a]) - 1;
+        int64_t m1 = s > 0 ? (int64_t)ceil(q[a]) - 1 : (int64_t)floor(q[a]) + 1;
+        for (int k = 0; k < dim; k++) {
+            slope[k] = d[k] / fabs(d[a]);
+            x[k] = p[k] + ((double)m0 - p[a]) / d[a] * d[k];
+        }
+        for (int64_t m = m0; (m1 - m) * s >= 0; m += s) {
+            for (int k = 0; k < dim; k++) {
+                v[k] = k == a ? m : (int64_t)floor(x[k] + 0.5);
+                x[k] += slope[k];
+            }
+            n = emit(rows, dim, v, last, n, 1);
+        }
+    }
+    for (int k = 0; k < dim; k++)
+        v[k] = (int64_t)floor(q[k] + 0.5);
+    return emit(rows, dim, v, last, n, 1);
+}
+
+static int64_t float_walk(const double *p, const double *q, int dim, int64_t *const *rows)
+{
+    int64_t v[3] = {0, 0, 0}, last[3] = {0, 0, 0}, step[3] = {1, 1, 1}, n = 0;
+    double t_max[3] = {INFINITY, INFINITY, INFINITY}, t_delta[3] = {0, 0, 0};
+    for (int k = 0; k < dim; k++) {
+        double d = q[k] - p[k];
+        v[k] = (int64_t)floor(p[k] + 0.5);
+        step[k] = d > 0 ? 1 : -1;
+        if (d != 0) {
+            t_delta[k] = 1.0 / fabs(d);
+            t_max[k] = ((double)v[k] + 0.5 * (double)step[k] - p[k]) / d;
+        }
+    }
+    n = emit(rows, dim, v, last, n, 0);
+    for (;;) {
+        int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2)
+                                    : (t_max[1] < t_max[2] ? 1 : 2);
+        if (!(t_max[k] < 1.0))
+            break;
+        v[k] += step[k];
+        t_max[k] += t_delta[k];
+        n = emit(rows, dim, v, last, n, 0);
+    }
+    return n;
+}
+
+/* float_lines(family, starts, ends, m, dim, offsets or None, rows or lengths): family 0
+ * the float line, 1 the float walk, on float64 (m, dim) endpoints; with offsets None
+ * writes each row's count into `lengths`, else the voxels into the (dim, total) rows. */
+static PyObject *py_float_lines(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *so, *eo, *oo, *ro, *result = NULL;
+    int family, dim;
+    Py_ssize_t m;
+    if (!PyArg_ParseTuple(args, "iOOniOO", &family, &so, &eo, &m, &dim, &oo, &ro))
+        return NULL;
+    if ((dim != 2 && dim != 3) || m < 0) {
+        PyErr_SetString(PyExc_ValueError, "dim must be 2 or 3");
+        return NULL;
+    }
+    Buf s = {.held = 0}, e = {.held = 0}, o = {.held = 0}, r = {.held = 0};
+    if (get_buffer(so, &s, 0, m * dim, "starts") < 0 || get_buffer(eo, &e, 0, m * dim, "ends") < 0)
+        goto done;
+    const double *P = s.view.buf, *Q = e.view.buf;
+    if (oo == Py_None) {
+        if (get_buffer(ro, &r, 1, m, "lengths") < 0)
+            goto done;
+        int64_t *lengths = r.view.buf;
+        for (Py_ssize_t j = 0; j < m; j++)
+            lengths[j] = family == 0 ? float_line(P + j * dim, Q + j * dim, dim, NULL)
+                                     : float_walk(P + j * dim, Q + j * dim, dim, NULL);
+    } else {
+        if (get_buffer(oo, &o, 0, m + 1, "offsets") < 0)
+            goto done;
+        const int64_t *offs = o.view.buf;
+        int64_t total = offs[m];
+        if (get_buffer(ro, &r, 1, dim * total, "rows") < 0)
+            goto done;
+        int64_t *base = r.view.buf;
+        Py_BEGIN_ALLOW_THREADS
+        for (Py_ssize_t j = 0; j < m; j++) {
+            int64_t *rows[3] = {base + offs[j], base + total + offs[j],
+                                base + 2 * total + offs[j]};
+            if (family == 0)
+                float_line(P + j * dim, Q + j * dim, dim, rows);
+            else
+                float_walk(P + j * dim, Q + j * dim, dim, rows);
+        }
+        Py_END_ALLOW_THREADS
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release(&s);
+    release(&e);
+    release(&o);
+    release(&r);
+    return result;
+}
+
+/* ---- the Python entry points ---- */
 
 typedef struct {
     int family, policy, dim;
@@ -496,6 +646,7 @@ static PyObject *py_build_info(PyObject *self, PyObject *unused)
 }
 
 static PyMethodDef methods[] = {
+    {"float_lines", py_float_lines, METH_VARARGS, "The float baselines (bench only)."},
     {"lengths", py_lengths, METH_VARARGS, "Voxels per row of a real batch (-1: outside)."},
     {"fill", py_fill, METH_VARARGS, "Write a real batch's voxels into int64 rows."},
     {"build_info", py_build_info, METH_NOARGS, "How this module was built, and its domain."},

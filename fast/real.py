@@ -189,6 +189,8 @@ def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
     """The voxels the definitions keep: the last of each line or walk dropped when
     ``endpoint`` is False (the supercover has done its own), then those inside
     ``region``, in order."""
+    if region is None and (endpoint or family == "supercover"):
+        return block, offsets
     keep = np.ones(block.shape[1], dtype=bool)
     if not endpoint and family != "supercover":
         keep[offsets[1:][np.diff(offsets) > 0] - 1] = False

@@ -90,6 +90,11 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--check", type=int, default=100, metavar="M",
                         help="--volume: rays per workload checked against spec.volume "
                         "(default 100)")
+    parser.add_argument("--endpoints", choices=["float64"], default=None,
+                        help="float64 = instead: the exact real-endpoint kernel against a "
+                        "float DDA, a float Amanatides-Woo and skimage line_nd on --lines "
+                        "random float rays in a --grid cube, and how many rays each draws "
+                        "wrong (voxline/bench/real.py)")
 
 
 #: Bounds of the count options: what a run can hold in memory and finish (the random
@@ -197,6 +202,12 @@ def run(args: argparse.Namespace) -> int:
         from voxline.bench.grids import command
 
         return command(args)
+    if args.endpoints is not None:
+        if not 1 <= args.grid <= 2**20:
+            raise UsageError(f"--grid must be in 1..2**20, got {args.grid}")
+        from voxline.bench.real import command as real_command
+
+        return real_command(args)
     if args.family == "walk":
         if not 1 <= args.rays <= 10**8 or not 1 <= args.grid <= 2048:
             raise UsageError(f"--rays must be in 1..10**8 and --grid in 1..2048, got "
