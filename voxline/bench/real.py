@@ -129,10 +129,9 @@ def _line_nd_wrong(line_nd: Any, starts: np.ndarray, ends: np.ndarray,
 
 def run_workload(kind: str, args: argparse.Namespace, progress: Progress) -> dict[str, Any]:
     """Timings and wrong counts for one workload."""
+    import voxline
     from voxline.fast import _real
     from voxline.spec import CORNERS, TIES
-
-    import voxline
 
     starts, ends = workload(kind, args.random_lines, args.grid, args.seed)
     line = Batch(_real, 0, TIES.index("ceil"), starts, ends)
