@@ -122,8 +122,10 @@ def driving_axis(big_d: Point) -> int:
 
 def _end_voxels(big_p: Point, big_q: Point, scale: int, ties: str) -> tuple[Point, Point]:
     big_d = tuple(b - a for a, b in zip(big_p, big_q, strict=True))
-    start = tuple(end_coordinate(ties, c, dk, scale, False) for c, dk in zip(big_p, big_d))
-    end = tuple(end_coordinate(ties, c, dk, scale, True) for c, dk in zip(big_q, big_d))
+    start = tuple(end_coordinate(ties, c, dk, scale, False)
+                  for c, dk in zip(big_p, big_d, strict=True))
+    end = tuple(end_coordinate(ties, c, dk, scale, True)
+                for c, dk in zip(big_q, big_d, strict=True))
     return start, end
 
 
