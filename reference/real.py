@@ -45,7 +45,7 @@ def _tie_down(ties: str, k_moves: int, steep: bool, twice_t: int, tden: int, low
     toward_p_down, toward_q_down = k_moves > 0, k_moves < 0
     if ties == "symmetric":
         if twice_t == tden:
-            return True
+            return k_moves != 0
         early = twice_t < tden
         if steep:
             early = not early

@@ -56,10 +56,11 @@ def tie_goes_down(ties: str, tnum: Any, tden: Any, dk: Any, equal: Any, lower: A
     on an axis with ``dk == 0`` neither: the tie goes up.
 
     ``symmetric``: toward ``p`` when ``2t < 1``, toward ``q`` when ``2t > 1``,
-    down at ``2t == 1`` -- except on an axis with ``equal``, where it is the
-    other way round (toward ``q`` first, then toward ``p``). Such an axis only
-    has ties with non-integer endpoints, and then at every plane; the integer
-    rule would jump two voxels there, at the middle (``docs/real-endpoints.md``).
+    down at ``2t == 1`` (up on an axis with ``dk == 0``, as everywhere on it)
+    -- except on an axis with ``equal``, where it is the other way round
+    (toward ``q`` first, then toward ``p``). Such an axis only has ties with
+    non-integer endpoints, and then at every plane; the integer rule would
+    jump two voxels there, at the middle (``docs/real-endpoints.md``).
     ``start``: toward ``p``; ``end``: toward ``q``; ``floor``; ``ceil``;
     ``even``: the even one of ``lower``, ``lower + 1``.
     """
@@ -67,7 +68,7 @@ def tie_goes_down(ties: str, tnum: Any, tden: Any, dk: Any, equal: Any, lower: A
         first = select(equal, dk < 0, dk > 0)
         second = select(equal, dk > 0, dk < 0)
         twice = 2 * tnum
-        return select(twice < tden, first, select(twice > tden, second, True))
+        return select(twice < tden, first, select(twice > tden, second, dk != 0))
     if ties == "start":
         return dk > 0
     if ties == "end":
