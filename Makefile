@@ -131,7 +131,7 @@ test-sanitize: $(STAMP)
 	  $(VENV)/bin/pytest -q -p no:cacheprovider --import-mode=append --capture=sys -k native \
 	  tests/test_fast_native.py tests/test_fast_differential.py tests/test_fast_exhaustive.py \
   tests/test_clip_fast.py tests/test_raster.py tests/test_fast_native_lanes.py \
-  tests/test_walk_fast.py tests/test_volume_fast.py
+  tests/test_walk_fast.py tests/test_volume_fast.py tests/test_real_fast.py
 
 # The paper's Table 2 on this machine up to x = 500 (several minutes). The set-up
 # installs the bench extra: matplotlib for --plot, scikit-image for the line_nd peer.

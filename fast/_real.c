@@ -4,26 +4,32 @@
  *
  * One idea: a float64 is an integer times a power of two, so a segment whose 2D
  * coordinates are multiples of 2**-F is the integer segment P -> Q in units of
- * S = 2**F (fast/real_fixed.py, the pure-Python twin of this file, says the
- * definitions; fast/real.py makes P, Q, F from the arrays). The voxel of a point is
- * (X + S/2) >> F: a point on a face belongs to the upper voxel.
+ * S = 2**F (fast/real.py makes P, Q, F from the arrays). The definitions are
+ * spec/real.py (line) and spec/real_walk.py (walk), docs/real-endpoints.md: this file
+ * computes exactly them, and tests/test_real_fast.py holds it to them.
+ *
+ * End voxels (spec.real.end_coordinate): (X + S/2) >> F, except on a face (X + S/2 a
+ * multiple of S), where the voxel is the one on the segment's side.
  *
  * Line. The driving axis a has the largest |D_k| = |Q_k - P_k| (lowest index on ties),
- * A = |D_a|. On the plane x_a = m (m strictly between the end voxels) axis k is at
- * (P_k*A + u*D_k) / (S*A), u = |m*S - P_a|: a step to the next plane adds S to u and
- * S*D_k to the numerator, so (lower, rem) of the division advance by one addition and
- * one carry (a tie is 2*rem == S*A, decided by the policy as real_fixed.tie_goes_down).
+ * A = |D_a|. On the plane x_a = m, for every integer m strictly between p_a and q_a,
+ * axis k is at (P_k*A + u*D_k) / (S*A), u = |m*S - P_a| (the time is u/A): one 128-bit
+ * division on the first plane, then one 64-bit addition and carry per plane (Minor).
+ * The line is V_start, the plane voxels, V_end, a voxel equal to the one before dropped.
  *
- * Walk. Axis k makes |VN_k - V0_k| moves; its next crossing is at num_k / A_k with
- * num_k = B_k + c_k*S (B_k: from P_k to the first plane in the direction of motion).
- * E(k, l) = num_k*A_l - num_l*A_k orders two axes (t_k < t_l <=> E < 0); a move on k
- * adds S*A_l. Axes that made their moves are out of the comparison (counted, since
- * the plane past voxel(q) can be crossed at t = 1 exactly when q lies on its face).
+ * Walk. Axis k crosses the half-integer planes strictly inside the segment (count_k of
+ * them, from the start voxel of spec.real_walk.axis_crossings); the next crossing is at
+ * num_k / A_k, A_k = |D_k|, num_k advancing by S. E(k, l) = num_k*A_l - num_l*A_k
+ * orders two axes (t_k < t_l <=> E < 0), a move on k adds S*A_l; equal times are a
+ * corner, ordered by the policy (spec/corners.py). Counted moves: no bound is crossed.
  *
- * Range (the domain, checked here and in fast/real.py, which sends every other
- * segment to the twin): D = 2 or 3, 1 <= F <= 61, every |P_k|, |Q_k| < 2**62. Then
- * |D_k| < 2**63, u < A, |P_k*A + u*D_k| < 2**126, S*A < 2**124, |E| < 2**127.
- * Output: int64 rows (voxel coordinates are within one of p/S, q/S).
+ * Range (the domain, checked here and in fast/real.py, which sends every other segment
+ * to the spec's exact path): D = 2 or 3, 1 <= F <= 61, every |P_k|, |Q_k| < 2**62.
+ * Then |D_k| < 2**63, u < A, |P_k*A + u*D_k| < 2**126, S*A < 2**124, the Minor state
+ * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127.
+ * Output: int64 rows (voxel coordinates lie within one of p/S and q/S).
+ *
+ * The float baselines at the end (float_line, float_walk) are for the benchmark only.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -70,7 +76,7 @@ static int tie_down(int ties, i128 u, i128 A, int64_t dk, int equal, i128 lower)
     switch (ties) {
     case SYMMETRIC: {
         int first = equal ? dk < 0 : dk > 0, second = equal ? dk > 0 : dk < 0;
-        return 2 * u < A ? first : (2 * u > A ? second : 1);
+        return 2 * u < A ? first : (2 * u > A ? second : dk != 0);
     }
     case START: return dk > 0;
     case END: return dk < 0;

@@ -74,6 +74,7 @@ def _rows(array: np.ndarray) -> list[tuple[int, ...]]:
 @example(([0.0, 0.5], [3.0, 3.5]), "symmetric")  # an axis as steep as the driving axis
 @example(([0.5, 0.25], [3.75, 2.0]), "symmetric")  # p on a face
 @example(([0.7, 0.4], [5.7, 5.4]), "even")
+@example(([0.25, 0.5], [-0.25, 0.5]), "symmetric")  # a still axis on a face, tie at t = 1/2
 @example(([0.5, 0.5, 0.5], [0.5, 0.5, 0.5]), "floor")  # one point on a vertex
 def test_native_line_is_the_spec(segment, ties):
     p, q = segment
