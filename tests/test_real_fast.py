@@ -290,3 +290,29 @@ def test_build_info_says_where_the_real_kernel_applies():
     info = fast.build_info()["real"]
     assert info["native"] is (real._KERNEL is not None)
     assert "2**62" in info["domain"] and "2**-F" in info["domain"]
+
+
+# ---- the benchmark's float baselines and command ----
+
+@needs_kernel
+def test_native_float_walk_misorders_the_readme_figures_vertex():
+    s, e = np.array([[0.0, 0.0]]), np.array([[5.25, 3.75]])
+    length = np.empty(1, dtype=np.int64)
+    real._KERNEL.float_lines(1, s, e, 1, 2, None, length)
+    rows = np.empty((2, int(length[0])), dtype=np.int64)
+    real._KERNEL.float_lines(1, s, e, 1, 2, np.array([0, length[0]], dtype=np.int64), rows)
+    floats = _rows(rows.T)
+    exact = real_walk.walk((0, 0), (5.25, 3.75), corners="zyx")
+    assert [v for v in floats if v not in exact] == [(4, 2)]
+    assert _rows(voxline.walk((0.0, 0.0), (5.25, 3.75))) == exact  # symmetric: y first too
+
+
+@needs_kernel
+def test_bench_endpoints_float64_runs_and_counts_wrong_rays(capsys):
+    from voxline.cli import main
+
+    assert main(["bench", "--endpoints", "float64", "--lines", "300", "--repeat", "1",
+                 "--min-time", "0", "--sample", "20", "--grid", "32", "--quiet"]) == 0
+    out = capsys.readouterr().out
+    assert "exact kernel == spec.real on 20 sampled rays: True" in out
+    assert out.count("float DDA line (C)") == 2 and "wrong rays:" in out
