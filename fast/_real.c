@@ -544,7 +544,8 @@ typedef struct {
 static int read_batch(PyObject *args, Batch *b, PyObject **rest)
 {
     PyObject *po, *qo, *fo;
-    if (!PyArg_ParseTuple(args, "iOOOniiOO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
+    rest[0] = rest[1] = Py_None;
+    if (!PyArg_ParseTuple(args, "iOOOnii|OO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
                           &b->policy, &rest[0], &rest[1]))
         return -1;
     int policies = b->family == LINE ? NTIES : NCORNERS;
@@ -573,7 +574,7 @@ static int row(const Batch *b, Py_ssize_t j, RSeg *g)
     return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
 }
 
-/* lengths(family, P, Q, F, m, dim, policy, lengths, _): voxels per row; -1 for a row
+/* lengths(family, P, Q, F, m, dim, policy, lengths): voxels per row; -1 for a row
  * outside the domain (the caller computes it another way). */
 static PyObject *py_lengths(PyObject *self, PyObject *args)
 {

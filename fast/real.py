@@ -167,7 +167,7 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
     if use_c:
         P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
         code, pol = _FAMILY_CODE[family], _policy_code(family, policy)
-        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths, None)  # type: ignore[union-attr]
+        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths)  # type: ignore[union-attr]
     exact: dict[int, np.ndarray] = {}
     for j in np.flatnonzero(lengths < 0).tolist():
         exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)

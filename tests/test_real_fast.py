@@ -143,7 +143,7 @@ def test_native_kernel_refuses_rows_outside_its_domain():
     Q = np.array([[8, 8], [0, 0], [8, 8]], dtype=np.int64)
     F = np.array([1, 1, 62], dtype=np.int64)
     lengths = np.zeros(3, dtype=np.int64)
-    real._KERNEL.lengths(0, P, Q, F, 3, 2, 0, lengths, None)
+    real._KERNEL.lengths(0, P, Q, F, 3, 2, 0, lengths)
     assert lengths.tolist() == [len(spec_real.line((0, 0), (4, 4))), -1, -1]
 
 
@@ -316,3 +316,11 @@ def test_bench_endpoints_float64_runs_and_counts_wrong_rays(capsys):
     out = capsys.readouterr().out
     assert "exact kernel == spec.real on 20 sampled rays: True" in out
     assert out.count("float DDA line (C)") == 2 and "wrong rays:" in out
+
+
+def test_without_the_kernel_every_call_is_the_spec(monkeypatch):
+    monkeypatch.setattr(real, "_KERNEL", None)
+    p, q = [0.5, 0.25, 1.0], [3.75, 2.0, -2.5]
+    assert _rows(voxline.line(p, q, ties="start")) == spec_real.line(p, q, ties="start")
+    voxels, offsets = voxline.lines(np.array([p]), np.array([q]), family="walk", corners="yxz")
+    assert _rows(voxels) == real_walk.walk(p, q, corners="yxz")

@@ -67,7 +67,7 @@ class Batch:
         if not inside.all():
             raise RuntimeError("a benchmark ray is outside the kernel's domain")
         exact_lengths = np.empty(m, dtype=np.int64)
-        kernel.lengths(family, self.P, self.Q, self.F, m, 3, policy, exact_lengths, None)
+        kernel.lengths(family, self.P, self.Q, self.F, m, 3, policy, exact_lengths)
         float_lengths = np.empty(m, dtype=np.int64)
         kernel.float_lines(family, starts, ends, m, 3, None, float_lengths)
         self.exact_offsets = batch.offsets_of(exact_lengths)
