@@ -88,12 +88,19 @@ class Batch:
                           else (self.float_offsets, self.floats))
         return block[:, offsets[j]:offsets[j + 1]]
 
-    def wrong(self) -> int:
-        """Rays the float baseline draws differently from the exact kernel."""
+    def wrong(self) -> np.ndarray:
+        """Per ray, whether the float baseline draws it differently from the exact kernel."""
         same_length = np.diff(self.exact_offsets) == np.diff(self.float_offsets)
-        return sum(not (same_length[j] and np.array_equal(self.ray(j, "exact"),
-                                                          self.ray(j, "float")))
-                   for j in range(len(self.starts)))
+        return np.array([not (same_length[j] and np.array_equal(self.ray(j, "exact"),
+                                                                self.ray(j, "float")))
+                         for j in range(len(self.starts))], dtype=bool)
+
+
+def on_a_face(starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """Per ray, whether an endpoint coordinate lies on a voxel face (``x + 1/2`` an
+    integer): there ``floor(x + 0.5)`` and the end-voxel rule may choose differently."""
+    both = np.concatenate([starts, ends], axis=1) + 0.5  # exact for these magnitudes
+    return (both == np.floor(both)).any(axis=1)
 
 
 def _spec_agrees(b: Batch, sample: np.ndarray, family: str, policy: str) -> bool:
@@ -156,7 +163,13 @@ def run_workload(kind: str, args: argparse.Namespace, progress: Progress) -> dic
     result["exact_agrees_with_spec_on_sample"] = (
         _spec_agrees(line, sample, "line", "ceil") and _spec_agrees(walk, sample, "walk", "zyx"))
     result["sample"] = len(sample)
-    result["wrong"] = {"float DDA line (C)": line.wrong(), "float Amanatides-Woo (C)": walk.wrong()}
+    faces = on_a_face(starts, ends)
+    result["rays_with_an_endpoint_on_a_face"] = int(faces.sum())
+    result["wrong"], result["wrong_off_faces"] = {}, {}
+    for name, b in (("float DDA line (C)", line), ("float Amanatides-Woo (C)", walk)):
+        wrong = b.wrong()
+        result["wrong"][name] = int(wrong.sum())
+        result["wrong_off_faces"][name] = int((wrong & ~faces).sum())
     line_nd = _skimage()
     if line_nd is None:
         result["skimage"] = "scikit-image is not installed: line_nd skipped"
@@ -186,7 +199,8 @@ def _table(result: dict[str, Any]) -> str:
                      max(seconds[name]) / voxels[name] * 1e9)
         ratio = f"  {ns(name) / ns(baseline[name]):.2f}x" if name in baseline else ""
         wrong = result["wrong"].get(name)
-        wrong_text = f"  wrong rays: {wrong}" if wrong is not None else ""
+        wrong_text = (f"  wrong rays: {wrong} ({result['wrong_off_faces'][name]} of them "
+                      f"with no endpoint on a face)" if wrong is not None else "")
         rows.append(f"  {name:30s} {ns(name):7.2f} [{low:.2f}, {high:.2f}]{ratio}{wrong_text}")
     if "line_nd" in result:
         nd = result["line_nd"]
@@ -196,6 +210,8 @@ def _table(result: dict[str, Any]) -> str:
                     f"  wrong rays: {result['wrong']['skimage.draw.line_nd']}")
     else:
         rows.append(f"  {result['skimage']}")
+    rows.append(f"  rays with an endpoint coordinate on a face: "
+                f"{result['rays_with_an_endpoint_on_a_face']}")
     rows.append(f"  exact kernel == spec.real on {result['sample']} sampled rays: "
                 f"{result['exact_agrees_with_spec_on_sample']}")
     return "\n".join(rows)
