@@ -13,6 +13,7 @@ from . import (
     link,
     local,
     paper,
+    real,
     reversal,
     spans,
     spans_loop,
@@ -39,6 +40,7 @@ LEMMAS: tuple[Lemma, ...] = with_forms((
     *paper.LEMMAS,
     *WALK_LEMMAS,
     *WALK_REFERENCE_LEMMAS,
+    *real.LEMMAS,
 ))
 
 #: One lemma or two per group, a few seconds in all: what ``make run`` prints.
@@ -61,6 +63,7 @@ QUICK: tuple[str, ...] = (
     "fast-mirror-symmetric",
     "fast-loop-start-symmetric",
     "paper-not-nearest",
+    "real-within-half-symmetric",
 )
 
 BY_NAME: dict[str, Lemma] = {lemma.name: lemma for lemma in LEMMAS}

@@ -23,7 +23,9 @@ so the walk is :func:`voxline.spec.walk` exactly (tested, and in ``proofs/real.p
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
+from ._select import select
 from .box import as_box, as_endpoint, inside
 from .corners import as_corners, order_at
 from .inputs import Point, PointLike, as_real_points
@@ -35,29 +37,28 @@ __all__ = ["axis_crossings", "iter_walk", "start_voxel", "walk", "walk_length"]
 Time = tuple[int, int]
 
 
-def _ceil_div(a: int, b: int) -> int:
-    return -(-a // b)
-
-
-def axis_crossings(pk: int, qk: int, scale: int) -> tuple[int, int, int]:
+def axis_crossings(pk: Any, qk: Any, scale: Any) -> tuple[Any, Any, Any]:
     """``(start, count, first)`` on one axis: the start voxel's coordinate, the planes crossed.
 
-    ``pk``, ``qk`` are ``L*p_k``, ``L*q_k``. ``count`` half-integer planes lie
-    strictly between ``p_k`` and ``q_k``; the first of them (from ``p``) is
-    crossed at ``t = first / (2*|qk - pk|)``, the others ``2*L`` apart in that
-    numerator. ``start`` is the coordinate of the voxel next to the first
-    plane on ``p``'s side (for ``count == 0``, the one holding the whole axis
-    range); for ``qk == pk`` it is ``floor(p_k + 1/2)`` and ``count == 0``.
+    ``pk``, ``qk`` are ``L*p_k``, ``L*q_k``. ``count`` half-integer planes
+    ``j + 1/2`` lie strictly between ``p_k`` and ``q_k``: from ``j0`` to ``j1``,
+    ``2*lo < (2j + 1)*L < 2*hi`` for the lower and upper end ``lo``, ``hi``. The
+    first of them from ``p`` is crossed at ``t = first / (2*|qk - pk|)``, the
+    others ``2*L`` apart in that numerator. ``start`` is the voxel next to the
+    first plane on ``p``'s side (for ``count == 0`` the one holding the whole
+    axis range); for ``qk == pk`` it is ``floor(p_k + 1/2)`` and ``count == 0``.
+    Integer operations and :func:`select` only: ``proofs/real.py`` evaluates it.
     """
-    if qk > pk:  # planes (2j+1)L/2 with 2pk < (2j+1)L < 2qk
-        j0 = (2 * pk - scale) // (2 * scale) + 1
-        j1 = _ceil_div(2 * qk - scale, 2 * scale) - 1
-        return j0, max(0, j1 - j0 + 1), (2 * j0 + 1) * scale - 2 * pk
-    if qk < pk:  # the mirror image: 2qk < (2j+1)L < 2pk, from the largest j down
-        j1 = _ceil_div(2 * pk - scale, 2 * scale) - 1
-        j0 = (2 * qk - scale) // (2 * scale) + 1
-        return j1 + 1, max(0, j1 - j0 + 1), 2 * pk - (2 * j1 + 1) * scale
-    return (2 * pk + scale) // (2 * scale), 0, 2 * scale
+    up, down = qk > pk, qk < pk
+    lo, hi = select(up, pk, qk), select(up, qk, pk)
+    j0 = (2 * lo - scale) // (2 * scale) + 1
+    j1 = -(-(2 * hi - scale) // (2 * scale)) - 1
+    count = select(j1 - j0 + 1 > 0, j1 - j0 + 1, 0)  # 0 when qk == pk: no plane inside
+    still = (2 * pk + scale) // (2 * scale)
+    start = select(up, j0, select(down, j1 + 1, still))
+    first = select(up, (2 * j0 + 1) * scale - 2 * pk,
+                   select(down, 2 * pk - (2 * j1 + 1) * scale, 2 * scale))
+    return start, count, first
 
 
 def _earlier(t: Time, u: Time) -> bool:

@@ -1,0 +1,83 @@
+; voxline lemma real-reversal-symmetric (8r real endpoints)
+; claim: symmetric policy: the segment from q to p has the same plane voxels, and its start voxel is the forward end voxel
+; formula: forall L >= 1, pk, dk, pa, da != 0, m: plane_symmetric(q, -d, m) = plane_symmetric(p, d, m), start_symmetric(q, -d) = end_symmetric(p, d)
+; bound: unbounded
+; world coordinates: Scaled coordinates: every rational endpoint is an integer tuple over one scale L >= 1, so all integers here are all rational endpoints; each coordinate of a plane voxel is plane_coordinate on its own, with the same m.
+; ties to: the spec's own voxline.spec.real.plane_coordinate / end_coordinate (with tie_goes_down, spec.line.nearest) and spec.real_walk.axis_crossings, evaluated on z3 terms
+; goal (the last assertion is its negation): (let ((a!1 (+ (* (+ pk dk) (- da)) (* (- (* m scale) (+ pa da)) (- dk)))) (a!3 (* (- da) (ite (< (- da) 0) (- 1) 1))) (a!5 (= (+ (* 2 (+ pk dk)) scale) (+ (* (* 2 scale) up) r))) (a!6 (* scale (* da (ite (< da 0) (- 1) 1)))) (a!7 (* 2 (- (* m scale) pa) (ite (< da 0) (- 1) 1))) (a!9 (= (ite (< dk 0) (- 0 dk) (- dk 0)) (* da (ite (< da 0) (- 1) 1)))) (a!13 (* 2 (- (* m scale) (+ pa da)) (ite (< (- da) 0) (- 1) 1))) (a!18 (ite (= r 0) (ite (ite (= dk 0) false (> dk 0)) (- up 1) up) up)) (a!19 (ite (ite (= (- dk) 0) false (< (- dk) 0)) (- up 1) up))) (let ((a!2 (* a!1 (ite (< (- da) 0) (- 1) 1))) (a!8 (< a!7 (* da (ite (< da 0) (- 1) 1)))) (a!10 (> a!7 (* da (ite (< da 0) (- 1) 1)))) (a!14 (= (ite (< (- dk) 0) (- 0 (- dk)) (- (- dk) 0)) a!3))) (let ((a!4 (= a!2 (+ (* (* scale a!3) lower) rem))) (a!11 (ite a!8 (ite a!9 (< dk 0) (> dk 0)) (ite a!10 (ite a!9 (> dk 0) (< dk 0)) (distinct dk 0)))) (a!15 (ite (> a!13 a!3) (ite a!14 (> (- dk) 0) (< (- dk) 0)) (distinct (- dk) 0)))) (let ((a!12 (ite (< (* 2 rem) a!6) lower (ite (> (* 2 rem) a!6) (+ lower 1) (ite a!11 lower (+ lower 1))))) (a!16 (ite (< a!13 a!3) (ite a!14 (< (- dk) 0) (> (- dk) 0)) a!15))) (let ((a!17 (ite (< (* 2 rem) (* scale a!3)) lower (ite (> (* 2 rem) (* scale a!3)) (+ lower 1) (ite a!16 lower (+ lower 1)))))) (and a!4 (>= rem 0) (< rem (* scale a!3)) a!5 (>= r 0) (< r (* 2 scale)) (= a!12 a!17) (= a!18 (ite (= r 0) a!19 up))))))))
+; expected: unsat (no counterexample: the claim holds)
+(set-logic QF_NIA)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun scale () Int)
+(declare-fun da () Int)
+(declare-fun dk () Int)
+(declare-fun rem () Int)
+(declare-fun lower () Int)
+(declare-fun pa () Int)
+(declare-fun m () Int)
+(declare-fun pk () Int)
+(declare-fun r () Int)
+(declare-fun up () Int)
+(assert
+ (>= scale 1))
+(assert
+ (and (distinct da 0) true))
+(assert
+ (<= (ite (< dk 0) (- dk) dk) (ite (< da 0) (- da) da)))
+(assert
+ (let ((?x36 (+ (* (* scale (* da (ite (< da 0) (- 1) 1))) lower) rem)))
+ (let (($x18 (< da 0)))
+ (let ((?x23 (ite $x18 (- 1) 1)))
+ (= (* (+ (* pk da) (* (- (* m scale) pa) dk)) ?x23) ?x36)))))
+(assert
+ (>= rem 0))
+(assert
+ (let (($x18 (< da 0)))
+ (let ((?x23 (ite $x18 (- 1) 1)))
+ (let ((?x27 (* da ?x23)))
+ (let ((?x32 (* scale ?x27)))
+ (< rem ?x32))))))
+(assert
+ (= (+ (* 2 (+ pk dk)) scale) (+ (* (* 2 scale) up) r)))
+(assert
+ (>= r 0))
+(assert
+ (let ((?x98 (* 2 scale)))
+ (< r ?x98)))
+(assert
+ (let ((?x109 (- up 1)))
+(let (($x108 (= r 0)))
+(let ((?x115 (ite $x108 (ite (ite (= (- dk) 0) false (< (- dk) 0)) ?x109 up) up)))
+(let ((?x111 (ite $x108 (ite (ite (= dk 0) false (> dk 0)) ?x109 up) up)))
+(let ((?x55 (+ lower 1)))
+(let ((?x16 (- dk)))
+(let (($x77 (< ?x16 0)))
+(let (($x82 (> ?x16 0)))
+(let ((?x64 (ite (< (- da) 0) (- 1) 1)))
+(let ((?x19 (- da)))
+(let ((?x67 (* ?x19 ?x64)))
+(let (($x81 (= (ite $x77 (- 0 ?x16) (- ?x16 0)) ?x67)))
+(let (($x89 (ite (> (* 2 (* (- (* m scale) (+ pa da)) ?x64)) ?x67) (ite $x81 $x82 $x77) (and (distinct ?x16 0) true))))
+(let (($x90 (ite (< (* 2 (* (- (* m scale) (+ pa da)) ?x64)) ?x67) (ite $x81 $x77 $x82) $x89)))
+(let ((?x94 (ite (> (* 2 rem) (* scale ?x67)) ?x55 (ite $x90 lower ?x55))))
+(let ((?x95 (ite (< (* 2 rem) (* scale ?x67)) lower ?x94)))
+(let (($x15 (< dk 0)))
+(let (($x44 (> dk 0)))
+(let (($x18 (< da 0)))
+(let ((?x23 (ite $x18 (- 1) 1)))
+(let ((?x27 (* da ?x23)))
+(let (($x43 (= (ite $x15 (- 0 dk) (- dk 0)) ?x27)))
+(let (($x52 (ite (> (* 2 (* (- (* m scale) pa) ?x23)) ?x27) (ite $x43 $x44 $x15) (and (distinct dk 0) true))))
+(let (($x53 (ite (< (* 2 (* (- (* m scale) pa) ?x23)) ?x27) (ite $x43 $x15 $x44) $x52)))
+(let ((?x59 (ite (> (* 2 rem) (* scale ?x27)) ?x55 (ite $x53 lower ?x55))))
+(let ((?x60 (ite (< (* 2 rem) (* scale ?x27)) lower ?x59)))
+(let ((?x98 (* 2 scale)))
+(let (($x105 (< r ?x98)))
+(let (($x104 (>= r 0)))
+(let (($x103 (= (+ (* 2 (+ pk dk)) scale) (+ (* ?x98 up) r))))
+(let (($x38 (>= rem 0)))
+(let ((?x70 (+ (* (+ pk dk) ?x19) (* (- (* m scale) (+ pa da)) ?x16))))
+(let (($x118 (and (= (* ?x70 ?x64) (+ (* (* scale ?x67) lower) rem)) $x38 (< rem (* scale ?x67)) $x103 $x104 $x105 (= ?x60 ?x95) (= ?x111 ?x115))))
+(not $x118)))))))))))))))))))))))))))))))))))
+(check-sat)
