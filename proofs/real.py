@@ -89,14 +89,14 @@ def is_spec(ties: str, bound: int | None) -> Query:
 
 def ends_are_spec(bound: int | None) -> Query:
     """Counterexamples to: integer endpoints give end voxels ``p`` and ``q``, every policy."""
-    a, d = z3.Ints("a d")
-    facts = [] if bound is None else [_abs(d) <= bound]
+    a, b, d = z3.Ints("a b d")
+    facts = [d == b - a] + ([] if bound is None else [_abs(d) <= bound])
     goals = []
     for ties in TIES:
         at_p, _ = evaluate(spec_real.end_coordinate, ties, a, d, 1, False)
-        at_q, _ = evaluate(spec_real.end_coordinate, ties, a + d, d, 1, True)
-        goals += [at_p == a, at_q == a + d]
-    return Query(facts, z3.And(*goals), {"a": a, "d": d})
+        at_q, _ = evaluate(spec_real.end_coordinate, ties, b, d, 1, True)
+        goals += [at_p == a, at_q == b]
+    return Query(facts, z3.And(*goals), {"a": a, "b": b, "d": d})
 
 
 def _general(bound: int | None):
@@ -254,8 +254,8 @@ def _reversal_lemma(forward: str, backward: str) -> Lemma:
 LEMMAS: tuple[Lemma, ...] = (
     _lemma("real-ends-are-spec",
            "integer endpoints: the end voxels are p and q, every policy",
-           "forall a, d: end_coordinate(a, d, 1, start) = a, end_coordinate(a+d, d, 1, end) "
-           "= a+d", "all", "unsat", ends_are_spec),
+           "forall a, b, d = b - a: end_coordinate(a, d, 1, at p) = a, "
+           "end_coordinate(b, d, 1, at q) = b", "all", "unsat", ends_are_spec),
     *(lemma for ties in TIES for lemma in _policy_lemmas(ties)),
     _lemma("real-connected-integer-rule",
            "REFUTED (kept as a record): symmetric policy without the steep-axis exception "
