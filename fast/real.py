@@ -59,24 +59,35 @@ Rational = int | Fraction
 _FAMILY_CODE = {"line": 0, "walk": 1}
 
 
-def _is_real_scalar(c: object) -> bool:
-    return isinstance(c, (float, Fraction, np.floating))
+def _holds_real(value: object) -> bool:
+    """Whether one point or batch holds a float or a Fraction (see :func:`takes`)."""
+    kind = type(value)
+    if kind is tuple or kind is list:
+        for c in value:  # type: ignore[attr-defined]
+            ck = type(c)
+            if ck is int:
+                continue
+            if ck is float or ck is Fraction or isinstance(c, np.floating):
+                return True
+            if (ck is tuple or ck is list or is_array(c)) and _holds_real(c):
+                return True
+        return False
+    if is_array(value):
+        dtype = getattr(value, "dtype", None)
+        if getattr(dtype, "kind", "") == "f":
+            return True
+        if getattr(dtype, "kind", "") == "O":
+            return any(type(c) is float or type(c) is Fraction or isinstance(c, np.floating)
+                       for c in np.asarray(value).ravel()[:4096])
+    return False
 
 
 def takes(*points: object) -> bool:
     """Whether a point (or a batch) holds a real, non-integer-typed coordinate: the
     calls this module serves. Never raises; integers and bad input answer False."""
     for value in points:
-        if is_array(value):
-            kind = getattr(getattr(value, "dtype", None), "kind", "")
-            if kind == "f" or (kind == "O" and any(_is_real_scalar(c) for c in
-                                                   np.asarray(value).ravel()[:4096])):
-                return True
-        elif type(value) in (tuple, list):
-            for c in value:
-                if _is_real_scalar(c) or (type(c) in (tuple, list) and takes(c)) or (
-                        is_array(c) and takes(c)):
-                    return True
+        if _holds_real(value):
+            return True
     return False
 
 
