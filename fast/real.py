@@ -11,9 +11,9 @@ Paths. A segment in the C domain (:func:`domain`: D = 2 or 3, every coordinate a
 multiple of ``2**-F`` for some ``1 <= F <= 61`` with every ``|x| * 2**F < 2**62``)
 runs ``fast/_real.c`` in fixed point; any other segment (D = 1 or D >= 4, tiny
 magnitudes next to large ones, subnormals, Fractions like 1/3, the extension not
-built) runs :mod:`.real_fixed`, the same algorithms on Python integers: the caller
-sees one result either way. The supercover with real endpoints has no C path yet:
-it is the exact definition of :mod:`voxline.spec.supercover` evaluated in Python.
+built) runs the definition itself (:mod:`voxline.spec.real`, :mod:`voxline.spec.real_walk`)
+in exact integers: the caller sees one result either way. The supercover with real
+endpoints has no C path yet: it is always :mod:`voxline.spec.real_supercover`.
 
 Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
 ``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
@@ -42,7 +42,7 @@ _KERNEL: ModuleType | None = None
 if not flag("VOXLINE_PUREPYTHON"):
     try:
         from . import _real as _KERNEL
-    except ImportError:  # no compiler at install: the exact Python twin
+    except ImportError:  # no compiler at install: the spec's exact path
         if flag("VOXLINE_REQUIRE_NATIVE"):
             raise
 
