@@ -40,7 +40,6 @@ signs; a rational endpoint is every such tuple, so "for all integers" here is
 from __future__ import annotations
 
 import z3
-
 from voxline.spec import real as spec_real
 from voxline.spec import real_walk as spec_walk
 from voxline.spec.inputs import TIES
@@ -161,7 +160,7 @@ def connected_start(ties: str, bound: int | None) -> Query:
 
 
 def reversal(forward: str, backward: str, bound: int | None) -> Query:
-    """Counterexamples to: the reversed segment's plane voxel and start voxel are the forward ones."""
+    """Counterexamples to: reversed, the plane voxel and the start voxel are the forward ones."""
     (pk, dk, pa, da, m, scale), facts = _general(bound)
     v_f, hyps, lower, rem = _plane(forward, pk, dk, pa, da, m, scale, "")
     v_b, back = evaluate(spec_real.plane_coordinate, backward, pk + dk, -dk, pa + da, -da, m,

@@ -35,4 +35,9 @@ def run(args: argparse.Namespace) -> int:
     print(f"voxline vectors: generating into {out} ...", file=sys.stderr)
     for path in vectors.generate(out):
         print(path)
+    from voxline.conformance import real_vectors  # float endpoints (issue 20)
+    from voxline.files import write_set
+
+    for path in write_set(out, real_vectors.texts()):
+        print(path)
     return 0
