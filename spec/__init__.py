@@ -11,7 +11,11 @@ integers only (exact at any size) and depends on nothing outside the standard li
   (``spec.walk``), its corner policies :data:`CORNERS` (``spec.corners``);
   :func:`supercover`, :func:`iter_supercover`: every voxel the segment touches
   (``spec.supercover``).
-- :mod:`voxline.spec.inputs`: what every implementation accepts, and the errors.
+- :mod:`voxline.spec.inputs`: what every implementation accepts, and the errors
+  (``as_real_points``: float, ``Fraction`` and NumPy endpoints, read exactly).
+- :mod:`voxline.spec.real`, :mod:`voxline.spec.real_walk`,
+  :mod:`voxline.spec.real_supercover`: the three families between real
+  endpoints (issue 20, ``docs/real-endpoints.md``); on integers, the above.
 """
 
 from .corners import CORNERS

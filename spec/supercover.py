@@ -33,7 +33,8 @@ The proper nonempty subsets are the ones touched only at ``t``.
 the bounding box, on every segment of a small cube.
 
 ``touch_interval`` is written for rational points (``Fraction``); the rest
-uses integer endpoints, the inputs of this module.
+uses integer endpoints, the inputs of this module. Rational endpoints (issue
+20): :mod:`voxline.spec.real_supercover`, the same definition and order.
 """
 
 from __future__ import annotations

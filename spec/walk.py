@@ -29,9 +29,10 @@ the indices strictly inside a corner chain at ``t = 1/2`` (where no
 face-connected walk can be symmetric: ``(0, 0, 0) -> (1, 1, 1)``).
 
 Written for rational points: nothing above needs ``p``, ``q`` integer except
-the crossing times and the count ``N``. Rational endpoints (issue 20) must
-still say which voxel an endpoint on a half-integer plane is in, and what a
-segment lying in such a plane crosses.
+the crossing times and the count ``N``. Rational endpoints (issue 20) are
+:mod:`voxline.spec.real_walk`: it adds the end-voxel rule (an endpoint on a
+face is in the voxel on the segment's side; a segment lying in a face plane
+takes the upper side) and equals this module on integer endpoints.
 
 Integer arithmetic only (times are integer pairs compared by
 cross-multiplication). Nothing here is written for speed.
