@@ -20,8 +20,13 @@ a tie goes by the policy table of ``docs/real-endpoints.md``, restated here.
 numerator and growing by ``2L`` (``tDelta = L/|D_k|``); the axis with the
 least ``tMax`` steps, ties by the corner policy.
 
-Standard library only. Tested equal to ``voxline.spec.real`` and
-``voxline.spec.real_walk`` (``tests/test_real_spec_reference.py``).
+**Supercover** (:func:`supercover`): the same events; at each one the voxels
+around the face, edge or vertex passed, then the next voxel
+(:func:`_supercover`).
+
+Standard library only. Tested equal to ``voxline.spec.real``,
+``voxline.spec.real_walk`` and ``voxline.spec.real_supercover``
+(``tests/test_real_spec_reference.py``).
 """
 
 from __future__ import annotations
@@ -33,7 +38,7 @@ from voxline.spec.inputs import Point, PointLike, as_policy, as_real_points
 
 from .amanatides_woo import _next_axis
 
-__all__ = ["iter_line", "iter_walk", "line", "walk"]
+__all__ = ["iter_line", "iter_supercover", "iter_walk", "line", "supercover", "walk"]
 
 
 def _tie_down(ties: str, k_moves: int, steep: bool, twice_t: int, tden: int, lower: int) -> bool:
@@ -183,3 +188,90 @@ def walk(p: PointLike, q: PointLike, *, corners: str = "symmetric") -> list[Poin
     [(1, 0), (1, 1), (2, 1), (3, 1), (3, 2), (4, 2)]
     """
     return list(iter_walk(p, q, corners=corners))
+
+
+def _sides(choices: list[tuple[int, ...]]) -> list[Point]:
+    """Every voxel that takes, on each axis, one of that axis's choices."""
+    out: list[Point] = [()]
+    for options in choices:
+        out = [(*v, c) for v in out for c in options]
+    return out
+
+
+def _supercover(big_p: Point, big_q: Point, scale: int) -> Iterator[Point]:
+    """Event by event: the voxels a face, edge or vertex passage touches, then the next voxel.
+
+    Between events the segment is in the current voxel (times the two sides
+    of every axis lying in a face plane, ``D_k == 0`` with ``p_k`` half way).
+    At an event each crossing axis offers the voxels on both sides of its
+    face; the ones that are neither the current nor the next voxel are touched
+    at that instant only, so they come first (lexicographic in the segment's
+    direction), then the next voxel. At ``t = 0`` (``t = 1``) an endpoint on
+    a face adds the voxel behind it (beyond it). Integers only: the next event
+    is found by cross-multiplying ``tMax`` as in :func:`_walk`.
+    """
+    dim, forward = len(big_p), big_p <= big_q
+    step = [(b > a) - (b < a) for a, b in zip(big_p, big_q, strict=True)]
+    axes = [_first_plane(a, b, scale) for a, b in zip(big_p, big_q, strict=True)]
+    voxel = [v for v, _, _ in axes]
+
+    def half(c: int) -> bool:
+        return (2 * c + scale) % (2 * scale) == 0
+
+    still = [s == 0 and half(c) for s, c in zip(step, big_p, strict=True)]
+    at_p = [s != 0 and half(c) for s, c in zip(step, big_p, strict=True)]
+    at_q = [s != 0 and half(c) for s, c in zip(step, big_q, strict=True)]
+
+    def around() -> set[Point]:
+        return set(_sides([(c - 1, c) if still[k] else (c,) for k, c in enumerate(voxel)]))
+
+    def passage(faces: list[bool], offset: int) -> set[Point]:
+        return set(_sides([(c - 1, c) if still[k] else
+                           tuple(sorted((c, c + offset * step[k]))) if faces[k] else (c,)
+                           for k, c in enumerate(voxel)]))
+
+    def ordered(voxels: set[Point]) -> list[Point]:
+        return sorted(voxels, reverse=not forward)
+
+    here = around()
+    yield from ordered(passage(at_p, -1) - here)
+    yield from ordered(here)
+    if big_p == big_q:
+        return
+    size = [abs(b - a) for a, b in zip(big_p, big_q, strict=True)]
+    left, m = [n for _, n, _ in axes], [t for _, _, t in axes]
+    while any(left):
+        live = [k for k in range(dim) if left[k]]
+        first = live[0]
+        for k in live[1:]:
+            if m[k] * size[first] < m[first] * size[k]:
+                first = k
+        crossing = [k for k in live if m[k] * size[first] == m[first] * size[k]]
+        touched = passage([k in crossing for k in range(dim)], 1)
+        for k in crossing:
+            voxel[k] += step[k]
+            m[k], left[k] = m[k] + 2 * scale, left[k] - 1
+        after = around()
+        yield from ordered(touched - here - after)
+        yield from ordered(after)
+        here = after
+    yield from ordered(passage(at_q, 1) - here)
+
+
+def iter_supercover(p: PointLike, q: PointLike) -> Iterator[Point]:
+    """Yield the supercover of the segment from real ``p`` to real ``q`` event by event.
+
+    >>> next(iter_supercover((0.5, 0), (2, 0)))
+    (0, 0)
+    """
+    big_p, big_q, scale = as_real_points(p, q)
+    return _supercover(big_p, big_q, scale)
+
+
+def supercover(p: PointLike, q: PointLike) -> list[Point]:
+    """Every voxel the segment touches, by integer events; ``== spec.real_supercover.supercover``.
+
+    >>> supercover((0.5, 0), (2, 0))
+    [(0, 0), (1, 0), (2, 0)]
+    """
+    return list(iter_supercover(p, q))

@@ -1,10 +1,10 @@
 """``reference.real`` (scaled-integer stepping) against ``spec.real`` / ``spec.real_walk``.
 
 Two algorithms for one definition: the spec evaluates each plane in closed form,
-the reference steps from plane to plane with additions (the line) and by
-Amanatides & Woo's ``tMax`` (the walk), both on integers over the common
-denominator. Exhaustive on a dyadic grid, hypothesis on floats and on
-non-dyadic fractions.
+the reference steps from plane to plane with additions (the line), by
+Amanatides & Woo's ``tMax`` (the walk) and event by event (the supercover),
+all on integers over the common denominator. Exhaustive on a dyadic grid,
+hypothesis on floats and on non-dyadic fractions.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 from voxline.reference import real as ref
-from voxline.spec import real, real_walk
+from voxline.spec import real, real_supercover, real_walk
 from voxline.spec.corners import CORNERS
 from voxline.spec.inputs import TIES
 
@@ -35,6 +35,11 @@ def test_reference_walk_is_the_spec_on_the_dyadic_grid(corners):
         assert ref.walk(p, q, corners=corners) == real_walk.walk(p, q, corners=corners), (p, q)
 
 
+def test_reference_supercover_is_the_spec_on_the_dyadic_grid():
+    for p, q in ALL:
+        assert ref.supercover(p, q) == real_supercover.supercover(p, q), (p, q)
+
+
 thirds = st.tuples(st.integers(-40, 40), st.sampled_from([1, 3, 6, 7, 12])).map(
     lambda t: Fraction(*t))
 
@@ -48,3 +53,4 @@ def test_reference_is_the_spec_on_floats_and_fractions(pq, ties, corners):
     p, q = pq
     assert ref.line(p, q, ties=ties) == real.line(p, q, ties=ties)
     assert ref.walk(p, q, corners=corners) == real_walk.walk(p, q, corners=corners)
+    assert ref.supercover(p, q) == real_supercover.supercover(p, q)

@@ -72,8 +72,10 @@ def test_the_voxels_are_the_models(doc):
             elif group["family"] == "walk":
                 assert want == model_walk(p, q, group["corners"]), test["tcId"]
                 assert want == ref.walk(p, q, corners=group["corners"]), test["tcId"]
-            elif max(abs(Fraction(a) - Fraction(b)) for a, b in zip(p, q, strict=True)) < 16:
-                assert want == model_supercover(p, q), test["tcId"]
+            else:
+                assert want == ref.supercover(p, q), test["tcId"]
+                if max(abs(Fraction(a) - Fraction(b)) for a, b in zip(p, q, strict=True)) < 16:
+                    assert want == model_supercover(p, q), test["tcId"]
 
 
 def test_float_traps_are_misplaced_by_float64_arithmetic(doc):
