@@ -32,7 +32,8 @@ __all__ = ["assert_conforms", "minimal_failure", "points", "segments"]
 
 def assert_conforms(func: Callable[[Any, Any], Any], *, ties: str = "symmetric", dim: int = 3,
                     examples: int = 200, max_coord: int = 2**64,
-                    domain: str = "int64", tie_search: int = tie_sizes.MAX_2D) -> None:
+                    domain: str = "int64", tie_search: int = tie_sizes.MAX_2D,
+                    family: str = "line", corners: str = "symmetric") -> None:
     """Assert that ``func(p, q)`` is the line of policy ``ties`` on every case tried.
 
     ``ties``: a spec policy (``voxline.spec.TIES``), a variant ``POLICY@smaller``
@@ -48,9 +49,22 @@ def assert_conforms(func: Callable[[Any, Any], Any], *, ties: str = "symmetric",
     segments. ``func`` may return a list of tuples or lists, or an array of
     shape ``(n + 1, dim)``. On failure
     the ``AssertionError`` message is the smallest counterexample found.
+
+    ``family="walk"`` or ``"supercover"`` checks a traversal instead
+    (:mod:`voxline.conformance.family`): ``corners`` is the walk's corner
+    policy (``voxline.spec.CORNERS``, or ``auto``: any one of them), ``ties``
+    is not used, and ``tie_search`` bounds the corner search (every corner
+    shape up to that size in 2D, an eighth of it in 3D, at most the search of
+    ``voxline check --family``: 48 and 12).
     """
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, got {dim!r}")
+    if family != "line":
+        from voxline.conformance.family_testing import assert_traversal
+
+        assert_traversal(func, family=family, corners=corners, dim=dim, examples=examples,
+                         max_coord=max_coord, domain=domain, corner_search=tie_search)
+        return
     if ties != "auto":
         try:
             ties = policies.parse(ties)

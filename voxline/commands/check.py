@@ -101,6 +101,14 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "policy and per property")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress lines on stderr")
+    parser.add_argument("--family", default="line", choices=("line", "walk", "supercover"),
+                        help="the line family the target draws: line (default: the "
+                        "nearest-voxel line), walk (the 6-connected traversal) or supercover "
+                        "(every voxel the segment meets); see docs/traversal.md")
+    parser.add_argument("--corners", default="auto", metavar="POLICY|auto",
+                        help="with --family walk: the corner policy to check (symmetric, "
+                        "xyz, ... as voxline.spec.CORNERS), or auto (default): find every "
+                        "policy the target follows")
 
 
 def _integer(text: str, option: str, low: int, high: int | None = None) -> int:
@@ -224,6 +232,10 @@ def _print(text: str) -> None:
 
 
 def run_one(args: argparse.Namespace) -> int:
+    if args.family != "line":
+        from voxline.commands._check_family import run_family
+
+        return run_family(args, options_from(args), _outputs(args), _print)
     from voxline.conformance import junit, report
     from voxline.conformance.checker import Check
     from voxline.conformance.targets import TargetUnavailable, parse_target
@@ -237,8 +249,13 @@ def run_one(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     result = check.run()
     _write(outputs, report.as_json(result), lambda: junit.document([result]))
-    _print(report.text(result))
+    _print(report.text(result) + (TRAVERSAL_HINT if result.different_object else ""))
     return EXIT[result.verdict]
+
+
+#: said under a line check whose answers are not lines of n + 1 voxels (issue 19)
+TRAVERSAL_HINT = ("\nhint: if the target draws every voxel the segment passes through, check "
+                  "it as a traversal: --family walk (6-connected) or --family supercover")
 
 
 def run_own(args: argparse.Namespace) -> int:
@@ -308,6 +325,9 @@ def _stop_on_signals() -> Iterator[None]:
 def run(args: argparse.Namespace) -> int:
     if args.own == (args.target is not None):
         raise UsageError("give exactly one of TARGET or --own")
+    if args.own and args.family != "line":
+        raise UsageError("--own checks the project's line implementations; --family "
+                         f"{args.family} needs a TARGET")
     if threading.current_thread() is not threading.main_thread():  # no signals there
         return run_own(args) if args.own else run_one(args)
     with _stop_on_signals():

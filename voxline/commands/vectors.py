@@ -27,12 +27,14 @@ def register(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from importlib import resources
 
-    from voxline.conformance import vectors
-    from voxline.files import writable_directory
+    from voxline.conformance import traversal_vectors, vectors
+    from voxline.files import writable_directory, write_set
 
     out = args.out or Path(str(resources.files("voxline.spec").joinpath("vectors")))
     out = writable_directory(out, option="--out")
     print(f"voxline vectors: generating into {out} ...", file=sys.stderr)
     for path in vectors.generate(out):
+        print(path)
+    for path in write_set(out, traversal_vectors.texts()):  # walk and supercover (issue 19)
         print(path)
     return 0

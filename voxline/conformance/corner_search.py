@@ -1,0 +1,108 @@
+"""The corner search of the family checker: every corner-passage shape up to a size.
+
+Walks differ between corner policies only where the segment passes exactly
+through an edge or a vertex of the grid (a *corner*), and float traversal code
+goes wrong there: two crossing times that are equal in exact arithmetic
+compare either way after rounding. Two axes cross together iff their
+``|d_k|`` have the same power of two (:mod:`.traversal_oracle`), so the search
+asks, in increasing ``max |d_k|``:
+
+- 2D: every ``(a, b)``, ``0 <= a, b <= max_2d``, with a corner, in all 4 sign
+  quadrants (both axis orders are in the list: ``(a, b)`` and ``(b, a)``);
+- 3D: every ``(a, b, c)`` up to ``max_3d`` with a corner (an edge or a vertex),
+  in all 8 sign octants, the axis orders again in the list; shapes with one
+  axis still (planar) among them;
+
+from the origin, and up to ``max_offset`` also from an odd, a mixed and a
+large offset (integer translation does not move the corners, but float code
+computes with absolute coordinates). :func:`band_requests` builds corner
+passages at every magnitude band of the domain, for the band mode.
+Deterministic: the same requests on every run.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from voxline.conformance import coverage
+from voxline.conformance.domain import Domain
+from voxline.conformance.traversal_oracle import corner_kinds
+
+Point = tuple[int, ...]
+SEED = 20261218
+
+
+@dataclass(frozen=True)
+class Sizes:
+    """How far the corner search goes (see the module's docstring)."""
+
+    max_2d: int = 48
+    max_3d: int = 12
+    max_offset: int = 8
+
+
+DEFAULT_SIZES = Sizes()
+#: the origins of the requests (the first ``dim`` components)
+OFFSETS = ((0, 0, 0), (3, -5, 7), (-6, 4, 2), (2**21 + 1, -(2**20) - 2, 3 * 2**19 + 4))
+
+
+def shapes(dim: int, top: int) -> Iterator[tuple[int, ...]]:
+    """Every nonnegative ``d`` with ``max d == m`` for ``m = 1..top``, with a corner."""
+    for m in range(1, top + 1):
+        for d in itertools.product(range(m + 1), repeat=dim):
+            if max(d) == m and corner_kinds((0,) * dim, d):
+                yield d
+
+
+def requests(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[Point, Point]]:
+    """The corner search's requests, in increasing ``max |d_k|``."""
+    top = sizes.max_2d if dim == 2 else sizes.max_3d
+    signs = list(itertools.product((1, -1), repeat=dim))
+    for d in shapes(dim, top):
+        starts = OFFSETS if max(d) <= sizes.max_offset else OFFSETS[:1]
+        for origin, s in itertools.product(starts, signs):
+            if any(sk < 0 and dk == 0 for sk, dk in zip(s, d, strict=True)):
+                continue  # the same request as the one with that sign +
+            p = origin[:dim]
+            yield p, tuple(a + sk * dk for a, sk, dk in zip(p, s, d, strict=True))
+
+
+def _direction(rng: random.Random, cls: str, dim: int, limit: int) -> list[int]:
+    """Odd components up to ``limit`` times one common factor (so every pair of moving
+    axes has the same power of two and crosses together), one zeroed for a plane."""
+    odd = [v for v in (1, 3, 5, 7, 9, 15) if v <= limit] or [1]
+    scale = rng.choice([s for s in (1, 2, 4, 6) if s * max(odd) <= max(limit, 1)] or [1])
+    d = [scale * rng.choice(odd) * rng.choice((1, -1)) for _ in range(dim)]
+    still = {"planar xy": 2, "planar xz": 1, "planar yz": 0}.get(cls)
+    if still is not None:
+        d[still] = 0
+    return d
+
+
+def band_requests(dim: int, domain: Domain, per_cell: int = 2) -> Iterator[tuple[Point, Point]]:
+    """For every shape class and magnitude band of ``domain``, ``per_cell`` requests with
+    a corner passage whose largest ``|coordinate|`` lies in the band (inside the domain).
+
+    One axis of ``p`` carries the band's magnitude and the segment moves it toward 0;
+    the other coordinates stay below the band's low end, so the request's magnitude
+    is that of ``p`` exactly."""
+    rng = random.Random(SEED)
+    for cls in coverage.CLASSES[dim]:
+        for b in range(1, coverage.top_band(domain) + 1):
+            low, high = coverage.band_range(b, domain)
+            for _ in range(per_cell):
+                d = _direction(rng, cls, dim, max(1, low // 4))
+                moving = [k for k in range(dim) if d[k]]
+                axis = rng.choice(moving)
+                big = rng.randint(low, high) * rng.choice((1, -1))
+                p = [rng.randint(-(low // 2), low // 2) for _ in range(dim)]
+                p[axis] = big
+                if (d[axis] > 0) == (big > 0):  # move the big coordinate toward 0
+                    d = [-c for c in d]
+                pt = tuple(p)
+                qt = tuple(a + c for a, c in zip(p, d, strict=True))
+                if domain.contains(pt, qt):
+                    yield pt, qt
