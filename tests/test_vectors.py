@@ -23,9 +23,9 @@ def docs():
 
 def test_committed_files_equal_a_fresh_regeneration(tmp_path, capsys):
     assert main(["vectors", "--out", str(tmp_path)]) == 0
-    written = sorted(tmp_path.iterdir())
-    assert [p.name for p in written] == sorted(FILES)
-    assert capsys.readouterr().out.split() == [str(tmp_path / n) for n in FILES]
+    written = sorted(p for p in tmp_path.iterdir() if p.name in FILES)  # (traversal files:
+    assert [p.name for p in written] == sorted(FILES)                  # test_check_family_vectors)
+    assert capsys.readouterr().out.split()[: len(FILES)] == [str(tmp_path / n) for n in FILES]
     for path in written:
         shipped = vectors.load(path.name)
         assert path.read_text(encoding="utf-8") == vectors.dumps(shipped), path.name

@@ -56,12 +56,12 @@ def walk_defect(p: Point, q: Point, expected: Sequence[Point], received: Sequenc
     if not _meets(p, q, v):
         after = " past q" if i >= len(expected) or received[i - 1] == q else ""
         return f"voxel {i} {v} does not meet the segment (off the segment{after})"
-    if i == len(expected):
-        return f"overshoots past q: voxel {i} {v} after the walk ended at q {q}"
     prev = received[i - 1]
     moved = _moved(prev, v)
     if not moved:
         return f"voxel {i} repeats voxel {i - 1} {v}"
+    if i == len(expected):
+        return f"overshoots past q: voxel {i} {v} after the walk ended at q {q}"
     if len(moved) > 1 or abs(v[moved[0]] - prev[moved[0]]) > 1:
         if len(moved) > 1 and all(abs(v[k] - prev[k]) == 1 for k in moved):
             return (f"skips the corner voxel between {prev} and {v}: a diagonal move "

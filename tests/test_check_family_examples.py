@@ -1,0 +1,102 @@
+"""The traversal examples of examples/ under ``voxline check --family walk``: each gets its
+verdict (a reduced run here; the full default runs and their times are in docs/traversal.md)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from voxline import spec
+from voxline.cli import main
+from voxline.conformance import corner_search
+from voxline.conformance.checker import Options
+from voxline.conformance.family import FamilyCheck, traversal_target
+from voxline.conformance.traversal_oracle import corner_kinds
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+SIZES = corner_search.Sizes(8, 6, 2)
+
+
+def _run(target: str, dim: int, modes=("vectors", "ties"), sizes=SIZES):
+    options = Options(dim=dim, modes=modes, examples=20, max_length=64, timeout=30.0)
+    return FamilyCheck(traversal_target(target, dim=dim, timeout=30.0), options, "walk",
+                       "auto", sizes).run()
+
+
+def _example(name: str):
+    sys.path.insert(0, str(EXAMPLES))
+    try:
+        return __import__(name)
+    finally:
+        sys.path.remove(str(EXAMPLES))
+
+
+@pytest.mark.parametrize(("name", "dim", "policy"), [
+    ("aw_int", 3, "zyx"), ("aw_int", 2, "yxz"), ("walk4", 2, "xyz")])
+def test_exact_walkers_conform_to_their_corner_order(name, dim, policy):
+    r = _run(f"python:{EXAMPLES / name}.py:line", dim)
+    assert r.verdict == "conforms", r.counterexample
+    assert r.matching == [policy]
+    assert r.cases["vectors"] and r.failed == 0
+
+
+def test_the_vectors_hold_walks_longer_than_the_line_workers_cut():
+    """So the verdicts above show the traversal worker's room: the line worker reads at
+    most n + 1 + SLACK voxels of an answer."""
+    from voxline.conformance.traversal_vectors import segments
+    from voxline.conformance.worker import SLACK
+
+    for dim in (2, 3):
+        assert any(sum(abs(b - a) for a, b in zip(p, q, strict=True)) > max(
+            abs(b - a) for a, b in zip(p, q, strict=True)) + SLACK + 1
+            for p, q, _, _ in segments(dim))
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_float_walker_gets_a_real_smallest_counterexample(dim):
+    r = _run(f"cmd:{sys.executable} {EXAMPLES / 'aw_float.py'}", dim, modes=("ties",))
+    assert r.verdict == "nonconforming" and r.failed == 0
+    zyx = "yxz" if dim == 2 else "zyx"  # its strict < comparisons: the later axis first
+    m = r.mismatches[zyx]
+    assert m is not None
+    assert m.received == _example("aw_float").line(m.p, m.q)  # what the example really does
+    assert m.expected == spec.walk(m.p, m.q, corners=zyx)
+    assert corner_kinds(m.p, m.q) and m.defect.startswith("order at voxel")
+    assert max(abs(c) for c in (*m.p, *m.q)) <= 8
+
+
+def test_a_line_check_of_a_walker_points_at_family_walk(capsys):
+    code = main(["check", f"python:{EXAMPLES / 'walk6.py'}:line", "--mode", "exhaustive",
+                 "--cube", "1", "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 1
+    assert "answers are 6-connected traversals" in out and "--family walk" in out
+
+
+def test_the_command_line_of_a_family_check(tmp_path, capsys):
+    report = tmp_path / "r.json"
+    code = main(["check", f"python:{EXAMPLES / 'walk4.py'}:line", "--family", "walk", "--dim",
+                 "2", "--mode", "vectors", "--quiet", "--json", str(report)])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "CONFORMS to walk corners=xyz (= xzy, zxy in 2D)" in out
+    data = json.loads(report.read_text())
+    assert data["verdict"] == "conforms" and data["matching_policies"] == ["xyz"]
+    code = main(["check", f"python:{EXAMPLES / 'walk4.py'}:line", "--family", "walk", "--dim",
+                 "2", "--mode", "vectors", "--quiet", "--corners", "yxz"])
+    assert code == 1 and "DOES NOT CONFORM to walk corners=yxz" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv", [
+    ["--family", "walk", "--ties", "even", "spec"],
+    ["--family", "walk", "--corners", "diagonal", "spec"],
+    ["--family", "supercover", "--corners", "xyz", "spec"],
+    ["--family", "walk", "--own"],
+])
+def test_family_usage_errors_exit_2(argv, capsys):
+    assert main(["check", *argv]) == 2
+    assert capsys.readouterr().err.strip()
