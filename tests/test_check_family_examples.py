@@ -69,6 +69,16 @@ def test_the_float_walker_gets_a_real_smallest_counterexample(dim):
     assert max(abs(c) for c in (*m.p, *m.q)) <= 8
 
 
+def test_the_vectors_alone_catch_the_float_walker():
+    from voxline.conformance.targets import FunctionTarget
+
+    options = Options(dim=2, modes=("vectors",))
+    r = FamilyCheck(FunctionTarget(_example("aw_float").line, "aw_float"), options, "walk",
+                    "yxz").run()
+    assert r.verdict == "nonconforming" and r.counterexample is not None
+    assert r.counterexample.defect.startswith("order at voxel")
+
+
 def test_a_line_check_of_a_walker_points_at_family_walk(capsys):
     code = main(["check", f"python:{EXAMPLES / 'walk6.py'}:line", "--mode", "exhaustive",
                  "--cube", "1", "--quiet"])

@@ -141,3 +141,18 @@ def test_supercover_vectors_are_the_voxels_the_segment_meets(docs):
                 box = [range(min(a, b) - 1, max(a, b) + 2) for a, b in zip(p, q, strict=True)]
                 meets = {v for v in itertools.product(*box) if touch_interval(p, q, v)}
                 assert set(voxels) == meets and len(voxels) == len(meets), t["tcId"]
+
+
+def test_the_float_traps_are_where_the_float_loop_walks_a_corner_wrongly(docs):
+    from voxline.conformance.traversal_floattrap import float_walk
+
+    for name in tv.WALK_FILES.values():
+        groups = {g["corners"]: g for g in docs[name]["testGroups"]}
+        traps = [t for t in groups["zyx"]["tests"] if "FloatTrap" in t["flags"]]
+        assert len(traps) >= 4
+        for t in traps:
+            strict = "strict" in t["comment"]
+            policy = "zyx" if strict else "xyz"
+            want = next(u for u in groups[policy]["tests"] if u["p"] == t["p"] and
+                        u["q"] == t["q"])["voxels"]
+            assert [list(v) for v in float_walk(tuple(t["p"]), tuple(t["q"]), strict)] != want

@@ -22,6 +22,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from voxline import spec
+from voxline.conformance import traversal_floattrap
 from voxline.conformance import vectors as line_vectors
 from voxline.conformance.flags import segment_flags
 from voxline.conformance.traversal_oracle import corner_kinds, walks_of
@@ -55,6 +56,10 @@ NOTES: dict[str, str] = {
     "BeyondInt64": "some coordinate outside the signed 64-bit range: an implementation "
     "limited to int64 may decline these",
     "Negative": "every coordinate of p and q is negative",
+    "FloatTrap": "Amanatides & Woo's loop in float64 (tMax = (boundary - origin) / d, "
+    "tMax += 1/|d|, with < or with <=) walks a corner of this segment in another order "
+    "than the exact walk of the policy its comparison means (zyx for <, xyz for <=); found "
+    "by search: voxline.conformance.traversal_floattrap",
 }
 #: octant sweep deltas: no corner; an edge at t = 1/2; a vertex at 1/2 with edges at 1/6, 5/6
 OCTANT_DELTAS = ((4, 1, 2), (5, 3, 2), (3, 9, 1))
@@ -118,6 +123,9 @@ def segments(dim: int) -> list[Segment]:
     for p, q, comment, extra in _templates(dim):
         add(p, q, comment, extra)
         add(q, p, f"{comment}, reversed", extra)
+    for p, q, formulation in traversal_floattrap.search(dim):
+        add(p, q, f"float trap for {formulation}", ["FloatTrap"])
+        add(q, p, f"float trap for {formulation}, reversed", ["FloatTrap"])
     for p, q in LONG:
         add(p[:dim], q[:dim], "long line", [])
     return found
