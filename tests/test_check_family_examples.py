@@ -110,3 +110,32 @@ def test_the_command_line_of_a_family_check(tmp_path, capsys):
 def test_family_usage_errors_exit_2(argv, capsys):
     assert main(["check", *argv]) == 2
     assert capsys.readouterr().err.strip()
+
+
+CRASHER = """
+import sys
+from voxline import spec
+for k, request in enumerate(sys.stdin):
+    v = [int(t) for t in request.split()]
+    p, q = tuple(v[:len(v) // 2]), tuple(v[len(v) // 2:])
+    if sum(abs(b - a) for a, b in zip(p, q)) == 3:
+        sys.exit(3)  # dies on every request of 3 moves
+    print(" ".join(str(c) for w in spec.walk(p, q, corners="xzy") for c in w), flush=True)
+"""
+
+
+def test_a_child_that_dies_on_some_requests_fails_them_and_is_restarted(tmp_path):
+    script = tmp_path / "crasher.py"
+    script.write_text(CRASHER)
+    r = _run(f"cmd:{sys.executable} {script}", 3, modes=("exhaustive",))
+    assert r.verdict == "nonconforming" and r.failed
+    assert all(sum(abs(b - a) for a, b in zip(f.p, f.q, strict=True)) == 3 for f in r.errors)
+    assert r.compared["xzy"] > r.failed and r.mismatches["xzy"] is None  # the rest: xzy
+
+
+def test_a_supercover_through_the_python_worker_comes_back_whole(capsys):
+    code = main(["check", "python:voxline.spec:supercover", "--family", "supercover",
+                 "--mode", "vectors", "--quiet"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "CONFORMS to supercover" in out
