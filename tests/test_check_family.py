@@ -227,3 +227,26 @@ def test_assert_conforms_with_family():
         assert_conforms(_skip_corner, family="walk", corners="xyz", examples=10, tie_search=8)
     with pytest.raises(ValueError, match="family must be one of"):
         assert_conforms(spec.walk, family="walks")
+
+
+def test_family_auto_tells_the_family_from_the_answer_lengths():
+    from voxline.conformance.family_detect import detect, probes
+
+    for dim in (2, 3):
+        assert probes(dim) and all(len(set(_lengths(p, q).values())) == 3 for p, q in probes(dim))
+        for func, family in ((spec.line, "line"), (spec.walk, "walk"),
+                             (spec.supercover, "supercover"),
+                             (lambda p, q: spec.walk(p, q, corners="zyx")[:-1], "line")):
+            assert detect(FunctionTarget(func, "t"), dim)[0] == family, (func, dim)
+
+    def broken(p, q):
+        raise RuntimeError("no")
+
+    family, why = detect(FunctionTarget(broken, "t"), 3)
+    assert family == "line" and "no answer" in why
+
+
+def _lengths(p, q):
+    from voxline.conformance.family_detect import lengths
+
+    return lengths(p, q)

@@ -139,3 +139,12 @@ def test_a_supercover_through_the_python_worker_comes_back_whole(capsys):
     out = capsys.readouterr().out
     assert code == 0, out
     assert "CONFORMS to supercover" in out
+
+
+def test_family_auto_on_the_command_line(capsys):
+    code = main(["check", "--family", "auto", f"python:{EXAMPLES / 'walk4.py'}:line", "--dim",
+                 "2", "--mode", "exhaustive", "--cube", "1", "--quiet"])
+    captured = capsys.readouterr()
+    assert code == 0, captured.out
+    assert "--family auto: walk" in captured.err
+    assert "CONFORMS to walk corners=xyz" in captured.out

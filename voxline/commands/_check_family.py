@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -20,12 +21,28 @@ EXIT = {"conforms": 0, "nonconforming": 1, "error": 2}
 
 
 def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
-               show: Callable[[str], None]) -> int:
-    """Check ``args.target`` as a traversal of ``args.family``; print the report."""
+               show: Callable[[str], None], run_line: Callable[[argparse.Namespace], int]) -> int:
+    """Check ``args.target`` as a traversal of ``args.family``; print the report.
+
+    ``--family auto`` first tells the family from a few answers
+    (:mod:`~voxline.conformance.family_detect`), says which and why on stderr,
+    then checks that family (a line with ``run_line``, ``check``'s own)."""
     from voxline.conformance import family_report
     from voxline.conformance.family import FamilyCheck, traversal_target
     from voxline.conformance.targets import TargetUnavailable
     from voxline.files import write_atomic
+
+    if args.family == "auto":
+        from voxline.conformance.family_detect import detect
+
+        try:
+            probe = traversal_target(args.target, dim=options.dim, timeout=options.timeout)
+        except TargetUnavailable as exc:
+            raise UsageError(str(exc)) from None
+        args.family, why = detect(probe, options.dim)
+        print(f"voxline check: --family auto: {args.family} ({why})", file=sys.stderr)
+        if args.family == "line":
+            return run_line(args)
 
     if args.ties != "auto":
         raise UsageError("--ties is the line's tie policy; for --family walk give --corners")

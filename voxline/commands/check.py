@@ -101,10 +101,12 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "policy and per property")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress lines on stderr")
-    parser.add_argument("--family", default="line", choices=("line", "walk", "supercover"),
+    parser.add_argument("--family", default="line",
+                        choices=("line", "walk", "supercover", "auto"),
                         help="the line family the target draws: line (default: the "
-                        "nearest-voxel line), walk (the 6-connected traversal) or supercover "
-                        "(every voxel the segment meets); see docs/traversal.md")
+                        "nearest-voxel line), walk (the 6-connected traversal), supercover "
+                        "(every voxel the segment meets), or auto (told by the length of a "
+                        "few answers); see docs/traversal.md")
     parser.add_argument("--corners", default="auto", metavar="POLICY|auto",
                         help="with --family walk: the corner policy to check (symmetric, "
                         "xyz, ... as voxline.spec.CORNERS), or auto (default): find every "
@@ -235,7 +237,7 @@ def run_one(args: argparse.Namespace) -> int:
     if args.family != "line":
         from voxline.commands._check_family import run_family
 
-        return run_family(args, options_from(args), _outputs(args), _print)
+        return run_family(args, options_from(args), _outputs(args), _print, run_one)
     from voxline.conformance import junit, report
     from voxline.conformance.checker import Check
     from voxline.conformance.targets import TargetUnavailable, parse_target
