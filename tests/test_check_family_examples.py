@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from xml.etree import ElementTree
 
 import pytest
 
@@ -88,17 +89,23 @@ def test_a_line_check_of_a_walker_points_at_family_walk(capsys):
 
 
 def test_the_command_line_of_a_family_check(tmp_path, capsys):
-    report = tmp_path / "r.json"
+    report, xml = tmp_path / "r.json", tmp_path / "r.xml"
     code = main(["check", f"python:{EXAMPLES / 'walk4.py'}:line", "--family", "walk", "--dim",
-                 "2", "--mode", "vectors", "--quiet", "--json", str(report)])
+                 "2", "--mode", "vectors", "--quiet", "--json", str(report), "--junit", str(xml)])
     out = capsys.readouterr().out
     assert code == 0, out
     assert "CONFORMS to walk corners=xyz (= xzy, zxy in 2D)" in out
     data = json.loads(report.read_text())
     assert data["verdict"] == "conforms" and data["matching_policies"] == ["xyz"]
+    suite = ElementTree.parse(xml).getroot().find("testsuite")
+    assert suite.get("failures") == "0"  # the two policies not followed are skipped
+    assert len(suite.findall("testcase/skipped")) >= 2
     code = main(["check", f"python:{EXAMPLES / 'walk4.py'}:line", "--family", "walk", "--dim",
-                 "2", "--mode", "vectors", "--quiet", "--corners", "yxz"])
+                 "2", "--mode", "vectors", "--quiet", "--corners", "yxz", "--junit", str(xml)])
     assert code == 1 and "DOES NOT CONFORM to walk corners=yxz" in capsys.readouterr().out
+    failed = [c.get("name") for c in ElementTree.parse(xml).getroot().iter("testcase")
+              if c.find("failure") is not None]
+    assert failed == ["verdict", "walk corners=yxz (= yzx, zyx in 2D)"]
 
 
 @pytest.mark.parametrize("argv", [

@@ -46,8 +46,6 @@ def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
 
     if args.ties != "auto":
         raise UsageError("--ties is the line's tie policy; for --family walk give --corners")
-    if "--junit" in outputs:
-        raise UsageError("--junit is not written for --family walk/supercover yet; use --json")
     if args.family == "supercover" and args.corners != "auto":
         raise UsageError("--corners applies to --family walk; the supercover has no policy")
     try:
@@ -58,5 +56,9 @@ def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
     result = check.run()
     if "--json" in outputs:
         write_atomic(outputs["--json"], json.dumps(family_report.as_json(result), indent=1) + "\n")
+    if "--junit" in outputs:
+        from voxline.conformance import family_junit
+
+        write_atomic(outputs["--junit"], family_junit.document(result))
     show(family_report.text(result))
     return EXIT[result.verdict]
