@@ -155,3 +155,27 @@ def test_family_auto_on_the_command_line(capsys):
     assert code == 0, captured.out
     assert "--family auto: walk" in captured.err
     assert "CONFORMS to walk corners=xyz" in captured.out
+
+
+HANGER = """
+import sys, time
+from voxline import spec
+for request in sys.stdin:
+    v = [int(t) for t in request.split()]
+    p, q = tuple(v[:len(v) // 2]), tuple(v[len(v) // 2:])
+    if p != q and sum(abs(b - a) for a, b in zip(p, q)) == 4:
+        time.sleep(60)  # a ray that never stops
+    print(" ".join(str(c) for w in spec.walk(p, q, corners="yxz") for c in w), flush=True)
+"""
+
+
+def test_a_hanging_child_fails_its_requests_until_the_budget_is_spent(tmp_path):
+    script = tmp_path / "hanger.py"
+    script.write_text(HANGER)
+    options = Options(dim=3, modes=("exhaustive",), cube=1, timeout=0.5, budget=1.5)
+    target = traversal_target(f"cmd:{sys.executable} {script}", dim=3, timeout=0.5)
+    r = FamilyCheck(target, options, "walk").run()
+    assert r.verdict == "nonconforming" and r.failed >= 1
+    assert "did not answer within" in r.errors[0].message
+    assert "budget" in r.stopped
+    assert sum(r.cases.values()) < 729  # what was not asked is not counted

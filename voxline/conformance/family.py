@@ -60,6 +60,8 @@ Segment = tuple[Point, Point]
 BATCH = 256
 #: requests asked a second time, in another order
 RECHECKED = 256
+#: a request left unasked once a mode's failure budget is spent
+NOT_ASKED = "not asked"
 #: the exhaustive cube's half-width by dimension
 DEFAULT_CUBE = {2: 4, 3: 2}
 PROPERTIES = ("endpoints included", "face-connected", "1 + sum |d_k| voxels",
@@ -264,8 +266,8 @@ class FamilyCheck:
         while len(judged) < len(requests):
             if stop_requested():
                 raise Stopped(stop_requested())
-            if self._stopped:
-                return judged + [checker.ERROR] * (len(requests) - len(judged))
+            if self._stopped:  # the rest are not asked, and not counted
+                return judged + [NOT_ASKED] * (len(requests) - len(judged))
             rest = requests[len(judged):]
             start, failed = time.monotonic(), self.result.failed
             try:
@@ -279,12 +281,20 @@ class FamilyCheck:
             judged.extend(self._judge(p, q, a) for (p, q), a in zip(rest, raw, strict=False))
             if self.result.failed > failed:
                 self._lost += time.monotonic() - start
-                share = self.options.budget * checker.BUDGET_SHARE.get(self._mode, 1.0)
+                share = self._mode_budget()
                 if self._lost > share:
                     self._stop(f"{self._mode}: {self._lost:.0f} s lost to failing requests "
                                f"passed its share of the budget, {share:.1f} of "
                                f"{self.options.budget:g} s (--budget)")
         return judged
+
+    def _mode_budget(self) -> float:
+        """This mode's share of the failure budget, over the modes in scope (the line
+        checker's :data:`~.checker.BUDGET_SHARE`); the recheck has the whole budget."""
+        shares = {m: checker.BUDGET_SHARE[m] for m in checker.MODES if m in self.options.modes}
+        if self._mode not in shares:
+            return self.options.budget
+        return self.options.budget * shares[self._mode] / sum(shares.values())
 
     def _stop(self, why: str, *, everything: bool = False) -> None:
         if not self._stopped:
@@ -316,6 +326,8 @@ class FamilyCheck:
     def _batch(self, batch: list[Segment], mode: str,
                given: dict[Segment, dict[str, Line]] | None) -> None:
         for s, got in zip(batch, self._fetch(batch), strict=True):
+            if got is NOT_ASKED:
+                continue
             self._answers[s] = got
             known = given.get(s) if given else None
             want = known if known and all(c in known for c in self.result.scope) else (
@@ -476,6 +488,8 @@ class FamilyCheck:
         keys = [k for k in chosen if k in self._answers][::-1]
         self._mode = "recheck"
         for s, got in zip(keys, self._fetch(keys), strict=True):
+            if got is NOT_ASKED:
+                continue
             r.rechecked += 1
             if isinstance(got, list) and got != self._answers[s] and r.nondeterministic is None:
                 r.nondeterministic = checker.Nondeterminism(s[0], s[1], self._answers[s], got)
