@@ -112,7 +112,7 @@ def test_the_command_line_of_a_family_check(tmp_path, capsys):
     ["--family", "walk", "--ties", "even", "spec"],
     ["--family", "walk", "--corners", "diagonal", "spec"],
     ["--family", "supercover", "--corners", "xyz", "spec"],
-    ["--family", "walk", "--own"],
+    ["--family", "auto", "--own"],
 ])
 def test_family_usage_errors_exit_2(argv, capsys):
     assert main(["check", *argv]) == 2
@@ -179,3 +179,25 @@ def test_a_hanging_child_fails_its_requests_until_the_budget_is_spent(tmp_path):
     assert "did not answer within" in r.errors[0].message
     assert "budget" in r.stopped
     assert sum(r.cases.values()) < 729  # what was not asked is not counted
+
+
+def _dropping_walk(p, q, corners):
+    """A walk missing its last voxel, for the --own table's failing row."""
+    return spec.walk(p, q, corners=corners)[:-1] or [p]
+
+
+def test_own_family_table_names_each_implementation_and_fails_a_broken_one(capsys, monkeypatch):
+    from voxline.commands import _check_family
+
+    assert main(["check", "--own", "--family", "walk", "--dim", "2", "--mode", "exhaustive",
+                 "--quiet"]) == 0
+    out = capsys.readouterr().out
+    for name in ("spec", "reference", "fast"):
+        assert f"  {name:<15}conforms       symmetric xyz yxz" in out
+    monkeypatch.setattr(_check_family, "OWN_WALKS", {
+        "spec": ("voxline.spec", "walk"),
+        "dropping": ("tests.test_check_family_examples", "_dropping_walk")})
+    assert main(["check", "--own", "--family", "walk", "--dim", "2", "--mode", "exhaustive",
+                 "--quiet"]) == 1
+    out = capsys.readouterr().out
+    assert "  dropping       nonconforming  -" in out and "stops after" in out

@@ -62,3 +62,55 @@ def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
         write_atomic(outputs["--junit"], family_junit.document(result))
     show(family_report.text(result))
     return EXIT[result.verdict]
+
+
+#: the project's traversal implementations: name -> (module, function) of ``f(p, q, corners=)``
+OWN_WALKS = {"spec": ("voxline.spec", "walk"), "reference": ("voxline.reference", "walk"),
+             "fast": ("voxline", "walk")}
+OWN_SUPERCOVERS = {"spec": ("voxline.spec", "supercover"), "fast": ("voxline", "supercover")}
+
+
+def _own_function(module: str, name: str, corners: str | None) -> Callable[..., Any]:
+    import importlib
+
+    func = getattr(importlib.import_module(module), name)
+    if corners is None:
+        return func  # type: ignore[no-any-return]
+    return lambda p, q: func(p, q, corners=corners)
+
+
+def run_own_family(args: argparse.Namespace, options: Any, show: Callable[[str], None]) -> int:
+    """``voxline check --own --family walk|supercover``: every project traversal under
+    every corner policy it claims (all of them), one table; exit 1 if one does not conform."""
+    from voxline.conformance import corner_search
+    from voxline.conformance.family import FamilyCheck
+    from voxline.conformance.family_report import counterexample_lines, policy_name
+    from voxline.conformance.targets import FunctionTarget
+    from voxline.conformance.traversal_oracle import policies_for
+
+    own = OWN_WALKS if args.family == "walk" else OWN_SUPERCOVERS
+    policies = policies_for(options.dim) if args.family == "walk" else ("supercover",)
+    sizes = corner_search.Sizes(16, 4, 4)
+    lines = [f"Conformance of the project's {args.family} implementations (dimension "
+             f"{options.dim}, {' + '.join(options.modes)})",
+             f"  {'implementation':<15}{'verdict':<15}{'conforming policies'}"]
+    broken: list[str] = []
+    details: list[str] = []
+    for name, (module, function) in own.items():
+        good = []
+        for c in policies:
+            corners = None if args.family == "supercover" else c
+            target = FunctionTarget(_own_function(module, function, corners), name)
+            r = FamilyCheck(target, options, args.family, "auto" if corners is None else c,
+                            sizes).run()
+            if r.verdict == "conforms":
+                good.append(c)
+            elif r.counterexample is not None:
+                details.append(f"{name}: {policy_name(r, c)}:")
+                details.extend(counterexample_lines(r.counterexample, indent="  "))
+        verdict = "conforms" if len(good) == len(policies) else "nonconforming"
+        if verdict != "conforms":
+            broken.append(name)
+        lines.append(f"  {name:<15}{verdict:<15}{' '.join(good) or '-'}")
+    show("\n".join(lines + details))
+    return 1 if broken else 0

@@ -261,6 +261,10 @@ TRAVERSAL_HINT = ("\nhint: if the target draws every voxel the segment passes th
 
 
 def run_own(args: argparse.Namespace) -> int:
+    if args.family != "line":
+        from voxline.commands._check_family import run_own_family
+
+        return run_own_family(args, options_from(args), _print)
     from voxline.conformance import junit, report
     from voxline.conformance.checker import Check
     from voxline.conformance.targets import own_target
@@ -327,9 +331,8 @@ def _stop_on_signals() -> Iterator[None]:
 def run(args: argparse.Namespace) -> int:
     if args.own == (args.target is not None):
         raise UsageError("give exactly one of TARGET or --own")
-    if args.own and args.family != "line":
-        raise UsageError("--own checks the project's line implementations; --family "
-                         f"{args.family} needs a TARGET")
+    if args.own and args.family == "auto":
+        raise UsageError("--own needs --family line, walk or supercover, not auto")
     if threading.current_thread() is not threading.main_thread():  # no signals there
         return run_own(args) if args.own else run_one(args)
     with _stop_on_signals():
