@@ -66,6 +66,8 @@ NOT_ASKED = "not asked"
 DEFAULT_CUBE = {2: 4, 3: 2}
 PROPERTIES = ("endpoints included", "face-connected", "1 + sum |d_k| voxels",
               "every voxel meets the segment", "reversal-invariant")
+#: the properties a walk of the spec has by its definition (checked on other answers only)
+WALK_PROPERTIES = ("face-connected", "1 + sum |d_k| voxels", "every voxel meets the segment")
 
 
 def magnitude(p: Point, q: Point) -> int:
@@ -380,9 +382,9 @@ class FamilyCheck:
         ends = None if got and got[0] == p and got[-1] == q else "does not start at p and end at q"
         props["endpoints included"].see(p, q, ends)
         if matched:  # an expected traversal has every property of its family (proved/tested)
-            for name in PROPERTIES[1:4]:
-                if self.family == "walk" or name == PROPERTIES[3]:
-                    props[name].see(p, q, None)
+            shown = WALK_PROPERTIES if self.family == "walk" else ("every voxel meets the segment",)
+            for name in shown:
+                props[name].see(p, q, None)
         else:
             from voxline.spec.supercover import supercover
 
