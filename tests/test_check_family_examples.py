@@ -14,6 +14,7 @@ from voxline import spec
 from voxline.cli import main
 from voxline.conformance import corner_search
 from voxline.conformance.checker import Options
+from voxline.conformance.domain import parse_domain
 from voxline.conformance.family import FamilyCheck, traversal_target
 from voxline.conformance.traversal_oracle import corner_kinds
 
@@ -201,3 +202,45 @@ def test_own_family_table_names_each_implementation_and_fails_a_broken_one(capsy
                  "--quiet"]) == 1
     out = capsys.readouterr().out
     assert "  dropping       nonconforming  -" in out and "stops after" in out
+
+
+WALK_C = r"""
+#include <stdint.h>
+/* Amanatides & Woo in integers (cross-multiplied, <= on ties: x first), 3D, the lib ABI. */
+int64_t walk3(const int64_t p[3], const int64_t q[3], int64_t *out, int64_t capacity) {
+    int64_t a[3], s[3], m[3] = {1, 1, 1}, v[3], n = 0, count = 1;
+    for (int k = 0; k < 3; k++) {
+        a[k] = q[k] > p[k] ? q[k] - p[k] : p[k] - q[k];
+        s[k] = q[k] > p[k] ? 1 : -1;
+        v[k] = p[k];
+        n += a[k];
+    }
+    count += n;
+    if (count > capacity) return count;
+    for (int k = 0; k < 3; k++) out[k] = v[k];
+    for (int64_t i = 1; i <= n; i++) {
+        int best = -1;
+        for (int k = 0; k < 3; k++) {
+            if (a[k] == 0 || m[k] > 2 * a[k]) continue;
+            if (best < 0 || (__int128)m[k] * a[best] < (__int128)m[best] * a[k]) best = k;
+        }
+        v[best] += s[best];
+        m[best] += 2;
+        for (int k = 0; k < 3; k++) out[3 * i + k] = v[k];
+    }
+    return count;
+}
+"""
+
+
+def test_a_lib_traversal_gets_room_for_its_walk(tmp_path_factory):
+    from tests.clib import shared_library
+
+    lib = shared_library(tmp_path_factory, "walk3", WALK_C)
+    r = _run(f"lib:{lib}:walk3", 3, modes=("vectors",))
+    assert r.verdict == "conforms", r.counterexample or r.errors
+    assert r.matching == ["xyz"]
+    options = Options(dim=3, modes=("vectors",), domain=parse_domain("any"))
+    wide = FamilyCheck(traversal_target(f"lib:{lib}:walk3", dim=3, timeout=30.0), options,
+                       "walk").run()
+    assert wide.verdict == "conforms" and "domain int64" in " ".join(wide.notes)

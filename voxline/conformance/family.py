@@ -37,6 +37,7 @@ from typing import Any
 from voxline.conformance import checker, coverage, geometry
 from voxline.conformance import corner_search as corners_
 from voxline.conformance.checker import Options, Stopped, stop_requested
+from voxline.conformance.domain import Domain
 from voxline.conformance.protocol import DECLINED
 from voxline.conformance.targets import Answer, Target, TargetError, TargetUnavailable
 from voxline.conformance.traversal_defects import (
@@ -226,8 +227,12 @@ class FamilyCheck:
         scope = scope_of(self.family, options.dim, corners)
         self.corners = "auto" if corners == "auto" or self.family == "supercover" else scope[0]
         self.domain = options.domain
+        if target.int64_only and (self.domain.bound is None or self.domain.bound > 2**63 - 1):
+            self.domain = Domain("int64", 2**63 - 1)  # as the line checker: lib: is int64
         self.result = FamilyResult(target.label, self.family, options, self.corners, scope,
                                    dict.fromkeys(scope))
+        if self.domain is not options.domain:
+            self.result.notes.append("lib: targets take int64 coordinates: domain int64")
         self.result.coverage = coverage.Coverage(options.dim, coverage.top_band(self.domain),
                                                  self.domain.clip(options.max_length))
         self._answers: dict[Segment, Answer | str] = {}
