@@ -31,12 +31,15 @@ import importlib
 import sys
 from pathlib import Path
 
-#: the functions of spec/line.py that are translated, in dependency order
-FUNCTIONS = ("tie_goes_down", "numerator", "nearest", "rounded", "coordinate")
+#: the functions that are translated, in dependency order: spec/inputs.py's ``n``,
+#: then spec/line.py's rounding of one coordinate and of a whole voxel
+INPUTS_FUNCTIONS = ("distance", "chebyshev_length")
+FUNCTIONS = ("tie_goes_down", "numerator", "nearest", "rounded", "coordinate",
+             "rounded_voxel", "_voxel")
 CONSTRUCTORS = {"symmetric": "Symmetric", "start": "Start", "end": "End_", "floor": "Floor",
                 "ceil": "Ceil", "even": "Even"}
 #: Python names that are Coq keywords
-RENAMED = {"end": "end_"}
+RENAMED = {"end": "end_", "_voxel": "voxel_"}
 TARGET = Path(__file__).parent / "coq" / "Spec.v"
 
 
@@ -49,10 +52,27 @@ def _name(name: str) -> str:
 
 
 class _Function:
-    def __init__(self, node: ast.FunctionDef, known: dict[str, str]) -> None:
+    def __init__(self, node: ast.FunctionDef, known: dict[str, _Function]) -> None:
         self.node, self.known = node, known
         self.params = [a.arg for a in node.args.args]
         self.bools = self._select_conditions()
+        self.lists = self._points()
+
+    def _points(self) -> set[str]:
+        """The parameters used as points: zipped, or passed where a known function takes one."""
+        found = set()
+        for sub in ast.walk(self.node):
+            if not (isinstance(sub, ast.Call) and isinstance(sub.func, ast.Name)):
+                continue
+            for position, arg in enumerate(sub.args):
+                if not isinstance(arg, ast.Name):
+                    continue
+                callee = self.known.get(sub.func.id)
+                if sub.func.id == "zip" or (callee is not None and position < len(callee.params)
+                                            and callee.type_of(callee.params[position])
+                                            == "list Z"):
+                    found.add(arg.id)
+        return found & set(self.params)
 
     def _select_conditions(self) -> set[str]:
         found = set()
@@ -65,6 +85,8 @@ class _Function:
     def type_of(self, param: str) -> str:
         if param == "ties":
             return "ties"
+        if param in self.lists:
+            return "list Z"
         return "bool" if param in self.bools else "Z"
 
     def expr(self, node: ast.expr) -> str:
@@ -88,12 +110,61 @@ class _Function:
             if op in table:
                 return table[op]
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+            if node.func.id == "tuple" and len(node.args) == 1 \
+                    and isinstance(node.args[0], ast.GeneratorExp):
+                return self._map(node.args[0])
             args = [self.expr(a) for a in node.args]
             if node.func.id == "select" and len(args) == 3:
                 return f"(if {args[0]} then {args[1]} else {args[2]})"
             if node.func.id in self.known and not node.keywords:
-                return f"({node.func.id} {' '.join(args)})"
+                return f"({_name(node.func.id)} {' '.join(args)})"
         raise Untranslatable(f"{self.node.name}: {ast.unparse(node)!r} is outside the subset")
+
+    def _pairs(self, target: ast.expr, iterable: ast.expr) -> tuple[str, str]:
+        """``for a, b in zip(p, q, strict=True)``: the Coq pattern and list of its pairs."""
+        if isinstance(target, ast.Tuple) and len(target.elts) == 2 \
+                and all(isinstance(e, ast.Name) for e in target.elts) \
+                and isinstance(iterable, ast.Call) and isinstance(iterable.func, ast.Name) \
+                and iterable.func.id == "zip" and len(iterable.args) == 2 \
+                and [(k.arg, getattr(k.value, "value", None)) for k in iterable.keywords] \
+                == [("strict", True)]:
+            a, b = (_name(e.id) for e in target.elts)  # type: ignore[attr-defined]
+            p, q = (self.expr(e) for e in iterable.args)
+            return f"'({a}, {b})", f"(combine {p} {q})"
+        raise Untranslatable(f"{self.node.name}: only `for a, b in zip(p, q, strict=True)`")
+
+    def _map(self, generator: ast.GeneratorExp) -> str:
+        """``tuple(e for a, b in zip(p, q, strict=True))``: ``map`` over the pairs."""
+        if len(generator.generators) != 1 or generator.generators[0].ifs:
+            raise Untranslatable(f"{self.node.name}: one `for` and no `if` in a tuple(...)")
+        loop = generator.generators[0]
+        pattern, pairs = self._pairs(loop.target, loop.iter)
+        return f"(map (fun {pattern} => {self.expr(generator.elt)}) {pairs})"
+
+    def _fold(self, accumulator: str, initial: str, loop: ast.For, rest: list[ast.stmt]) -> str:
+        """``x = e; for a, b in zip(...): ...x = ...; return x``: ``fold_left`` over the pairs."""
+        if loop.orelse or not (len(rest) == 1 and isinstance(rest[0], ast.Return)
+                               and isinstance(rest[0].value, ast.Name)
+                               and rest[0].value.id == accumulator):
+            raise Untranslatable(f"{self.node.name}: a loop must be followed by `return "
+                                 f"{accumulator}`")
+        pattern, pairs = self._pairs(loop.target, loop.iter)
+        step = self._loop_step(accumulator, loop.body)
+        name = _name(accumulator)
+        return f"fold_left (fun {name} {pattern} =>\n    {step}) {pairs} {initial}"
+
+    def _loop_step(self, accumulator: str, statements: list[ast.stmt]) -> str:
+        first = statements[0] if statements else None
+        if not (isinstance(first, ast.Assign) and len(first.targets) == 1
+                and isinstance(first.targets[0], ast.Name)):
+            raise Untranslatable(f"{self.node.name}: a loop body of assignments only")
+        value = self.expr(first.value)
+        if first.targets[0].id == accumulator:
+            if len(statements) != 1:
+                raise Untranslatable(f"{self.node.name}: `{accumulator} = ...` must end the loop")
+            return value
+        return f"let {_name(first.targets[0].id)} := {value} in\n    " \
+               + self._loop_step(accumulator, statements[1:])
 
     def body(self, statements: list[ast.stmt]) -> str:
         statements = [s for s in statements if not (isinstance(s, ast.Expr)
@@ -103,8 +174,12 @@ class _Function:
         first, rest = statements[0], statements[1:]
         if isinstance(first, ast.Return) and first.value is not None:
             return self.expr(first.value)
+        if isinstance(first, ast.AnnAssign) and first.value is not None:
+            first = ast.Assign(targets=[first.target], value=first.value)
         if isinstance(first, ast.Assign) and len(first.targets) == 1:
             target = first.targets[0]
+            if isinstance(target, ast.Name) and rest and isinstance(rest[0], ast.For):
+                return self._fold(target.id, self.expr(first.value), rest[0], rest[1:])
             if isinstance(target, ast.Name):
                 return f"let {_name(target.id)} := {self.expr(first.value)} in\n  " \
                        + self.body(rest)
@@ -139,36 +214,54 @@ class _Function:
         return "match ties with\n" + "\n".join(arms) + "\n  end"
 
     def result_type(self) -> str:
-        text = self.body(self.node.body)
-        return "bool" if self.node.name.startswith("tie_") else ("Z" if text else "Z")
+        """``bool`` for a ``tie_`` rule, ``list Z`` for a voxel, else ``Z``."""
+        if self.node.name.startswith("tie_"):
+            return "bool"
+        final = self.node.body[-1]
+        value = final.value if isinstance(final, ast.Return) else None
+        if isinstance(value, ast.Call) and isinstance(value.func, ast.Name):
+            if value.func.id == "tuple":
+                return "list Z"
+            if value.func.id in self.known:
+                return self.known[value.func.id].result_type()
+        return "Z"
 
     def definition(self) -> str:
         params = " ".join(f"({_name(p)} : {self.type_of(p)})" for p in self.params)
-        return (f"Definition {self.node.name} {params} : {self.result_type()} :=\n  "
+        return (f"Definition {_name(self.node.name)} {params} : {self.result_type()} :=\n  "
                 f"{self.body(self.node.body)}.\n")
 
 
-def translate(source: str) -> str:
-    """The Coq text of :data:`FUNCTIONS` from the text of ``spec/line.py``."""
-    tree = ast.parse(source)
-    nodes = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
-    known: dict[str, str] = {}
+def _source(module: str) -> str:
+    return Path(str(importlib.import_module(module).__file__)).read_text(encoding="utf-8")
+
+
+def translate(source: str, inputs: str | None = None) -> str:
+    """The Coq text of :data:`INPUTS_FUNCTIONS` (from ``inputs``, the text of
+    ``spec/inputs.py``, read from the installed module when None) and of
+    :data:`FUNCTIONS` (from ``source``, the text of ``spec/line.py``)."""
+    known: dict[str, _Function] = {}
     parts = [HEADER, "Inductive ties := " + " | ".join(CONSTRUCTORS.values()) + ".\n"]
-    for name in FUNCTIONS:
-        if name not in nodes:
-            raise Untranslatable(f"spec/line.py has no function {name}")
-        function = _Function(nodes[name], known)
-        parts.append(function.definition())
-        known[name] = name
+    inputs = _source("voxline.spec.inputs") if inputs is None else inputs
+    for text, names, where in ((inputs, INPUTS_FUNCTIONS, "spec/inputs.py"),
+                               (source, FUNCTIONS, "spec/line.py")):
+        tree = ast.parse(text)
+        nodes = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
+        for name in names:
+            if name not in nodes:
+                raise Untranslatable(f"{where} has no function {name}")
+            function = _Function(nodes[name], known)
+            parts.append(function.definition())
+            known[name] = function
     return "\n".join(parts)
 
 
-HEADER = """(* GENERATED from spec/line.py by proofs/coq_gen.py (python -m voxline.proofs.coq_gen).
+HEADER = """(* GENERATED from spec/line.py and spec/inputs.py by proofs/coq_gen.py (python -m voxline.proofs.coq_gen).
    Do not edit: tests/test_proofs_coq.py checks that this is the translation of the
    spec as it is. Python's divmod is Z.div / Z.modulo (floor division, the same for
    n > 0); select(c, a, b) is `if c then a else b`. *)
 
-Require Import ZArith.
+Require Import ZArith List.
 Open Scope Z_scope.
 """
 

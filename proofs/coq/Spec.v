@@ -1,12 +1,20 @@
-(* GENERATED from spec/line.py by proofs/coq_gen.py (python -m voxline.proofs.coq_gen).
+(* GENERATED from spec/line.py and spec/inputs.py by proofs/coq_gen.py (python -m voxline.proofs.coq_gen).
    Do not edit: tests/test_proofs_coq.py checks that this is the translation of the
    spec as it is. Python's divmod is Z.div / Z.modulo (floor division, the same for
    n > 0); select(c, a, b) is `if c then a else b`. *)
 
-Require Import ZArith.
+Require Import ZArith List.
 Open Scope Z_scope.
 
 Inductive ties := Symmetric | Start | End_ | Floor | Ceil | Even.
+
+Definition distance (a : Z) (b : Z) : Z :=
+  (if (b <? a) then (a - b) else (b - a)).
+
+Definition chebyshev_length (p : list Z) (q : list Z) : Z :=
+  fold_left (fun n '(a, b) =>
+    let d := (distance a b) in
+    (if (n <? d) then d else n)) (combine p q) 0.
 
 Definition tie_goes_down (ties : ties) (i : Z) (n : Z) (start : Z) (end_ : Z) (lower : Z) : bool :=
   match ties with
@@ -40,3 +48,9 @@ Definition coordinate (a : Z) (b : Z) (i : Z) (n : Z) (ties : ties) : Z :=
   let lower := Z.div (numerator a b i n) n in
   let rem := Z.modulo (numerator a b i n) n in
   (rounded lower rem a b i n ties).
+
+Definition rounded_voxel (p : list Z) (q : list Z) (i : Z) (n : Z) (ties : ties) : list Z :=
+  (map (fun '(a, b) => (coordinate a b i n ties)) (combine p q)).
+
+Definition voxel_ (p : list Z) (q : list Z) (i : Z) (n : Z) (ties : ties) : list Z :=
+  (rounded_voxel p q i (if (n =? 0) then 1 else n) ties).

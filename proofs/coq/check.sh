@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Check the Coq proofs (proofs/coq: Spec.v generated from spec/line.py, Symmetry.v,
-# SpecLink.v, Loop.v, and Compute.v written here) with coqc, in build/coq.
+# SpecLink.v, SpecLine.v, Loop.v, and Compute.v written here) with coqc, in build/coq.
 # Without coqc: install Debian's coq when running as root with apt-get (CI does),
 # otherwise fail (exit 1) when VOXLINE_REQUIRE_COQ=1 (make test-coq sets it unless
 # told VOXLINE_REQUIRE_COQ=0), else print a visible warning naming the install
@@ -34,7 +34,7 @@ if ! "$python" -m voxline.proofs.coq_gen build/coq; then
   exit 1
 fi
 out=""
-for proof in Spec Symmetry SpecLink Loop Compute; do
+for proof in Spec Symmetry SpecLink SpecLine Loop Compute; do
   [ "$proof" = Compute ] || cp "proofs/coq/$proof.v" "build/coq/$proof.v"
   part=$(cd build/coq && coqc -q "$proof.v" 2>&1)
   status=$?
@@ -45,9 +45,9 @@ for proof in Spec Symmetry SpecLink Loop Compute; do
     exit 1
   fi
 done
-if [ "$(grep -c 'Closed under the global context' <<<"$out")" -ne 6 ]; then
+if [ "$(grep -c 'Closed under the global context' <<<"$out")" -ne 7 ]; then
   echo "$out" >&2
   echo "coq: a theorem depends on an axiom (Print Assumptions)" >&2
   exit 1
 fi
-echo "coq: central_symmetry, middle_voxel (and both for Spec.v, generated from spec/line.py), loop_induction, loop_exit checked, no axioms; Spec.coordinate = Python's on 10**4 inputs ($(coqc --version | head -1))"
+echo "coq: voxline_symmetric_line (the whole line, any D, over Spec.v generated from spec/line.py and spec/inputs.py), central_symmetry, middle_voxel (and both for Spec.v), loop_induction, loop_exit checked, no axioms; Spec.coordinate = Python's on 10**4 inputs ($(coqc --version | head -1))"

@@ -1,0 +1,236 @@
+"""Debian's solvers on the committed files, beside the pinned ones.
+
+The records in ``artifacts/`` hold the verdicts of the pinned solvers
+(``z3-solver==5.4.1.0``, ``cvc5==1.4.2``). A reviewer who re-checks with a
+distribution's packages gets older solvers: Debian 12 ships z3 4.8.12 and
+cvc5 1.0.3. This module runs those *binaries* on every committed ``.smt2``
+(each lemma's file and each ``.cvc5.smt2`` formulation) and writes one
+record, ``distro-verdicts.json``, a row per file with the expected verdict,
+the pinned verdicts and the distribution's.
+
+Budgets, chosen so that a verdict does not depend on the machine's load:
+z3 gets :data:`Z3_CPU_S` seconds of CPU time (``RLIMIT_CPU``; a file that
+uses them is ``timeout``), cvc5 the pinned budget ``--rlimit-per``
+:data:`voxline.proofs.cvc5_check.RLIMIT` (its resource units; cvc5 1.0.3
+counts them as 1.4.2 does not necessarily) with the same CPU net. The
+wall-clock time of each run is recorded too (it depends on the load, which
+the record states), so the record is not byte-reproducible as the lemma
+records are; the verdicts are.
+
+Run: ``python -m voxline.proofs.distro --z3 PATH --cvc5 PATH`` (with the
+binaries' libraries on ``LD_LIBRARY_PATH`` if they were unpacked by hand).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import tempfile
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+from .cvc5_check import RLIMIT
+
+HERE = Path(__file__).resolve().parent
+ARTIFACTS = HERE / "artifacts"
+RECORD = HERE / "distro-verdicts.json"
+#: CPU seconds z3 gets per file: "decides it in seconds" or not.
+Z3_CPU_S = 10
+#: the CPU-time net of a cvc5 run, above what the resource budget takes (2 to 25 s).
+CVC5_CPU_S = 60
+#: the wall-clock net beside the CPU budget (a stopped or starved process).
+WALL_S = 900
+
+
+def smt2_files() -> list[Path]:
+    """Every committed SMT-LIB file, lemma files and cvc5 formulations, by name."""
+    return sorted(ARTIFACTS.glob("*.smt2"))
+
+
+def _limit_cpu(seconds: int) -> None:
+    resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
+
+
+def _answer(out: str) -> str:
+    """The first verdict word in a solver's output, or ``error: ...``."""
+    for line in out.splitlines():
+        word = line.strip()
+        if word in ("sat", "unsat", "unknown", "timeout"):
+            return word
+    return "error: " + (out.strip().splitlines() or ["no output"])[0][:200]
+
+
+def run_solver(command: list[str], cpu_s: int) -> tuple[str, float]:
+    """``(verdict, CPU seconds)`` of one solver run under a budget of ``cpu_s`` CPU seconds.
+
+    The CPU time (user + system, from ``wait4``) is what the run cost whatever the
+    machine's load; a run the budget stops is ``timeout (N s CPU)``.
+    """
+    with tempfile.TemporaryFile("w+") as out:
+        child = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT,
+                                 preexec_fn=lambda: _limit_cpu(cpu_s))
+        deadline = time.monotonic() + WALL_S
+        while True:
+            pid, status, usage = os.wait4(child.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.monotonic() > deadline:
+                child.kill()
+                os.wait4(child.pid, 0)
+                return "timeout (wall clock)", float(WALL_S)
+            time.sleep(0.05)
+        child.returncode = os.waitstatus_to_exitcode(status)
+        seconds = round(usage.ru_utime + usage.ru_stime, 2)
+        if os.WIFSIGNALED(status):
+            return f"timeout ({cpu_s} s CPU)", seconds
+        out.seek(0)
+        return _answer(out.read()), seconds
+
+
+def version(binary: str) -> str:
+    """The first line of ``binary --version``."""
+    done = subprocess.run([binary, "--version"], capture_output=True, text=True, check=True)
+    return done.stdout.strip().splitlines()[0]
+
+
+def pinned(path: Path) -> dict[str, Any]:
+    """The lemma record's expected verdict and the pinned solvers' verdicts on ``path``."""
+    formulation = path.name.endswith(".cvc5.smt2")
+    lemma = path.name.removesuffix(".cvc5.smt2").removesuffix(".smt2")
+    record = json.loads((ARTIFACTS / f"{lemma}.json").read_text())
+    cvc5 = record.get("cvc5") or {}
+    if formulation:
+        z3_pinned = cvc5.get("z3_verdict") or record["verdict"]
+        cvc5_pinned = cvc5.get("verdict")
+    elif cvc5.get("formulation", "original") == "original":
+        z3_pinned, cvc5_pinned = record["verdict"], cvc5.get("verdict")
+    else:
+        z3_pinned, cvc5_pinned = record["verdict"], cvc5.get("original_verdict")
+    return {"file": path.name, "lemma": lemma,
+            "formulation": "cvc5" if formulation else "original",
+            "expected": record["expected"], "z3_pinned": z3_pinned,
+            "cvc5_pinned": cvc5_pinned}
+
+
+def commands(z3: str, cvc5: str) -> dict[str, tuple[list[str], int]]:
+    """Each distribution solver's command line (without the file) and CPU budget."""
+    return {"z3_distro": ([z3], Z3_CPU_S),
+            "cvc5_distro": ([cvc5, f"--rlimit-per={RLIMIT}"], CVC5_CPU_S)}
+
+
+def wanted(path: Path, solver: str) -> bool:
+    """Whether ``solver`` runs on ``path``: z3 on every file; cvc5 1.0.3 on the files
+    the pinned cvc5 decided as expected (the others it is not asked about: where 1.4.2
+    runs out of the same budget the older one is not expected to decide, and each such
+    run costs up to 25 s of CPU)."""
+    if solver != "cvc5_distro":
+        return True
+    entry = pinned(path)
+    return entry["cvc5_pinned"] == entry["expected"]
+
+
+def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
+               cache: Path | None) -> dict[tuple[str, str], tuple[str, float]]:
+    """Every ``(file, solver)`` verdict, one thread per solver (each runs its files in turn).
+
+    ``cache``: a JSON-lines file of verdicts already obtained (read first, appended
+    to as each run ends), so an interrupted run resumes where it stopped.
+    """
+    done: dict[tuple[str, str], tuple[str, float]] = {}
+    if cache is not None and cache.exists():
+        for line in cache.read_text().splitlines():
+            item = json.loads(line)
+            done[(item["file"], item["solver"])] = (item["verdict"], item["seconds"])
+    lock = threading.Lock()
+
+    def work(solver: str, how: tuple[list[str], int]) -> None:
+        command, cpu_s = how
+        for path in paths:
+            if (path.name, solver) in done:
+                continue
+            if not wanted(path, solver):
+                verdict, seconds = "not run (pinned cvc5 undecided)", 0.0
+            else:
+                verdict, seconds = run_solver([*command, str(path)], cpu_s)
+            with lock:
+                done[(path.name, solver)] = (verdict, seconds)
+                if cache is not None:
+                    with cache.open("a") as out:
+                        out.write(json.dumps({"file": path.name, "solver": solver,
+                                              "verdict": verdict, "seconds": seconds}) + "\n")
+
+    threads = [threading.Thread(target=work, args=item) for item in solvers.items()]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return done
+
+
+def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Counts per solver and formulation: decided as expected, and the rest by verdict."""
+    out: dict[str, Any] = {}
+    for solver in ("z3_distro", "cvc5_distro", "z3_pinned", "cvc5_pinned"):
+        for kind in ("original", "cvc5"):
+            mine = [r for r in rows if r["formulation"] == kind]
+            counts: dict[str, int] = {}
+            for r in mine:
+                verdict = r[solver] or "not run"
+                key = "as expected" if verdict == r["expected"] else verdict
+                counts[key] = counts.get(key, 0) + 1
+            out[f"{solver} {kind}"] = dict(sorted(counts.items()))
+    return out
+
+
+def build(z3: str, cvc5: str, only: list[str] | None = None,
+          cache: Path | None = None) -> dict[str, Any]:
+    """The whole record: versions, budgets, the load before and after, a row per file."""
+    load_before = os.getloadavg()
+    paths = [p for p in smt2_files() if not only or p.name in only]
+    verdicts = decide_all(paths, commands(z3, cvc5), cache)
+    rows = []
+    for path in paths:
+        entry = pinned(path)
+        for solver in ("z3_distro", "cvc5_distro"):
+            verdict, seconds = verdicts[(path.name, solver)]
+            entry[solver] = verdict
+            entry[solver.replace("_distro", "_cpu_seconds")] = seconds
+        rows.append(entry)
+    return {
+        "schema": "voxline-distro-verdicts/1",
+        "z3": {"version": version(z3), "budget": f"{Z3_CPU_S} s CPU (RLIMIT_CPU)",
+               "command": "z3 FILE"},
+        "cvc5": {"version": version(cvc5),
+                 "budget": f"--rlimit-per={RLIMIT}, {CVC5_CPU_S} s CPU net",
+                 "runs_on": "the files the pinned cvc5 decides as expected",
+                 "command": f"cvc5 --rlimit-per={RLIMIT} FILE"},
+        "load_average": {"before": [round(x, 1) for x in load_before],
+                         "after": [round(x, 1) for x in os.getloadavg()]},
+        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "summary": summary(rows),
+        "files": rows,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Write :data:`RECORD` from the two binaries named on the command line."""
+    parser = argparse.ArgumentParser(prog="python -m voxline.proofs.distro")
+    parser.add_argument("--z3", required=True, help="the distribution's z3 binary")
+    parser.add_argument("--cvc5", required=True, help="the distribution's cvc5 binary")
+    parser.add_argument("--out", type=Path, default=RECORD)
+    parser.add_argument("--cache", type=Path, help="JSON-lines verdicts to resume from")
+    parser.add_argument("files", nargs="*", help="only these .smt2 names")
+    args = parser.parse_args(argv)
+    record = build(args.z3, args.cvc5, args.files or None, args.cache)
+    args.out.write_text(json.dumps(record, indent=2) + "\n")
+    print(json.dumps(record["summary"], indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
