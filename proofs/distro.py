@@ -9,7 +9,7 @@ record, ``distro-verdicts.json``, a row per file with the expected verdict,
 the pinned verdicts and the distribution's.
 
 Budgets, chosen so that a verdict does not depend on the machine's load:
-z3 gets :data:`Z3_CPU_S` seconds of CPU time (``RLIMIT_CPU``; a file that
+z3 gets :data:`Z3_CPU_S` seconds of CPU time (``ulimit -t``, i.e. ``RLIMIT_CPU``; a file that
 uses them is ``timeout``), cvc5 the pinned budget ``--rlimit-per``
 :data:`voxline.proofs.cvc5_check.RLIMIT` (its resource units; cvc5 1.0.3
 counts them as 1.4.2 does not necessarily) with the same CPU net. The
@@ -26,7 +26,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import subprocess
 import tempfile
 import threading
@@ -52,10 +51,6 @@ def smt2_files() -> list[Path]:
     return sorted(ARTIFACTS.glob("*.smt2"))
 
 
-def _limit_cpu(seconds: int) -> None:
-    resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
-
-
 def _answer(out: str) -> str:
     """The first verdict word in a solver's output, or ``error: ...``."""
     for line in out.splitlines():
@@ -72,8 +67,8 @@ def run_solver(command: list[str], cpu_s: int) -> tuple[str, float]:
     machine's load; a run the budget stops is ``timeout (N s CPU)``.
     """
     with tempfile.TemporaryFile("w+") as out:
-        child = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT,
-                                 preexec_fn=lambda: _limit_cpu(cpu_s))
+        limited = ["sh", "-c", f'ulimit -t {cpu_s} && exec "$@"', "sh", *command]
+        child = subprocess.Popen(limited, stdout=out, stderr=subprocess.STDOUT)
         deadline = time.monotonic() + WALL_S
         while True:
             pid, status, usage = os.wait4(child.pid, os.WNOHANG)
@@ -203,7 +198,7 @@ def build(z3: str, cvc5: str, only: list[str] | None = None,
         rows.append(entry)
     return {
         "schema": "voxline-distro-verdicts/1",
-        "z3": {"version": version(z3), "budget": f"{Z3_CPU_S} s CPU (RLIMIT_CPU)",
+        "z3": {"version": version(z3), "budget": f"{Z3_CPU_S} s CPU (ulimit -t)",
                "command": "z3 FILE"},
         "cvc5": {"version": version(cvc5),
                  "budget": f"--rlimit-per={RLIMIT}, {CVC5_CPU_S} s CPU net",

@@ -1,7 +1,8 @@
 """The mutation suite: bugs planted in the code the proofs cover, and the lemma each breaks.
 
 A plant is a textual edit of one module (``spec/line.py``, ``spec/inputs.py``,
-``reference/kaufman.py``, ``fast/spans.py``). :func:`planted` executes the
+``reference/kaufman.py``, ``fast/spans.py``, and for the walk ``spec/crossings.py``,
+``spec/corners.py``, ``reference/amanatides_woo.py``). :func:`planted` executes the
 edited text as a copy of the module and puts the copy's functions in place of
 the module's, so every lemma (which evaluates those modules' functions on z3
 terms) is built from the planted code. A *bug* must turn its named lemma's
@@ -24,13 +25,17 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-from voxline.spec import TIES
+from voxline.spec import CORNERS, TIES
 
 from .lemma import Lemma
 
 #: the modules a plant may edit
 MODULES = ("voxline.spec.line", "voxline.spec.inputs", "voxline.reference.kaufman",
-           "voxline.fast.spans")
+           "voxline.fast.spans", "voxline.spec.crossings", "voxline.spec.corners",
+           "voxline.reference.amanatides_woo")
+#: modules whose functions ``spec.walk`` imports by name: a plant there is seen in a walk
+#: through a fresh copy of ``spec.walk`` executed while the plant is in place
+WALK_USERS = ("voxline.spec.crossings", "voxline.spec.corners")
 
 
 @dataclass(frozen=True)
@@ -114,6 +119,36 @@ PLANTS = (
           "LOOPS = ((doubles_left, double_pass), (singles_left, single_pass))",
           "LOOPS = ((doubles_left, double_pass), (doubles_left, single_pass))",
           "fast-loop-exit-symmetric", ("change_points", (9, 3, "symmetric", False, 0))),
+    # the walk (issue 19): spec/crossings.py, spec/corners.py, reference/amanatides_woo.py
+    Plant("crossings crossing_time: the j-th crossing at (2j + 1)/(2a)", "voxline.spec.crossings",
+          "return 2 * j - 1, 2 * a", "return 2 * j + 1, 2 * a",
+          "walk-crossings", ("walk", ((0, 0), (3, 1)))),
+    Plant("crossings count_ratio: top one too big", "voxline.spec.crossings",
+          "return 2 * a * num + den, 2 * den", "return 2 * a * num + den + 1, 2 * den",
+          "walk-crossings", ("walk_voxel", ((0, 0), (1, 1), 1))),
+    Plant("crossings same_time: the numerators compared, not the times",
+          "voxline.spec.crossings",
+          "return t[0] * u[1] == u[0] * t[1]", "return t[0] == u[0]",
+          "aw-next-crossing", ("walk", ((0, 0), (3, 1)))),
+    Plant("corners increasing: the midpoint moves low axes first", "voxline.spec.corners",
+          "return select(twice < den, True, select(twice > den, False, forward))",
+          "return select(twice <= den, True, select(twice > den, False, forward))",
+          "aw-symmetric-corner", ("walk", ((1, 1), (0, 0)))),
+    Plant("corners moves_first: symmetric always moves low axes first", "voxline.spec.corners",
+          "return select(increasing(num, den, forward), k < m, k > m)",
+          "return select(increasing(num, den, forward), k < m, k < m)",
+          "walk-symmetry-symmetric", ("walk", ((0, 0), (3, 3)))),
+    Plant("amanatides_woo sooner: a tie counts as sooner", "voxline.reference.amanatides_woo",
+          "return m_k * a_j < m_j * a_k", "return m_k * a_j <= m_j * a_k",
+          "aw-next-crossing", ("walk", ((0, 0), (2, 2)), "xyz")),
+    Plant("amanatides_woo advance: tMax steps by 2 tDelta", "voxline.reference.amanatides_woo",
+          "return m + 2, left - 1", "return m + 4, left - 1",
+          "aw-induction", ("walk", ((0, 0), (3, 2)))),
+    Plant("amanatides_woo low_axes_first: the midpoint moves low axes first",
+          "voxline.reference.amanatides_woo",
+          "return select(m < a, True, select(m > a, False, forward))",
+          "return select(m <= a, True, select(m > a, False, forward))",
+          "aw-symmetric-corner", ("walk", ((1, 1), (0, 0)))),
     # edits that keep the meaning: every lemma must keep its verdict
     Plant("numerator: a * n written n * a", "voxline.spec.line",
           "return a * n + i * (b - a)", "return n * a + i * (b - a)", None),
@@ -123,6 +158,8 @@ PLANTS = (
     Plant("kaufman direction: b > a written b >= a (only moving axes read it)",
           "voxline.reference.kaufman", "return select(b > a, 1, -1)",
           "return select(b >= a, 1, -1)", None),
+    Plant("crossings earlier: the products written in the other order", "voxline.spec.crossings",
+          "return t[0] * u[1] < u[0] * t[1]", "return u[1] * t[0] < t[1] * u[0]", None),
 )
 
 BY_NAME = {plant.name: plant for plant in PLANTS}
@@ -169,10 +206,18 @@ def _segments() -> Iterator[tuple[tuple[int, ...], tuple[int, ...]]]:
 
 def _calls(plant: Plant) -> Iterator[tuple[str, tuple, dict]]:
     """Calls on which the planted module is compared with the module: small lines, every
-    policy (``change_points``: every axis with ``n < 14``), and the plant's own case."""
+    policy (``change_points``: every axis with ``n < 14``; the walk's modules: small walks,
+    every corner policy), and the plant's own case."""
+    walks = plant.module in WALK_USERS or plant.module == "voxline.reference.amanatides_woo"
     if plant.wrong_on is not None:
-        function, arguments, *ties = plant.wrong_on
-        yield function, arguments, ({"ties": ties[0]} if ties else {})
+        function, arguments, *policy = plant.wrong_on
+        key = "corners" if walks else "ties"
+        yield function, arguments, ({key: policy[0]} if policy else {})
+    if walks:
+        for p, q in _segments():
+            for corners in CORNERS:
+                yield "walk", (p, q), {"corners": corners}
+        return
     if plant.module == "voxline.fast.spans":
         for n in range(2, 14):
             for e in range(1, n):
@@ -190,6 +235,10 @@ def wrong_somewhere(plant: Plant) -> bool:
     :func:`_calls` (``line`` of ``spec.inputs`` is ``spec.line``'s, planted in place)."""
     module = importlib.import_module(plant.module)
     copy = mutant(plant)
+    if plant.module in WALK_USERS:
+        module = importlib.import_module("voxline.spec.walk")
+        with planted(plant):
+            copy = _fresh("voxline.spec.walk")
     for function, arguments, keywords in _calls(plant):
         if plant.module == "voxline.spec.inputs" and function == "line":
             with planted(plant):
@@ -202,6 +251,17 @@ def wrong_somewhere(plant: Plant) -> bool:
         if planted_value != value:
             return True
     return False
+
+
+def _fresh(name: str) -> types.ModuleType:
+    """A new copy of module ``name`` executed from its unchanged text (it imports by name
+    what its imports' modules hold now)."""
+    module = importlib.import_module(name)
+    copy = types.ModuleType(f"{name}_fresh")
+    copy.__package__ = module.__package__
+    exec(compile(Path(str(module.__file__)).read_text(encoding="utf-8"), str(module.__file__),
+                 "exec"), copy.__dict__)
+    return copy
 
 
 def _run(module: types.ModuleType, function: str, arguments: tuple, keywords: dict) -> object:

@@ -2,7 +2,8 @@
 spec as it is, a change of the spec changes it, and constructs outside the subset are refused.
 
 ``make test-coq`` compiles it, proves Spec.coordinate (symmetric) equal to Symmetry.v's
-(SpecLink.v) and runs it on 10**4 inputs against Python (Compute.v).
+(SpecLink.v), proves the whole-line theorem voxline_symmetric_line over it (SpecLine.v)
+and runs it on 10**4 inputs against Python (Compute.v).
 """
 
 from __future__ import annotations
@@ -45,3 +46,28 @@ def test_the_compute_inputs_are_in_the_spec_domain_and_cover_every_policy():
 def test_the_compute_file_states_pythons_hash():
     text = coq_gen.compute_file(50, 7)
     assert f"run 50 7 0 = {coq_gen.compute_hash(50, 7)}." in text
+
+
+INPUTS = Path(importlib.import_module("voxline.spec.inputs").__file__).read_text(encoding="utf-8")
+
+
+def test_the_whole_voxel_and_n_are_translated_for_the_line_theorem():
+    text = coq_gen.translate(SPEC, INPUTS)
+    assert "Definition chebyshev_length (p : list Z) (q : list Z) : Z :=\n  fold_left" in text
+    assert "Definition voxel_ (p : list Z) (q : list Z) (i : Z) (n : Z) (ties : ties) : " \
+           "list Z :=" in text
+    assert "(map (fun '(a, b) => (coordinate a b i n ties)) (combine p q))" in text
+
+
+@pytest.mark.parametrize("name", ["chebyshev_length: the last axis's distance",
+                                  "distance: |b - a| as a - b"])
+def test_a_change_of_n_changes_the_coq_text(name):
+    plant = plants.BY_NAME[name]
+    assert coq_gen.translate(SPEC, INPUTS.replace(plant.old, plant.new)) \
+        != coq_gen.translate(SPEC, INPUTS)
+
+
+def test_a_zip_without_strict_is_refused():
+    changed = SPEC.replace("for a, b in zip(p, q, strict=True))", "for a, b in zip(p, q))")
+    with pytest.raises(coq_gen.Untranslatable, match="rounded_voxel"):
+        coq_gen.translate(changed, INPUTS)

@@ -31,13 +31,19 @@ ISSUE = ("coordinate divides numerator + 1",
          "rounded_voxel: coordinate 2 of 3D lines rounded with floor",
          "kaufman set-up: n_odd is n % 2 == 0",
          "first_state: (n - 1) % (2e)")
-BUGS = [p.name for p in plants.BUGS] if ALL else list(ISSUE)
+#: two walk plants (issue 19), one in the spec's corner rule, one in the reference's loop
+WALK = ("corners increasing: the midpoint moves low axes first",
+        "amanatides_woo advance: tMax steps by 2 tDelta")
+BUGS = [p.name for p in plants.BUGS] if ALL else [*ISSUE, *WALK]
 NEUTRAL = ([p.name for p in plants.NEUTRAL] if ALL
            else ["kaufman direction: b > a written b >= a (only moving axes read it)"])
 
 
 def test_the_table_has_the_issues_plants_ten_more_and_a_neutral_edit():
-    assert set(ISSUE) <= set(plants.BY_NAME)
+    assert set(ISSUE) <= set(plants.BY_NAME) and set(WALK) <= set(plants.BY_NAME)
+    walk_modules = {"voxline.spec.crossings", "voxline.spec.corners",
+                    "voxline.reference.amanatides_woo"}
+    assert {p.module for p in plants.BUGS} >= walk_modules
     assert len(plants.BUGS) >= len(ISSUE) + 10
     assert "numerator: a * n written n * a" in plants.BY_NAME
     assert all(p.lemma in registry.BY_NAME for p in plants.BUGS)

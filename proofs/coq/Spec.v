@@ -1,4 +1,5 @@
-(* GENERATED from spec/line.py and spec/inputs.py by proofs/coq_gen.py (python -m voxline.proofs.coq_gen).
+(* GENERATED from spec/line.py and spec/inputs.py by proofs/coq_gen.py
+   (python -m voxline.proofs.coq_gen).
    Do not edit: tests/test_proofs_coq.py checks that this is the translation of the
    spec as it is. Python's divmod is Z.div / Z.modulo (floor division, the same for
    n > 0); select(c, a, b) is `if c then a else b`. *)
