@@ -310,6 +310,39 @@ def compute_hash(count: int, seed: int) -> int:
     return value
 
 
+def voxel_inputs(count: int, seed: int) -> list[tuple[list[int], list[int], int, str]]:
+    """``count`` inputs ``(p, q, i, policy)`` of the whole voxel, as ``Compute.v`` draws them:
+    ``D`` in 1..4, ``p_k`` in -1000..1000, ``|q_k - p_k| <= 20``, ``0 <= i <= n``."""
+    spec_inputs = importlib.import_module("voxline.spec.inputs")
+    policies = tuple(CONSTRUCTORS)
+    state, found = seed % LCG_M or 1, []
+    for _ in range(count):
+        state = _lcg(state)
+        p, q = [], []
+        for _ in range(1 + state % 4):
+            first = _lcg(state)
+            state = _lcg(first)
+            p.append(first % 2001 - 1000)
+            q.append(p[-1] + state % 41 - 20)
+        state = _lcg(state)
+        policy = policies[state % 6]
+        state = _lcg(state)
+        found.append((p, q, state % (spec_inputs.chebyshev_length(p, q) + 1), policy))
+    return found
+
+
+def voxel_hash(count: int, seed: int) -> int:
+    """Python's side: the hash of ``n`` and ``spec.line._voxel`` over :func:`voxel_inputs`."""
+    spec_line = importlib.import_module("voxline.spec.line")
+    spec_inputs = importlib.import_module("voxline.spec.inputs")
+    value = 0
+    for p, q, i, policy in voxel_inputs(count, seed):
+        n = spec_inputs.chebyshev_length(p, q)
+        for part in (n, *spec_line._voxel(tuple(p), tuple(q), i, n, policy)):
+            value = (value * 1000003 + part) % HASH_M
+    return value
+
+
 def compute_file(count: int = 10**4, seed: int = 18) -> str:
     """A Coq file that runs the generated ``coordinate`` on ``count`` inputs against Python.
 
@@ -348,6 +381,31 @@ Fixpoint run (k : nat) (s h : Z) : Z :=
   end.
 
 Example python_and_coq_agree : run {count} {seed} 0 = {compute_hash(count, seed)}.
+Proof. vm_compute. reflexivity. Qed.
+
+(* the whole voxel: D in 1..4 drawn, then (p_k, q_k) per axis, the policy, and i in 0..n *)
+Fixpoint points (k : nat) (s : Z) : list Z * list Z * Z :=
+  match k with
+  | O => ([], [], s)
+  | S k' => let s1 := lcg s in let s2 := lcg s1 in
+            let a := s1 mod 2001 - 1000 in
+            let '(p, q, s') := points k' s2 in (a :: p, (a + s2 mod 41 - 20) :: q, s')
+  end.
+
+Definition hash_list (h : Z) (l : list Z) : Z :=
+  fold_left (fun h v => (h * 1000003 + v) mod {HASH_M}) l h.
+
+Fixpoint run_voxels (k : nat) (s h : Z) : Z :=
+  match k with
+  | O => h
+  | S k' => let s1 := lcg s in
+            let '(p, q, s2) := points (Z.to_nat (1 + s1 mod 4)) s1 in
+            let s3 := lcg s2 in let s4 := lcg s3 in
+            let n := chebyshev_length p q in
+            run_voxels k' s4 (hash_list h (n :: voxel_ p q (s4 mod (n + 1)) n (policy s3)))
+  end.
+
+Example python_and_coq_agree_on_voxels : run_voxels {count} {seed} 0 = {voxel_hash(count, seed)}.
 Proof. vm_compute. reflexivity. Qed.
 """
 

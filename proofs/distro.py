@@ -129,12 +129,17 @@ def wanted(path: Path, solver: str) -> bool:
     return entry["cvc5_pinned"] == entry["expected"]
 
 
+#: the verdict of a run that was not made (``--cached-only``: the run was stopped first)
+NOT_REACHED = "not run (the run was stopped before this file)"
+
+
 def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
-               cache: Path | None) -> dict[tuple[str, str], tuple[str, float]]:
+               cache: Path | None, run: bool = True) -> dict[tuple[str, str], tuple[str, float]]:
     """Every ``(file, solver)`` verdict, one thread per solver (each runs its files in turn).
 
-    ``cache``: a JSON-lines file of verdicts already obtained (read first, appended
-    to as each run ends), so an interrupted run resumes where it stopped.
+    ``cache``: a JSON-lines files of verdicts already obtained (read first, appended
+    to as each run ends), so an interrupted run resumes where it stopped; ``run=False``:
+    only the cache, every other pair is :data:`NOT_REACHED`.
     """
     done: dict[tuple[str, str], tuple[str, float]] = {}
     if cache is not None and cache.exists():
@@ -150,11 +155,13 @@ def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
                 continue
             if not wanted(path, solver):
                 verdict, seconds = "not run (pinned cvc5 undecided)", 0.0
+            elif not run:
+                verdict, seconds = NOT_REACHED, 0.0
             else:
                 verdict, seconds = run_solver([*command, str(path)], cpu_s)
             with lock:
                 done[(path.name, solver)] = (verdict, seconds)
-                if cache is not None:
+                if cache is not None and run:
                     with cache.open("a") as out:
                         out.write(json.dumps({"file": path.name, "solver": solver,
                                               "verdict": verdict, "seconds": seconds}) + "\n")
@@ -183,11 +190,11 @@ def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def build(z3: str, cvc5: str, only: list[str] | None = None,
-          cache: Path | None = None) -> dict[str, Any]:
+          cache: Path | None = None, run: bool = True) -> dict[str, Any]:
     """The whole record: versions, budgets, the load before and after, a row per file."""
     load_before = os.getloadavg()
     paths = [p for p in smt2_files() if not only or p.name in only]
-    verdicts = decide_all(paths, commands(z3, cvc5), cache)
+    verdicts = decide_all(paths, commands(z3, cvc5), cache, run)
     rows = []
     for path in paths:
         entry = pinned(path)
@@ -219,9 +226,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cvc5", required=True, help="the distribution's cvc5 binary")
     parser.add_argument("--out", type=Path, default=RECORD)
     parser.add_argument("--cache", type=Path, help="JSON-lines verdicts to resume from")
+    parser.add_argument("--cached-only", action="store_true",
+                        help="run nothing: the record of the cached verdicts")
     parser.add_argument("files", nargs="*", help="only these .smt2 names")
     args = parser.parse_args(argv)
-    record = build(args.z3, args.cvc5, args.files or None, args.cache)
+    record = build(args.z3, args.cvc5, args.files or None, args.cache,
+                   not args.cached_only)
     args.out.write_text(json.dumps(record, indent=2) + "\n")
     print(json.dumps(record["summary"], indent=2))
     return 0

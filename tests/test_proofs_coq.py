@@ -71,3 +71,15 @@ def test_a_zip_without_strict_is_refused():
     changed = SPEC.replace("for a, b in zip(p, q, strict=True))", "for a, b in zip(p, q))")
     with pytest.raises(coq_gen.Untranslatable, match="rounded_voxel"):
         coq_gen.translate(changed, INPUTS)
+
+
+def test_the_voxel_compute_inputs_cover_every_dimension_policy_and_the_one_voxel_line():
+    inputs = coq_gen.voxel_inputs(2000, 18)
+    assert {len(p) for p, *_ in inputs} == {1, 2, 3, 4}
+    assert {t for *_, t in inputs} == set(coq_gen.CONSTRUCTORS)
+    assert any(p == q for p, q, _, _ in inputs) and all(len(p) == len(q) for p, q, _, _ in inputs)
+
+
+def test_the_compute_file_states_pythons_voxel_hash():
+    text = coq_gen.compute_file(50, 7)
+    assert f"run_voxels 50 7 0 = {coq_gen.voxel_hash(50, 7)}." in text

@@ -50,4 +50,4 @@ if [ "$(grep -c 'Closed under the global context' <<<"$out")" -ne 7 ]; then
   echo "coq: a theorem depends on an axiom (Print Assumptions)" >&2
   exit 1
 fi
-echo "coq: voxline_symmetric_line (the whole line, any D, over Spec.v generated from spec/line.py and spec/inputs.py), central_symmetry, middle_voxel (and both for Spec.v), loop_induction, loop_exit checked, no axioms; Spec.coordinate = Python's on 10**4 inputs ($(coqc --version | head -1))"
+echo "coq: voxline_symmetric_line (the whole line, any D, over Spec.v generated from spec/line.py and spec/inputs.py), central_symmetry, middle_voxel (and both for Spec.v), loop_induction, loop_exit checked, no axioms; Spec.coordinate and Spec.voxel_ = Python's on 10**4 inputs each ($(coqc --version | head -1))"
