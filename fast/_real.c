@@ -1,0 +1,666 @@
+/*
+ * voxline.fast._real: the nearest-voxel line and the 6-connected walk of a segment with
+ * real (dyadic) endpoints, exact, in plain C99 plus the compiler's 128-bit integers.
+ *
+ * One idea: a float64 is an integer times a power of two, so a segment whose 2D
+ * coordinates are multiples of 2**-F is the integer segment P -> Q in units of
+ * S = 2**F (fast/real.py makes P, Q, F from the arrays). The definitions are
+ * spec/real.py (line) and spec/real_walk.py (walk), docs/real-endpoints.md: this file
+ * computes exactly them, and tests/test_real_fast.py holds it to them.
+ *
+ * End voxels (spec.real.end_coordinate): (X + S/2) >> F, except on a face (X + S/2 a
+ * multiple of S), where the voxel is the one on the segment's side.
+ *
+ * Line. The driving axis a has the largest |D_k| = |Q_k - P_k| (lowest index on ties),
+ * A = |D_a|. On the plane x_a = m, for every integer m strictly between p_a and q_a,
+ * axis k is at (P_k*A + u*D_k) / (S*A), u = |m*S - P_a| (the time is u/A): one 128-bit
+ * division on the first plane, then one 64-bit addition and carry per plane (Minor).
+ * The line is V_start, the plane voxels, V_end, a voxel equal to the one before dropped.
+ *
+ * Walk. Axis k crosses the half-integer planes strictly inside the segment (count_k of
+ * them, from the start voxel of spec.real_walk.axis_crossings); the next crossing is at
+ * num_k / A_k, A_k = |D_k|, num_k advancing by S. E(k, l) = num_k*A_l - num_l*A_k
+ * orders two axes (t_k < t_l <=> E < 0), a move on k adds S*A_l; equal times are a
+ * corner, ordered by the policy (spec/corners.py). Counted moves: no bound is crossed.
+ *
+ * Range (the domain, checked here and in fast/real.py, which sends every other segment
+ * to the spec's exact path): D = 2 or 3, 1 <= F <= 61, every |P_k|, |Q_k| < 2**62.
+ * Then |D_k| < 2**63, u < A, |P_k*A + u*D_k| < 2**126, S*A < 2**124, the Minor state
+ * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127.
+ * Output: int64 rows (voxel coordinates lie within one of p/S and q/S).
+ *
+ * The float baselines at the end (float_line, float_walk) are for the benchmark only.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#ifndef __SIZEOF_INT128__
+#error "voxline.fast._real needs a compiler with __int128 (gcc, clang)"
+#endif
+typedef __int128 i128;
+
+#ifndef VOXLINE_CC
+#define VOXLINE_CC "unknown"
+#endif
+#ifndef VOXLINE_CFLAGS
+#define VOXLINE_CFLAGS "unknown"
+#endif
+
+#define COORD_LIMIT ((int64_t)1 << 62)
+#define MAX_SHIFT 61
+enum { LINE, WALK };
+enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NTIES };
+#define NCORNERS 7 /* symmetric, then the axis orders of spec/corners.py */
+static const int RANKS[NCORNERS][3] = { /* the rank of axis k in each order */
+    {0, 1, 2}, {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {2, 0, 1}, {1, 2, 0}, {2, 1, 0}};
+
+typedef struct {
+    int dim, F, ties, a; /* a: the line's driving axis */
+    int64_t P[3], Q[3], v0[3], vn[3];
+} RSeg;
+
+static int64_t abs64(int64_t x) { return x < 0 ? -x : x; }
+
+/* floor(X / 2**F) and ceil(X / 2**F); gcc and clang shift negative numbers arithmetically */
+static int64_t floor_shift(int64_t X, int F) { return X >> F; }
+static int64_t ceil_shift(int64_t X, int F) { return -((-X) >> F); }
+
+/* Whether a tie at the plane of time u/A on an axis moving by dk goes down (spec.real:
+ * tie_goes_down); "toward p" is down when dk > 0; equal: |dk| == A. */
+static int tie_down(int ties, i128 u, i128 A, int64_t dk, int equal, i128 lower)
+{
+    switch (ties) {
+    case SYMMETRIC: {
+        int first = equal ? dk < 0 : dk > 0, second = equal ? dk > 0 : dk < 0;
+        return 2 * u < A ? first : (2 * u > A ? second : dk != 0);
+    }
+    case START: return dk > 0;
+    case END: return dk < 0;
+    case FLOOR: return 1;
+    case CEIL: return 0;
+    default: return lower % 2 == 0; /* EVEN */
+    }
+}
+
+/* An end voxel's coordinate (spec.real.end_coordinate): the nearest integer to X/S; on a
+ * face the side the segment is on (at p: down iff dk < 0; at q: down iff dk > 0; dk == 0:
+ * the policy's tie at t = 0 on a still axis). */
+static int64_t end_coordinate(int ties, int64_t X, int64_t dk, int F, int at_q)
+{
+    int64_t shifted = X + ((int64_t)1 << (F - 1)), up = floor_shift(shifted, F);
+    if (shifted & (((int64_t)1 << F) - 1))
+        return up;
+    int down = dk == 0 ? tie_down(ties, 0, 1, 0, 0, up - 1) : (at_q ? dk > 0 : dk < 0);
+    return down ? up - 1 : up;
+}
+
+/* The walk's start voxel on one axis and its planes strictly inside the segment
+ * (spec.real_walk.axis_crossings): *count planes, the first at time *first / |dk|. */
+static int64_t axis_start(int64_t P, int64_t Q, int F, int64_t *count, i128 *first)
+{
+    int64_t S = (int64_t)1 << F, H = S / 2, j0, j1;
+    if (Q > P) {
+        j0 = floor_shift(P - H, F) + 1;
+        j1 = ceil_shift(Q - H, F) - 1;
+        *count = j1 >= j0 ? j1 - j0 + 1 : 0;
+        *first = (i128)j0 * S + H - P;
+        return j0;
+    }
+    if (Q < P) {
+        j1 = ceil_shift(P - H, F) - 1;
+        j0 = floor_shift(Q - H, F) + 1;
+        *count = j1 >= j0 ? j1 - j0 + 1 : 0;
+        *first = P - ((i128)j1 * S + H);
+        return j1 + 1;
+    }
+    *count = 0;
+    *first = 0;
+    return floor_shift(P + H, F);
+}
+
+/* Fill g from a row; 0 when the row is outside the domain. */
+static int rseg_init(RSeg *g, int dim, int ties, const int64_t *P, const int64_t *Q, int64_t F)
+{
+    if (F < 1 || F > MAX_SHIFT)
+        return 0;
+    g->dim = dim;
+    g->F = (int)F;
+    g->ties = ties;
+    g->a = 0;
+    for (int k = 0; k < 3; k++) {
+        g->P[k] = k < dim ? P[k] : 0;
+        g->Q[k] = k < dim ? Q[k] : 0;
+        if (g->P[k] <= -COORD_LIMIT || g->P[k] >= COORD_LIMIT || g->Q[k] <= -COORD_LIMIT ||
+            g->Q[k] >= COORD_LIMIT)
+            return 0;
+        if (abs64(g->Q[k] - g->P[k]) > abs64(g->Q[g->a] - g->P[g->a]))
+            g->a = k;
+    }
+    return 1;
+}
+
+static void put(int64_t *const *rows, int dim, const int64_t *v, int64_t at)
+{
+    for (int k = 0; k < dim; k++)
+        rows[k][at] = v[k];
+}
+
+static int same(int dim, const int64_t *u, const int64_t *v)
+{
+    for (int k = 0; k < dim; k++)
+        if (u[k] != v[k])
+            return 0;
+    return 1;
+}
+
+static i128 floor_div(i128 n, i128 d, i128 *rem) /* d > 0 */
+{
+    i128 q = n / d, r = n % d;
+    if (r < 0)
+        r += d, q -= 1;
+    *rem = r;
+    return q;
+}
+
+/* ---- the nearest-voxel line ---- */
+
+/* The line's planes: the integers m strictly between p_a and q_a, from m0 in steps s. */
+static int64_t planes(const RSeg *g, int64_t *m0, int64_t *s)
+{
+    int64_t pa = g->P[g->a], qa = g->Q[g->a], last;
+    if (pa <= qa)
+        *s = 1, *m0 = floor_shift(pa, g->F) + 1, last = ceil_shift(qa, g->F) - 1;
+    else
+        *s = -1, *m0 = ceil_shift(pa, g->F) - 1, last = floor_shift(qa, g->F) + 1;
+    int64_t n = (last - *m0) * *s + 1;
+    return n > 0 ? n : 0;
+}
+
+/* A minor axis on the planes, in 64 bits. Its coordinate is (lower*den + rem)/den with
+ * den = S*A; every step adds S*d_k, a multiple of S, so rem = c + S*w with c = rem mod S
+ * fixed and 0 <= w < A: a step is w += dw (mod A, the carry into lower) and lower += dq,
+ * dq = floor(d_k / A). With e = 2c/S in [0, 2), 2*rem vs den is 2w + e vs A: the
+ * coordinate rounds up when 2w >= thr (thr = A + 1, A or A - 1 for c = 0, 0 < 2c <= S,
+ * 2c > S) and is a tie when 2w == tie (A for c = 0, A - 1 for 2c == S, else never). */
+typedef struct {
+    int64_t lower, dq;
+    uint64_t w, dw, thr, tie;
+} Minor;
+
+/* The state of the line on the plane x_a = m. */
+typedef struct {
+    int64_t m, s;
+    uint64_t A;
+    Minor axis[3];
+} Planes;
+
+#define NO_TIE UINT64_MAX
+
+static void planes_at(const RSeg *g, Planes *w, int64_t m, int64_t s)
+{
+    int a = g->a;
+    i128 S = (i128)1 << g->F, A = abs64(g->Q[a] - g->P[a]), den = S * A;
+    i128 u = s * ((i128)m * S - g->P[a]);
+    w->m = m;
+    w->s = s;
+    w->A = (uint64_t)A;
+    for (int k = 0; k < g->dim; k++) {
+        if (k == a)
+            continue;
+        Minor *x = &w->axis[k];
+        i128 d = (i128)g->Q[k] - g->P[k], rem, dw;
+        x->lower = (int64_t)floor_div((i128)g->P[k] * A + u * d, den, &rem);
+        x->dq = (int64_t)floor_div(d, A, &dw);
+        x->dw = (uint64_t)dw;
+        i128 c = rem % S; /* rem >= 0 */
+        x->w = (uint64_t)(rem / S);
+        x->thr = c == 0 ? w->A + 1 : (2 * c <= S ? w->A : w->A - 1);
+        x->tie = c == 0 ? w->A : (2 * c == S ? w->A - 1 : NO_TIE);
+    }
+}
+
+static void plane_voxel(const RSeg *g, const Planes *w, int64_t *v)
+{
+    for (int k = 0; k < g->dim; k++) {
+        if (k == g->a) {
+            v[k] = w->m;
+            continue;
+        }
+        const Minor *x = &w->axis[k];
+        uint64_t twice = 2 * x->w;
+        int up = twice >= x->thr;
+        if (twice == x->tie) { /* the time of this plane, u/A, only for the policy */
+            i128 u = w->s * ((i128)w->m * ((i128)1 << g->F) - g->P[g->a]);
+            int64_t dk = g->Q[k] - g->P[k];
+            up = !tie_down(g->ties, u, (i128)w->A, dk, (uint64_t)abs64(dk) == w->A, x->lower);
+        }
+        v[k] = x->lower + up;
+    }
+}
+
+static void planes_next(const RSeg *g, Planes *w)
+{
+    w->m += w->s;
+    for (int k = 0; k < g->dim; k++) {
+        if (k == g->a)
+            continue;
+        Minor *x = &w->axis[k];
+        x->lower += x->dq;
+        x->w += x->dw;
+        if (x->w >= w->A)
+            x->w -= w->A, x->lower += 1;
+    }
+}
+
+static void end_voxels(const RSeg *g, int64_t *start, int64_t *end)
+{
+    for (int k = 0; k < g->dim; k++) {
+        int64_t dk = g->Q[k] - g->P[k];
+        start[k] = end_coordinate(g->ties, g->P[k], dk, g->F, 0);
+        end[k] = end_coordinate(g->ties, g->Q[k], dk, g->F, 1);
+    }
+}
+
+/* V_start, the plane voxels, V_end, a voxel equal to the one before dropped. */
+static int64_t line_length(const RSeg *g)
+{
+    int64_t start[3], end[3], v[3], m0, s;
+    end_voxels(g, start, end);
+    int64_t n = planes(g, &m0, &s);
+    if (n == 0)
+        return 1 + !same(g->dim, start, end);
+    Planes w;
+    planes_at(g, &w, m0, s);
+    plane_voxel(g, &w, v);
+    int64_t count = 2 + n - same(g->dim, start, v);
+    planes_at(g, &w, m0 + s * (n - 1), s);
+    plane_voxel(g, &w, v);
+    return count - same(g->dim, end, v);
+}
+
+static int64_t line_fill(const RSeg *g, int64_t *const *rows, int64_t at)
+{
+    int64_t start[3], end[3], v[3], last[3], m0, s;
+    end_voxels(g, start, end);
+    put(rows, g->dim, start, at++);
+    memcpy(last, start, sizeof last);
+    int64_t n = planes(g, &m0, &s);
+    Planes w;
+    if (n)
+        planes_at(g, &w, m0, s);
+    for (int64_t i = 0; i < n; i++) {
+        plane_voxel(g, &w, v);
+        if (i > 0 || !same(g->dim, v, last))
+            put(rows, g->dim, v, at++);
+        memcpy(last, v, sizeof last);
+        planes_next(g, &w);
+    }
+    if (!same(g->dim, end, last))
+        put(rows, g->dim, end, at++);
+    return at;
+}
+
+/* ---- the 6-connected walk ---- */
+
+static int64_t walk_length(const RSeg *g)
+{
+    int64_t n = 1, count;
+    i128 first;
+    for (int k = 0; k < g->dim; k++) {
+        axis_start(g->P[k], g->Q[k], g->F, &count, &first);
+        n += count;
+    }
+    return n;
+}
+
+/* Whether axis l moves before axis k at a corner at time num_k / A_k (spec/corners.py). */
+static int first_at_corner(int corners, int forward, int l, int k, i128 num_k, i128 A_k)
+{
+    if (corners != 0)
+        return RANKS[corners][l] < RANKS[corners][k];
+    i128 twice = 2 * num_k;
+    int increasing = twice < A_k || (twice == A_k && forward);
+    return increasing ? l < k : l > k;
+}
+
+static int lex_forward(const RSeg *g)
+{
+    for (int k = 0; k < g->dim; k++)
+        if (g->P[k] != g->Q[k])
+            return g->P[k] < g->Q[k];
+    return 1;
+}
+
+static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
+{
+    i128 S = (i128)1 << g->F, num[3] = {0, 0, 0}, A[3] = {0, 0, 0}, E[3][3];
+    int64_t left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0};
+    int forward = lex_forward(g), dim = g->dim, corners = g->ties;
+    int64_t total = 0;
+    for (int k = 0; k < dim; k++) {
+        v[k] = axis_start(g->P[k], g->Q[k], g->F, &left[k], &num[k]);
+        s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
+        A[k] = abs64(g->Q[k] - g->P[k]);
+        total += left[k];
+    }
+    for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++)
+            E[k][l] = num[k] * A[l] - num[l] * A[k];
+    put(rows, dim, v, at++);
+    for (int64_t i = 0; i < total; i++) {
+        int best = -1;
+        for (int l = 0; l < dim; l++) {
+            if (!left[l])
+                continue;
+            if (best < 0 || E[best][l] > 0 ||
+                (E[best][l] == 0 && first_at_corner(corners, forward, l, best, num[best],
+                                                    A[best])))
+                best = l;
+        }
+        left[best] -= 1;
+        v[best] += s[best];
+        num[best] += S;
+        for (int l = 0; l < 3; l++) {
+            E[best][l] += S * A[l];
+            E[l][best] = -E[best][l];
+        }
+        put(rows, dim, v, at++);
+    }
+    return at;
+}
+
+typedef struct {
+    Py_buffer view;
+    int held;
+} Buf;
+
+static int get_buffer(PyObject *obj, Buf *b, int writable, Py_ssize_t items, const char *name)
+{
+    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
+    if (PyObject_GetBuffer(obj, &b->view, flags) < 0)
+        return -1;
+    b->held = 1;
+    if (b->view.itemsize != 8 || b->view.len != items * 8) {
+        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of 8 bytes", name, items);
+        return -1;
+    }
+    return 0;
+}
+
+static void release(Buf *b)
+{
+    if (b->held)
+        PyBuffer_Release(&b->view);
+    b->held = 0;
+}
+
+/* ---- float baselines: timed and compared by `voxline bench --endpoints float64`, never
+ * used for a result ----
+ *
+ * float_line: the definition's structure written in doubles as a user would: end voxels
+ * floor(x + 0.5), the planes strictly inside, each minor coordinate stepped by
+ * d_k / |d_a| per plane and rounded by floor(x + 0.5) (a tie goes up: the "ceil"
+ * policy), a voxel equal to the one before dropped. float_walk: Amanatides-Woo in
+ * doubles: start voxel floor(p + 0.5), tMax_k the time of the first plane, tDelta_k =
+ * 1/|d_k|, move the smallest tMax while it is < 1 (`<` comparisons: a tie moves the
+ * later axis, the policy "zyx"). Both write through `emit` (rows NULL: count only). */
+static int64_t emit(int64_t *const *rows, int dim, const int64_t *v, int64_t *last, int64_t at,
+                    int dedupe)
+{
+    if (dedupe && at > 0 && same(dim, v, last))
+        return at;
+    if (rows)
+        put(rows, dim, v, at);
+    memcpy(last, v, 3 * sizeof(int64_t));
+    return at + 1;
+}
+
+static int64_t float_line(const double *p, const double *q, int dim, int64_t *const *rows)
+{
+    int64_t v[3] = {0, 0, 0}, last[3] = {0, 0, 0}, n = 0;
+    double d[3] = {0, 0, 0}, x[3] = {0, 0, 0}, slope[3] = {0, 0, 0};
+    int a = 0;
+    for (int k = 0; k < dim; k++) {
+        d[k] = q[k] - p[k];
+        if (fabs(d[k]) > fabs(d[a]))
+            a = k;
+        v[k] = (int64_t)floor(p[k] + 0.5);
+    }
+    n = emit(rows, dim, v, last, n, 0);
+    if (d[a] != 0) {
+        int64_t s = d[a] > 0 ? 1 : -1;
+        int64_t m0 = s > 0 ? (int64_t)floor(p[a]) + 1 : (int64_t)ceil(p[a]) - 1;
+        int64_t m1 = s > 0 ? (int64_t)ceil(q[a]) - 1 : (int64_t)floor(q[a]) + 1;
+        for (int k = 0; k < dim; k++) {
+            slope[k] = d[k] / fabs(d[a]);
+            x[k] = p[k] + ((double)m0 - p[a]) / d[a] * d[k];
+        }
+        for (int64_t m = m0; (m1 - m) * s >= 0; m += s) {
+            for (int k = 0; k < dim; k++) {
+                v[k] = k == a ? m : (int64_t)floor(x[k] + 0.5);
+                x[k] += slope[k];
+            }
+            n = emit(rows, dim, v, last, n, 1);
+        }
+    }
+    for (int k = 0; k < dim; k++)
+        v[k] = (int64_t)floor(q[k] + 0.5);
+    return emit(rows, dim, v, last, n, 1);
+}
+
+static int64_t float_walk(const double *p, const double *q, int dim, int64_t *const *rows)
+{
+    int64_t v[3] = {0, 0, 0}, last[3] = {0, 0, 0}, step[3] = {1, 1, 1}, n = 0;
+    double t_max[3] = {INFINITY, INFINITY, INFINITY}, t_delta[3] = {0, 0, 0};
+    for (int k = 0; k < dim; k++) {
+        double d = q[k] - p[k];
+        v[k] = (int64_t)floor(p[k] + 0.5);
+        step[k] = d > 0 ? 1 : -1;
+        if (d != 0) {
+            t_delta[k] = 1.0 / fabs(d);
+            t_max[k] = ((double)v[k] + 0.5 * (double)step[k] - p[k]) / d;
+        }
+    }
+    n = emit(rows, dim, v, last, n, 0);
+    for (;;) {
+        int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2)
+                                    : (t_max[1] < t_max[2] ? 1 : 2);
+        if (!(t_max[k] < 1.0))
+            break;
+        v[k] += step[k];
+        t_max[k] += t_delta[k];
+        n = emit(rows, dim, v, last, n, 0);
+    }
+    return n;
+}
+
+/* float_lines(family, starts, ends, m, dim, offsets or None, rows or lengths): family 0
+ * the float line, 1 the float walk, on float64 (m, dim) endpoints; with offsets None
+ * writes each row's count into `lengths`, else the voxels into the (dim, total) rows. */
+static PyObject *py_float_lines(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *so, *eo, *oo, *ro, *result = NULL;
+    int family, dim;
+    Py_ssize_t m;
+    if (!PyArg_ParseTuple(args, "iOOniOO", &family, &so, &eo, &m, &dim, &oo, &ro))
+        return NULL;
+    if ((dim != 2 && dim != 3) || m < 0) {
+        PyErr_SetString(PyExc_ValueError, "dim must be 2 or 3");
+        return NULL;
+    }
+    Buf s = {.held = 0}, e = {.held = 0}, o = {.held = 0}, r = {.held = 0};
+    if (get_buffer(so, &s, 0, m * dim, "starts") < 0 || get_buffer(eo, &e, 0, m * dim, "ends") < 0)
+        goto done;
+    const double *P = s.view.buf, *Q = e.view.buf;
+    if (oo == Py_None) {
+        if (get_buffer(ro, &r, 1, m, "lengths") < 0)
+            goto done;
+        int64_t *lengths = r.view.buf;
+        for (Py_ssize_t j = 0; j < m; j++)
+            lengths[j] = family == 0 ? float_line(P + j * dim, Q + j * dim, dim, NULL)
+                                     : float_walk(P + j * dim, Q + j * dim, dim, NULL);
+    } else {
+        if (get_buffer(oo, &o, 0, m + 1, "offsets") < 0)
+            goto done;
+        const int64_t *offs = o.view.buf;
+        int64_t total = offs[m];
+        if (get_buffer(ro, &r, 1, dim * total, "rows") < 0)
+            goto done;
+        int64_t *base = r.view.buf;
+        Py_BEGIN_ALLOW_THREADS
+        for (Py_ssize_t j = 0; j < m; j++) {
+            int64_t *rows[3] = {base + offs[j], base + total + offs[j],
+                                base + 2 * total + offs[j]};
+            if (family == 0)
+                float_line(P + j * dim, Q + j * dim, dim, rows);
+            else
+                float_walk(P + j * dim, Q + j * dim, dim, rows);
+        }
+        Py_END_ALLOW_THREADS
+    }
+    result = Py_NewRef(Py_None);
+done:
+    release(&s);
+    release(&e);
+    release(&o);
+    release(&r);
+    return result;
+}
+
+/* ---- the Python entry points ---- */
+
+typedef struct {
+    int family, policy, dim;
+    Py_ssize_t m;
+    Buf P, Q, F;
+} Batch;
+
+/* (family, P, Q, F, m, dim, policy, ...): P, Q int64 (m, dim), F int64 (m,). */
+static int read_batch(PyObject *args, Batch *b, PyObject **rest)
+{
+    PyObject *po, *qo, *fo;
+    rest[0] = rest[1] = Py_None;
+    if (!PyArg_ParseTuple(args, "iOOOnii|OO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
+                          &b->policy, &rest[0], &rest[1]))
+        return -1;
+    int policies = b->family == LINE ? NTIES : NCORNERS;
+    if ((b->dim != 2 && b->dim != 3) || b->m < 0 || (b->family != LINE && b->family != WALK) ||
+        b->policy < 0 || b->policy >= policies) {
+        PyErr_SetString(PyExc_ValueError, "family, dim (2, 3) or policy out of range");
+        return -1;
+    }
+    if (get_buffer(po, &b->P, 0, b->m * b->dim, "P") < 0 ||
+        get_buffer(qo, &b->Q, 0, b->m * b->dim, "Q") < 0 ||
+        get_buffer(fo, &b->F, 0, b->m, "F") < 0)
+        return -1;
+    return 0;
+}
+
+static void release_batch(Batch *b)
+{
+    release(&b->P);
+    release(&b->Q);
+    release(&b->F);
+}
+
+static int row(const Batch *b, Py_ssize_t j, RSeg *g)
+{
+    const int64_t *P = b->P.view.buf, *Q = b->Q.view.buf, *F = b->F.view.buf;
+    return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
+}
+
+/* lengths(family, P, Q, F, m, dim, policy, lengths): voxels per row; -1 for a row
+ * outside the domain (the caller computes it another way). */
+static PyObject *py_lengths(PyObject *self, PyObject *args)
+{
+    (void)self;
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Buf out = {.held = 0};
+    PyObject *rest[2], *result = NULL;
+    if (read_batch(args, &b, rest) < 0 || get_buffer(rest[0], &out, 1, b.m, "lengths") < 0)
+        goto done;
+    int64_t *lengths = out.view.buf;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t j = 0; j < b.m; j++) {
+        RSeg g;
+        lengths[j] = !row(&b, j, &g) ? -1 : b.family == LINE ? line_length(&g) : walk_length(&g);
+    }
+    Py_END_ALLOW_THREADS
+    result = Py_NewRef(Py_None);
+done:
+    release_batch(&b);
+    release(&out);
+    return result;
+}
+
+/* fill(family, P, Q, F, m, dim, policy, offsets, rows): row j's voxels into columns
+ * offsets[j].. of the int64 (dim, total) array rows; rows outside the domain are skipped. */
+static PyObject *py_fill(PyObject *self, PyObject *args)
+{
+    (void)self;
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Buf offsets = {.held = 0}, out = {.held = 0};
+    PyObject *rest[2], *result = NULL;
+    if (read_batch(args, &b, rest) < 0 ||
+        get_buffer(rest[0], &offsets, 0, b.m + 1, "offsets") < 0)
+        goto done;
+    const int64_t *offs = offsets.view.buf;
+    int64_t total = offs[b.m];
+    if (get_buffer(rest[1], &out, 1, b.dim * total, "rows") < 0)
+        goto done;
+    int64_t *base = out.view.buf;
+    int64_t *rows[3] = {base, base + total, base + 2 * total};
+    int bad = 0;
+    Py_BEGIN_ALLOW_THREADS
+    for (Py_ssize_t j = 0; j < b.m && !bad; j++) {
+        RSeg g;
+        if (!row(&b, j, &g))
+            continue;
+        int64_t count = b.family == LINE ? line_length(&g) : walk_length(&g);
+        if (offs[j] < 0 || offs[j + 1] - offs[j] != count || offs[j + 1] > total) {
+            bad = 1;
+            break;
+        }
+        int64_t stop = b.family == LINE ? line_fill(&g, rows, offs[j]) : walk_fill(&g, rows, offs[j]);
+        if (stop != offs[j + 1]) { /* cannot happen: the lengths are the same computation */
+            bad = 1;
+            break;
+        }
+    }
+    Py_END_ALLOW_THREADS
+    if (bad)
+        PyErr_SetString(PyExc_ValueError, "offsets do not match the rows' lengths");
+    else
+        result = Py_NewRef(Py_None);
+done:
+    release_batch(&b);
+    release(&offsets);
+    release(&out);
+    return result;
+}
+
+static PyObject *py_build_info(PyObject *self, PyObject *unused)
+{
+    (void)self;
+    (void)unused;
+    return Py_BuildValue("{s:s,s:s,s:i,s:L}", "compiler", VOXLINE_CC, "cflags", VOXLINE_CFLAGS,
+                         "max_shift", MAX_SHIFT, "coord_limit", (long long)COORD_LIMIT);
+}
+
+static PyMethodDef methods[] = {
+    {"float_lines", py_float_lines, METH_VARARGS, "The float baselines (bench only)."},
+    {"lengths", py_lengths, METH_VARARGS, "Voxels per row of a real batch (-1: outside)."},
+    {"fill", py_fill, METH_VARARGS, "Write a real batch's voxels into int64 rows."},
+    {"build_info", py_build_info, METH_NOARGS, "How this module was built, and its domain."},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "voxline.fast._real",
+                                    "Lines and walks with real (dyadic) endpoints, exact.", -1,
+                                    methods, NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit__real(void) { return PyModule_Create(&module); }
