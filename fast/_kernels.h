@@ -25,8 +25,16 @@
 
 /* ---------------------------------------------------------------- rows */
 
+/*@ requires 0 <= lo <= hi && \valid(row + (lo .. hi - 1));
+    requires INT32_MIN <= value <= INT32_MAX;
+    assigns row[lo .. hi - 1];
+    ensures \forall integer t; lo <= t < hi ==> row[t] == value; */
 static void ISA(fill_run)(int32_t *row, int64_t lo, int64_t hi, int64_t value)
 {
+    /*@ loop invariant lo <= j <= hi;
+        loop invariant \forall integer t; lo <= t < j ==> row[t] == value;
+        loop assigns j, row[lo .. hi - 1];
+        loop variant hi - j; */
     for (int64_t j = lo; j < hi; j++)
         row[j] = (int32_t)value;
 }
@@ -88,10 +96,18 @@ static inline void ISA(run_backward)(int32_t *row, int64_t lo, int64_t hi, int64
  * are). An int32 induction variable, so the loop vectorizes at SSE2; each
  * value is formed before it is stored and none lies outside [a, a + s*n].
  */
+/*@ requires n >= 0 && (s == 1 || s == -1) && \valid(row + (0 .. n));
+    requires INT32_MIN <= a <= INT32_MAX && INT32_MIN <= a + s * n <= INT32_MAX;
+    assigns row[0 .. n];
+    ensures \forall integer t; 0 <= t <= n ==> row[t] == a + s * t; */
 static void ISA(fill_iota)(int32_t *row, int64_t n, int64_t a, int64_t s)
 {
     int32_t v = (int32_t)a, step = (int32_t)s;
     row[0] = v;
+    /*@ loop invariant 1 <= j <= n + 1 && v == a + s * (j - 1);
+        loop invariant \forall integer t; 0 <= t < j ==> row[t] == a + s * t;
+        loop assigns j, v, row[1 .. n];
+        loop variant n + 1 - j; */
     for (int64_t j = 1; j <= n; j++) {
         v += step;
         row[j] = v;
@@ -101,6 +117,10 @@ static void ISA(fill_iota)(int32_t *row, int64_t n, int64_t a, int64_t s)
 /* ------------------------------------------------------------ kaufman */
 
 /* Tie at step j of Kaufman's walk: move up (toward q_k)? `v` is the world value. */
+/*@ requires 0 <= policy < NPOLICIES && (reflected == 0 || reflected == 1);
+    requires 0 <= j <= n <= 0x100000000;
+    assigns \nothing;
+    ensures \result == tie_up_kaufman(policy, j, n, reflected, v); */
 static int ISA(tie_up_step)(int policy, int64_t j, int64_t n, int reflected, int64_t v)
 {
     switch (policy) {
@@ -113,6 +133,13 @@ static int ISA(tie_up_step)(int policy, int64_t j, int64_t n, int reflected, int
     }
 }
 
+/*@ requires \valid(row) && INT32_MIN <= a <= INT32_MAX && INT32_MIN <= b <= INT32_MAX;
+    requires \abs(b - a) <= n <= 0x100000000;
+    assigns row[0];
+    ensures row[0] == a && \result.row == row && \result.v == a;
+    ensures \result.s == (b >= a ? 1 : -1) && \result.reflected == (b < a ? 1 : 0);
+    ensures \result.stay == 2 * \abs(b - a) && \result.move == 2 * \abs(b - a) - 2 * n;
+    ensures \result.err == 2 * \abs(b - a) - n; */
 static dda_t ISA(dda_init)(int32_t *row, int64_t a, int64_t b, int64_t n)
 {
     int64_t e = b >= a ? b - a : a - b;
@@ -122,6 +149,19 @@ static dda_t ISA(dda_init)(int32_t *row, int64_t a, int64_t b, int64_t n)
 }
 
 /* One Kaufman step on one minor axis: err > 0 moves, err == 0 is a tie. */
+/*@ requires \valid(m) && \valid(m->row + j) && \separated(m, m->row + j);
+    requires 0 <= policy < NPOLICIES && (m->reflected == 0 || m->reflected == 1);
+    requires 1 <= j <= n <= 0x100000000 && (m->s == 1 || m->s == -1);
+    requires -0x400000000 <= m->err <= 0x400000000;
+    requires 0 <= m->stay <= 0x400000000 && -0x400000000 <= m->move <= 0;
+    requires INT32_MIN <= m->v <= INT32_MAX;
+    requires m->err >= 0 ==> INT32_MIN <= m->v + m->s <= INT32_MAX;
+    assigns m->v, m->err, m->row[j];
+    ensures \let up = \old(m->err) > 0 || (\old(m->err) == 0 &&
+                 tie_up_kaufman(policy, j, n, m->reflected, \old(m->v)) != 0);
+            (up ==> m->v == \old(m->v) + m->s && m->err == \old(m->err) + m->move) &&
+            (!up ==> m->v == \old(m->v) && m->err == \old(m->err) + m->stay);
+    ensures m->row[j] == m->v; */
 static inline void ISA(dda_step)(dda_t *m, int64_t j, int64_t n, int policy)
 {
     if (m->err > 0 || (m->err == 0 && ISA(tie_up_step)(policy, j, n, m->reflected, m->v))) {

@@ -41,76 +41,25 @@
 #define VOXLINE_CFLAGS "unknown"
 #endif
 
-enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NPOLICIES };
+#include "_kernel_defs.h" /* the codes, the kernels' types, auto's constants */
+
 static const char *const POLICY_NAMES[NPOLICIES] = {
     "symmetric", "start", "end", "floor", "ceil", "even"};
 
-enum { K_KAUFMAN, K_SPANS, K_SPANS2, K_FLOOR, K_AUTO, K_LANES, NKERNELS };
 static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2", "floor",
                                                    "auto", "lanes"};
-
-/*
- * auto's rule (_kernels.h, kernel_auto; calibrated in docs/fast.md): lines of at most
- * AUTO_KAUFMAN_MAX steps go to kaufman; beyond, an axis with e moves goes to the span DDA
- * when n >= AUTO_SPAN_BLOCKS * RUN_BLOCK * e, else to the lanes.
- */
-#ifndef AUTO_KAUFMAN_MAX
-#define AUTO_KAUFMAN_MAX 5
-#endif
-#ifndef AUTO_SPAN_BLOCKS
-#define AUTO_SPAN_BLOCKS 2
-#endif
-
-/* lanes: the longest line (steps) its int32 lane comparisons cover; spans2 beyond. */
-#define LANES_MAX_STEPS (((int64_t)1 << 29) - 1)
 
 /* The longest line workload() allocates a buffer for (ValueError beyond). */
 #define MAX_COLUMNS ((int64_t)1 << 28)
 
-typedef void (*kernel_fn)(const int64_t *p, const int64_t *q, int dim, int64_t n,
-                          int policy, int32_t *out, int64_t stride);
-
-/* The state the kernels of _kernels.h keep (shared by every variant). */
-typedef struct {
-    int32_t *row;
-    int64_t v, s, err, stay, move; /* invariant (I) of reference/kaufman.py */
-    int reflected;
-} dda_t;
-
-
-typedef struct {
-    int32_t *row;
-    int64_t n, e, a0, s, parity;
-    int policy, reflected;
-    int64_t lo, hi; /* row[0..lo) and row[hi..n] are written */
-} axis_t;
-
-
-typedef struct {
-    int64_t y, q, rem, half;
-    int64_t two_e, a, b, a2, b2;
-} dda_span_t;
-
-/* lanes: which ties go down in a block of lanes (the policies reduce to these). */
-enum { TIES_ALL, TIES_NONE, TIES_ODD, TIES_SYMMETRIC };
-
-
 /* ------------------------------------------------------------ variants */
 
-/* baseline: the build's own flags */
+/* baseline: the build's own flags (_kernel_defs.h) */
 #define ISA(name) name##_baseline
-#define RUN_BLOCK 8
-#define LANES 4 /* lanes: one 16-byte register */
-#define STORE_BLOCK(d, v)                                                                    \
-    do {                                                                                     \
-        for (int i_ = 0; i_ < 8; i_++) /* two 16-byte stores of a splat at SSE2 */           \
-            (d)[i_] = (v);                                                                   \
-    } while (0)
-#define STORE_HALF_BLOCK(d, v)                                                               \
-    do {                                                                                     \
-        for (int i_ = 0; i_ < 4; i_++) /* one 16-byte store at SSE2 */                       \
-            (d)[i_] = (v);                                                                   \
-    } while (0)
+#define RUN_BLOCK BASELINE_RUN_BLOCK
+#define LANES BASELINE_LANES
+#define STORE_BLOCK(d, v) BASELINE_STORE_BLOCK(d, v)
+#define STORE_HALF_BLOCK(d, v) BASELINE_STORE_HALF_BLOCK(d, v)
 #include "_kernels.h"
 #undef ISA
 #undef RUN_BLOCK
