@@ -12,7 +12,7 @@ export HYPOTHESIS_PROFILE
 PYTEST_XDIST ?= -n auto --dist loadgroup
 PYTEST_ARGS  ?=
 
-.PHONY: run test test-quick test-ci test-sanitize test-coq test-plants test-hostile test-dist dist docs lint clean bench prove
+.PHONY: run test test-quick test-ci test-sanitize test-coq test-plants test-hostile test-dist dist docs lint clean bench prove prove-c test-plants-c
 
 # Re-install when the packaging or the C sources change. pip's own notices (the
 # editable-install box) go to the log, shown only when the install fails.
@@ -142,6 +142,17 @@ bench: $(STAMP)
 # Re-check every z3 lemma and rewrite the committed records (proofs/README.md).
 prove: $(STAMP)
 	$(PY) -m voxline prove --out proofs/artifacts
+
+# Frama-C/WP on the C kernels (proofs/c/README.md): rewrites proofs/c/records/*.json
+# (apt-get install -y frama-c-base z3; Why3 finds z3 with `why3 config detect`).
+prove-c:
+	test -f $$HOME/.why3.conf || why3 config detect > /dev/null
+	python3 proofs/c/prove.py
+
+# The C mutation test: each planted bug in a copy of the kernels makes WP fail.
+test-plants-c:
+	test -f $$HOME/.why3.conf || why3 config detect > /dev/null
+	python3 proofs/c/plants.py
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -132,7 +132,26 @@ static inline void store_copies(int32_t *d, int32_t v, int count)
     m.s == (b >= a ? 1 : -1) && m.reflected == (b < a ? 1 : 0) &&
     m.stay == 2 * e && m.move == 2 * e - 2 * n && 0 <= y <= e &&
     m.err == 2 * e * j - n * (2 * y + 1) && 2 * e - 2 * n <= m.err <= 2 * e &&
-    m.err < 2 * n && (e == n ==> m.err == n) && (e == 0 ==> m.err == -n);
+    (e == n ==> m.err == n) && (e == 0 ==> m.err == -n);
+
+  // What every kernel is called with (fast/checks.py and the entries of _native.c):
+  // D = 2 or 3 coordinates in int32 per endpoint, n the Chebyshev length, and a
+  // (D, stride) block of rows with stride >= n + 1.
+  predicate line_args{L}(int64_t *p, int64_t *q, integer dim, integer n, integer policy,
+                         int32_t *out, integer stride) =
+    2 <= dim <= 3 && \valid_read(p + (0 .. dim - 1)) && \valid_read(q + (0 .. dim - 1)) &&
+    (\forall integer k; 0 <= k < dim ==>
+       INT32_MIN <= p[k] <= INT32_MAX && INT32_MIN <= q[k] <= INT32_MAX &&
+       \abs(q[k] - p[k]) <= n) &&
+    (\exists integer k; 0 <= k < dim && \abs(q[k] - p[k]) == n) &&
+    0 <= policy < NPOLICIES && n + 1 <= stride <= 0x100000001 &&
+    \valid(out + (0 .. (dim - 1) * stride + n));
+
+  // The spec's line in the block: coordinate k of voxel i at out[k * stride + i].
+  predicate spec_line{L}(int64_t *p, int64_t *q, integer dim, integer n, integer policy,
+                         int32_t *out, integer stride) =
+    \forall integer k, i; 0 <= k < dim && 0 <= i <= n ==>
+      spec_value(out[k * stride + i], p[k], q[k], i, n, policy);
 */
 
 /*

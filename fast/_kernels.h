@@ -173,15 +173,31 @@ static inline void ISA(dda_step)(dda_t *m, int64_t j, int64_t n, int policy)
     m->row[j] = (int32_t)m->v;
 }
 
+/*@ requires line_args(p, q, dim, n, policy, out, stride);
+    assigns out[0 .. (dim - 1) * stride + n];
+    ensures spec_line(p, q, dim, n, policy, out, stride); */
 static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                            int policy, int32_t *out, int64_t stride)
 {
     int drive = 0, k, minor[2], nminor = 0;
+    /*@ loop invariant 0 <= k <= dim && drive == 0;
+        loop invariant \forall integer t; 0 <= t < k ==> \abs(q[t] - p[t]) != n;
+        loop assigns k, drive;
+        loop variant dim - k; */
     for (k = 0; k < dim; k++)
         if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) == n) {
             drive = k;
             break;
         }
+    /*@ assert 0 <= drive < dim && \abs(q[drive] - p[drive]) == n; */
+    /*@ loop invariant 0 <= k <= dim && nminor == (k <= drive ? k : k - 1);
+        loop invariant \forall integer t; 0 <= t < nminor ==>
+          0 <= minor[t] < k && minor[t] != drive;
+        loop invariant nminor == 2 ==> minor[0] < minor[1];
+        loop invariant \forall integer t; 0 <= t < k && t != drive ==>
+          minor[0] == t || (nminor == 2 && minor[1] == t);
+        loop assigns k, nminor, minor[0 .. 1];
+        loop variant dim - k; */
     for (k = 0; k < dim; k++)
         if (k != drive)
             minor[nminor++] = k;
@@ -190,6 +206,15 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
     dda_t a = ISA(dda_init)(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
     xrow[0] = (int32_t)x;
     if (nminor == 1) {
+        /*@ loop invariant 1 <= j <= n + 1 && x == p[drive] + sx * (j - 1);
+            loop invariant dda_ok(a, p[minor[0]], q[minor[0]], n, j);
+            loop invariant a.row == out + minor[0] * stride;
+            loop invariant \forall integer i; 0 <= i < j ==>
+              spec_value(out[drive * stride + i], p[drive], q[drive], i, n, policy);
+            loop invariant \forall integer i; 0 <= i < j ==>
+              spec_value(out[minor[0] * stride + i], p[minor[0]], q[minor[0]], i, n, policy);
+            loop assigns j, x, a, out[0 .. (dim - 1) * stride + n];
+            loop variant n + 1 - j; */
         for (int64_t j = 1; j <= n; j++) {
             x += sx;
             xrow[j] = (int32_t)x;
@@ -198,6 +223,18 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
         return;
     }
     dda_t b = ISA(dda_init)(out + minor[1] * stride, p[minor[1]], q[minor[1]], n);
+    /*@ loop invariant 1 <= j <= n + 1 && x == p[drive] + sx * (j - 1);
+        loop invariant dda_ok(a, p[minor[0]], q[minor[0]], n, j);
+        loop invariant dda_ok(b, p[minor[1]], q[minor[1]], n, j);
+        loop invariant a.row == out + minor[0] * stride && b.row == out + minor[1] * stride;
+        loop invariant \forall integer i; 0 <= i < j ==>
+          spec_value(out[drive * stride + i], p[drive], q[drive], i, n, policy);
+        loop invariant \forall integer i; 0 <= i < j ==>
+          spec_value(out[minor[0] * stride + i], p[minor[0]], q[minor[0]], i, n, policy);
+        loop invariant \forall integer i; 0 <= i < j ==>
+          spec_value(out[minor[1] * stride + i], p[minor[1]], q[minor[1]], i, n, policy);
+        loop assigns j, x, a, b, out[0 .. (dim - 1) * stride + n];
+        loop variant n + 1 - j; */
     for (int64_t j = 1; j <= n; j++) {
         x += sx;
         xrow[j] = (int32_t)x;
@@ -409,11 +446,20 @@ static void ISA(kernel_spans2)(const int64_t *p, const int64_t *q, int dim, int6
 
 /* -------------------------------------------------------------- floor */
 
+/* Not a line (the cost of the output alone): its contract is the writes only. Its
+ * iota on axis 0 runs n steps from p[0]: in int32 only when p[0] +- n is (not checked
+ * by the entries: see proofs/c/README.md). */
+/*@ requires line_args(p, q, dim, n, policy, out, stride);
+    requires INT32_MIN <= p[0] + (q[0] >= p[0] ? n : -n) <= INT32_MAX;
+    assigns out[0 .. (dim - 1) * stride + n]; */
 static void ISA(kernel_floor)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                          int policy, int32_t *out, int64_t stride)
 {
     (void)policy;
     ISA(fill_iota)(out, n, p[0], q[0] >= p[0] ? 1 : -1);
+    /*@ loop invariant 1 <= k <= dim;
+        loop assigns k, out[stride .. (dim - 1) * stride + n];
+        loop variant dim - k; */
     for (int k = 1; k < dim; k++)
         ISA(fill_run)(out + k * stride, 0, n + 1, p[k]);
 }

@@ -1,0 +1,94 @@
+"""The C proofs' mutation test (``make test-plants-c``): planted bugs make WP fail.
+
+Each plant is a textual edit of one kernel source, made in a copy of ``fast/``;
+``proofs/c/prove.py --fast-dir COPY --only FUNCTION`` must then leave a goal
+unproved (exit status 1). A meaning-preserving edit must leave every goal
+proved (exit status 0). The committed sources are never touched.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import NamedTuple
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+class Plant(NamedTuple):
+    name: str
+    file: str  # in fast/
+    old: str
+    new: str
+    function: str  # the function whose goals must catch it
+    breaks: bool  # False: a meaning-preserving edit, every goal still proved
+
+
+PLANTS = (
+    Plant("write one past the row", "_kernels.h",
+          "ISA(fill_run)(out + k * stride, 0, n + 1, p[k]);",
+          "ISA(fill_run)(out + k * stride, 0, n + 2, p[k]);", "kernel_floor", True),
+    Plant("run one short", "_kernels.h",
+          "    for (int64_t j = lo; j < hi; j++)\n        row[j] = (int32_t)value;",
+          "    for (int64_t j = lo + 1; j < hi; j++)\n        row[j] = (int32_t)value;",
+          "fill_run", True),
+    Plant("wrong tie branch (start moves up)", "_kernels.h",
+          "    case START: return 0;\n    case END: return 1;\n    case FLOOR: return reflected;",
+          "    case START: return 1;\n    case END: return 1;\n    case FLOOR: return reflected;",
+          "tie_up_step", True),
+    Plant("kaufman: an axis of n - 1 moves taken as the driving axis", "_kernels.h",
+          "        if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) == n) {",
+          "        if ((q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k]) >= n - 1) {",
+          "kernel_kaufman", True),
+    Plant("kaufman: first error off by one", "_kernels.h",
+          "dda_t m = {row, a, b >= a ? 1 : -1, 2 * e - n, 2 * e, 2 * e - 2 * n, b < a};",
+          "dda_t m = {row, a, b >= a ? 1 : -1, 2 * e - n + 1, 2 * e, 2 * e - 2 * n, b < a};",
+          "dda_init", True),
+    Plant("meaning-preserving: the driving direction as q > p", "_kernels.h",
+          "int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;",
+          "int64_t x = p[drive], sx = q[drive] > p[drive] ? 1 : -1;",
+          "kernel_kaufman", False),
+)
+
+
+def planted(plant: Plant, into: Path) -> Path:
+    """A copy of fast/*.h with the plant's edit; the directory."""
+    for header in (ROOT / "fast").glob("*.h"):
+        shutil.copy(header, into / header.name)
+    target = into / plant.file
+    text = target.read_text()
+    if text.count(plant.old) != 1:
+        raise SystemExit(f"plant {plant.name!r}: its text is not in fast/{plant.file} once")
+    target.write_text(text.replace(plant.old, plant.new))
+    return into
+
+
+def run(plant: Plant) -> bool:
+    """Whether WP's verdict on the planted copy is the expected one."""
+    with tempfile.TemporaryDirectory() as tmp:
+        fast = planted(plant, Path(tmp))
+        out = subprocess.run([sys.executable, str(ROOT / "proofs" / "c" / "prove.py"),
+                              "--fast-dir", str(fast), "--only", plant.function],
+                             capture_output=True, text=True, check=False)
+    caught = out.returncode == 1
+    verdict = "caught" if caught else "every goal proved"
+    print(f"{plant.name} ({plant.function}): {verdict}")
+    if out.returncode not in (0, 1):
+        print(out.stdout + out.stderr)
+        return False
+    return caught == plant.breaks
+
+
+def main(argv: list[str]) -> int:
+    chosen = [p for p in PLANTS if not argv or p.name in argv]
+    bad = [p.name for p in chosen if not run(p)]
+    for name in bad:
+        print(f"UNEXPECTED: {name}", file=sys.stderr)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
