@@ -201,6 +201,11 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
     for (k = 0; k < dim; k++)
         if (k != drive)
             minor[nminor++] = k;
+    /*@ assert nminor == dim - 1 && 0 <= minor[0] < dim && minor[0] != drive; */
+    /*@ assert nminor == 2 ==> 0 <= minor[1] < dim && minor[1] != drive &&
+                               minor[0] != minor[1]; */
+    /*@ assert \forall integer t; 0 <= t < dim ==>
+          t == drive || t == minor[0] || (nminor == 2 && t == minor[1]); */
     int32_t *xrow = out + drive * stride;
     int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;
     dda_t a = ISA(dda_init)(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
@@ -220,6 +225,8 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
             xrow[j] = (int32_t)x;
             ISA(dda_step)(&a, j, n, policy);
         }
+        /*@ assert \forall integer k, i; 0 <= k < dim && 0 <= i <= n ==>
+              spec_value(out[k * stride + i], p[k], q[k], i, n, policy); */
         return;
     }
     dda_t b = ISA(dda_init)(out + minor[1] * stride, p[minor[1]], q[minor[1]], n);
@@ -241,6 +248,8 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
         ISA(dda_step)(&a, j, n, policy);
         ISA(dda_step)(&b, j, n, policy);
     }
+    /*@ assert \forall integer k, i; 0 <= k < dim && 0 <= i <= n ==>
+          spec_value(out[k * stride + i], p[k], q[k], i, n, policy); */
 }
 
 /* -------------------------------------------------------------- spans */

@@ -37,8 +37,11 @@ FUNCTIONS = {
     "tie_up_step": "runtime errors; Kaufman's tie rule as a logic function",
     "dda_init": "runtime errors; the state of invariant (I) at step 0",
     "dda_step": "runtime errors; one step of the state, row[j] written",
-    "kernel_kaufman": "runtime errors; every coordinate is the spec's (every policy)",
     "kernel_floor": "runtime errors; writes the (D, n + 1) block only (not a line)",
+}
+#: Annotated but not yet proved (no record): `--only NAME` runs WP on them.
+PENDING = {
+    "kernel_kaufman": "runtime errors; every coordinate is the spec's (every policy)",
 }
 LEMMAS = ("frame_up", "frame_down", "frame_is_spec_up", "frame_is_spec_down",
           "tie_moves_is_spec")
@@ -58,9 +61,9 @@ shortcut = "cvc5"
 version = "{version}"
 """
 WHY3_CONF = ROOT / "build" / "why3.conf"
-TIMEOUT = 60
+TIMEOUT = 30
 OPTIONS = ("-wp", "-wp-rte", "-warn-signed-downcast", "-wp-prover", PROVERS,
-           "-wp-timeout", str(TIMEOUT), "-wp-par", "1")
+           "-wp-timeout", str(TIMEOUT), "-wp-par", "2")
 GOAL = re.compile(r"^\[wp\] \[(?P<prover>[^\]]+)\] Goal (?P<goal>\S+) : (?P<verdict>\w+)")
 
 
@@ -105,7 +108,7 @@ def owner(goal: str) -> str:
     """The function (or "lemmas") a WP goal name belongs to."""
     if goal.startswith("typed_lemma_"):
         return "lemmas"
-    for name in sorted(FUNCTIONS, key=len, reverse=True):
+    for name in sorted({**FUNCTIONS, **PENDING}, key=len, reverse=True):
         if goal.startswith(f"typed_{name}_baseline_"):
             return name
     return "other"
