@@ -77,6 +77,25 @@ def test_goal_owner_splits_the_wp_names():
     assert prove.owner("typed_fill_iota_baseline_loop_invariant_preserved") == "fill_iota"
 
 
+def test_an_unproved_goal_is_read_as_unproved():
+    # WP prints no ": verdict" for a goal no prover proved; dropping those lines once
+    # made a planted bug look proved (every goal that was read was Valid).
+    log = "\n".join([
+        "[wp] [Failed] Goal typed_fill_run_baseline_assigns",
+        "[wp] [Timeout] Goal typed_fill_run_baseline_ensures (Qed:3ms)",
+        "  Z3 4.8.12: Failed Unknown error",
+        "[wp] [Z3 4.8.12] Goal typed_fill_run_baseline_loop_variant : Valid (40ms)",
+        "[wp] [Qed] Goal typed_fill_run_baseline_assigns_exit : Valid",
+    ])
+    assert [(g["goal"].split("baseline_")[1], g["verdict"], g["prover"])
+            for g in prove.goals_of(log)] == [
+        ("assigns", "Failed", "-"),
+        ("assigns_exit", "Valid", "Qed"),
+        ("ensures", "Timeout", "-"),
+        ("loop_variant", "Valid", "Z3"),
+    ]
+
+
 def _tools() -> bool:
     return all(shutil.which(t) for t in ("frama-c", "why3", "z3", "cvc5"))
 

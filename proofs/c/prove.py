@@ -64,7 +64,9 @@ WHY3_CONF = ROOT / "build" / "why3.conf"
 TIMEOUT = 30
 OPTIONS = ("-wp", "-wp-rte", "-warn-signed-downcast", "-wp-prover", PROVERS,
            "-wp-timeout", str(TIMEOUT), "-wp-par", "2")
-GOAL = re.compile(r"^\[wp\] \[(?P<prover>[^\]]+)\] Goal (?P<goal>\S+) : (?P<verdict>\w+)")
+#: A WP goal line: "[wp] [Z3 4.8.12] Goal NAME : Valid (...)" when a prover (or Qed)
+#: proved it, "[wp] [Failed] Goal NAME" (also Timeout, Unknown, ...) when none did.
+GOAL = re.compile(r"^\[wp\] \[(?P<prover>[^\]]+)\] Goal (?P<goal>\S+)(?: : (?P<verdict>\w+))?")
 
 
 def version(command: list[str]) -> str:
@@ -95,13 +97,20 @@ def frama_c(fast_dir: Path, selection: list[str]) -> tuple[list[dict[str, str]],
     out = subprocess.run(command, capture_output=True, text=True, check=False, cwd=HERE,
                          env=env)
     elapsed = time.monotonic() - start
+    return goals_of(out.stdout), elapsed, out.stdout + out.stderr
+
+
+def goals_of(log: str) -> list[dict[str, str]]:
+    """Every goal of a WP log, sorted by name: its verdict and the prover that gave it."""
     goals = []
-    for line in out.stdout.splitlines():
+    for line in log.splitlines():
         match = GOAL.match(line)
         if match:
             prover = match["prover"].split()[0]
-            goals.append({"goal": match["goal"], "prover": prover, "verdict": match["verdict"]})
-    return sorted(goals, key=lambda g: g["goal"]), elapsed, out.stdout + out.stderr
+            verdict = match["verdict"] or prover  # no verdict: the bracket holds it
+            goals.append({"goal": match["goal"], "prover": prover if match["verdict"] else "-",
+                          "verdict": verdict})
+    return sorted(goals, key=lambda g: g["goal"])
 
 
 def owner(goal: str) -> str:
