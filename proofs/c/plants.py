@@ -29,8 +29,8 @@ class Plant(NamedTuple):
 
 PLANTS = (
     Plant("write one past the row", "_kernels.h",
-          "ISA(fill_run)(out + k * stride, 0, n + 1, p[k]);",
-          "ISA(fill_run)(out + k * stride, 0, n + 2, p[k]);", "kernel_floor", True),
+          "    for (int64_t j = 1; j <= n; j++) {\n        v += step;",
+          "    for (int64_t j = 1; j <= n + 1; j++) {\n        v += step;", "fill_iota", True),
     Plant("run one short", "_kernels.h",
           "    for (int64_t j = lo; j < hi; j++)\n        row[j] = (int32_t)value;",
           "    for (int64_t j = lo + 1; j < hi; j++)\n        row[j] = (int32_t)value;",

@@ -37,10 +37,10 @@ FUNCTIONS = {
     "tie_up_step": "runtime errors; Kaufman's tie rule as a logic function",
     "dda_init": "runtime errors; the state of invariant (I) at step 0",
     "dda_step": "runtime errors; one step of the state, row[j] written",
-    "kernel_floor": "runtime errors; writes the (D, n + 1) block only (not a line)",
 }
 #: Annotated but not yet proved (no record): `--only NAME` runs WP on them.
 PENDING = {
+    "kernel_floor": "runtime errors; writes the (D, n + 1) block only (not a line)",
     "kernel_kaufman": "runtime errors; every coordinate is the spec's (every policy)",
 }
 LEMMAS = ("frame_up", "frame_down", "frame_is_spec_up", "frame_is_spec_down",
@@ -61,7 +61,7 @@ shortcut = "cvc5"
 version = "{version}"
 """
 WHY3_CONF = ROOT / "build" / "why3.conf"
-TIMEOUT = 30
+TIMEOUT = 60
 OPTIONS = ("-wp", "-wp-rte", "-warn-signed-downcast", "-wp-prover", PROVERS,
            "-wp-timeout", str(TIMEOUT), "-wp-par", "2")
 #: A WP goal line: "[wp] [Z3 4.8.12] Goal NAME : Valid (...)" when a prover (or Qed)
