@@ -115,7 +115,7 @@ def test_make_prove_c_rewrites_the_records_but_their_times():
 
 @pytest.mark.skipif(os.environ.get("VOXLINE_PLANTS_C") != "1" or not _tools(),
                     reason="VOXLINE_PLANTS_C=1 and Frama-C run the C mutation test")
-def test_every_c_plant_is_caught_and_the_neutral_edit_is_not():
+def test_every_c_plant_is_caught():
     out = subprocess.run([sys.executable, str(ROOT / "proofs" / "c" / "plants.py")],
                          capture_output=True, text=True, check=False)
     assert out.returncode == 0, out.stdout + out.stderr

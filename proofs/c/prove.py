@@ -34,12 +34,12 @@ SOURCES = ("fast/_kernels.h", "fast/_kernel_defs.h", "proofs/c/kernels.c")
 FUNCTIONS = {
     "fill_run": "runtime errors; row[lo..hi) = value, nothing else written",
     "fill_iota": "runtime errors; row[t] = a + s*t for t in 0..n",
-    "tie_up_step": "runtime errors; Kaufman's tie rule as a logic function",
     "dda_init": "runtime errors; the state of invariant (I) at step 0",
     "dda_step": "runtime errors; one step of the state, row[j] written",
 }
 #: Annotated but not yet proved (no record): `--only NAME` runs WP on them.
 PENDING = {
+    "tie_up_step": "runtime errors; Kaufman's tie rule as a logic function",
     "kernel_floor": "runtime errors; writes the (D, n + 1) block only (not a line)",
     "kernel_kaufman": "runtime errors; every coordinate is the spec's (every policy)",
 }
