@@ -28,9 +28,9 @@ DTYPES = ("bool", "int8", "int16", "int32", "int64", "uint8", "uint16", "uint32"
           "float16", "float32", "float64")
 
 
-@pytest.fixture(params=("pure", "native"), scope="module")
-def path(request):
-    """The C kernel, or the exact Python path (``_KERNEL`` switched off)."""
+def switch_paths(request):
+    """The C kernel, or the exact Python path (``_KERNEL`` switched off): the body of the
+    ``path`` fixtures of the volume tests."""
     if request.param == "native" and fast_volume._KERNEL is None:
         if REQUIRE_NATIVE:
             pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._volume is not built")
@@ -39,6 +39,12 @@ def path(request):
         if request.param == "pure":
             patch.setattr(fast_volume, "_KERNEL", None)
         yield request.param
+
+
+@pytest.fixture(params=("pure", "native"), scope="module")
+def path(request):
+    """The C kernel, or the exact Python path (``_KERNEL`` switched off)."""
+    yield from switch_paths(request)
 
 
 def layout(array: np.ndarray, how: str) -> np.ndarray:
@@ -209,20 +215,27 @@ def test_results_do_not_depend_on_the_thread_count(path):
         assert sums.tobytes() == runs[0][1].tobytes()
 
 
+#: The kernel, taken at import (the ``path`` fixture switches ``_KERNEL`` off for a
+#: module's worth of tests; under pytest-xdist other tests may run meanwhile).
+NATIVE = fast_volume._KERNEL
+
+
 def test_native_first_hit_stops_at_the_block_of_its_hit():
-    if fast_volume._KERNEL is None:
+    if NATIVE is None:
+        if REQUIRE_NATIVE:
+            pytest.fail("VOXLINE_REQUIRE_NATIVE=1 but voxline.fast._volume is not built")
         pytest.skip("voxline.fast._volume is not built here")
     vol = np.zeros((1, 1, 1_000_000), np.uint8)
     vol[0, 0, 100] = 1
     starts, ends = [[0, 0, -5]], [[0, 0, 2_000_000]]
     index, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", "line", None,
-                                              False, False, 1, fast_volume._KERNEL)
+                                              False, False, 1, NATIVE)
     assert index.tolist() == [105]
     # the kept steps from the face up to the hit's block (blocks of 4, 8, ... 64 steps)
     assert 101 <= walked <= 101 + 64
     vol[0, 0, 100] = 0
     _, _, walked = fast_volume.first_hits(vol, starts, ends, "symmetric", "line", None,
-                                          False, False, 1, fast_volume._KERNEL)
+                                          False, False, 1, NATIVE)
     assert walked == 1_000_000  # no hit: every kept step, none of the outside ones
 
 
@@ -284,12 +297,13 @@ def test_int32_rays_and_the_voxel_dtype(path):
 
 
 @pytest.mark.parametrize(("call", "error", "words"), [
-    (lambda: voxline.first_hit(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="walk"),
-     ValueError, "family must be one of 'line'"),
-    (lambda: voxline.project(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="supercover"),
-     ValueError, "'walk' and 'supercover' is not built yet"),
-    (lambda: voxline.values_along(np.ones((2, 2)), (0, 0), (1, 1), family="walk"),
-     ValueError, "family must be one of 'line'"),
+    (lambda: voxline.first_hit(np.ones((2, 2)), [[0, 0]], [[1, 1]], family="walks"),
+     ValueError, "family must be one of 'line', 'walk', 'supercover', got str 'walks'"),
+    (lambda: voxline.project(np.ones((2, 2)), [[0, 0]], [[1, 1]], family=None),
+     ValueError, "family must be one of 'line', 'walk', 'supercover'"),
+    (lambda: voxline.values_along(np.ones((2, 2)), (0, 0), (1, 1), family="walk",
+                                  corners="zz"),
+     ValueError, "corners must be one of"),
     (lambda: voxline.project(np.ones((2, 2), complex), [[0, 0]], [[1, 1]]),
      TypeError, "volume must have a real numeric dtype"),
     (lambda: voxline.project(np.ones((2, 2)), [[0, 0, 0]], [[1, 1, 1]]),
