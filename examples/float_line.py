@@ -1,10 +1,15 @@
-"""A nearest-voxel line in floating point: right for small coordinates, wrong past 2**53.
+"""A nearest-voxel line in floating point: right for small coordinates, wrong from 2**52.
 
 This is how a line is often written in a hurry: ``round(a + i * (b - a) / n)``
 per coordinate. Python's ``round`` sends ties to the even integer, so for small
 coordinates this matches the spec's ``even`` policy exactly. But ``a + ...`` is
-a float, and a double holds every integer only up to 2**53: beyond that the
-voxels drift off the segment (``voxline check`` finds where).
+a float: from 2**52 on a double has no fractional bit, so ``x.5`` is rounded
+away before ``round`` sees it, and past 2**53 not even every integer is a
+double: the voxels drift off the segment (``voxline check`` finds where; its
+vectors in every magnitude band break it at |coord| = 5686018525868121).
+Coordinates beyond a double's range (about 2**1024) cannot be computed at all:
+the function raises ``OverflowError`` and the script answers ``overflow`` (it
+declines the request, as the line protocol allows).
 """
 
 
@@ -24,7 +29,11 @@ def serve() -> None:
     for request in sys.stdin:
         values = [int(t) for t in request.split()]
         half = len(values) // 2
-        voxels = line(values[:half], values[half:])
+        try:
+            voxels = line(values[:half], values[half:])
+        except OverflowError:  # a coordinate beyond a double's range
+            print("overflow", flush=True)
+            continue
         print(" ".join(str(c) for v in voxels for c in v), flush=True)
 
 

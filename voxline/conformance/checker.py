@@ -33,11 +33,14 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from voxline.conformance import coverage, geometry, policies
+import numpy as np
+
+from voxline.conformance import coverage, geometry, oracle, policies, truth
 from voxline.conformance import ties as tie_search
 from voxline.conformance.domain import DEFAULT, Domain
 from voxline.conformance.protocol import ANY_DIGITS, DECLINED
 from voxline.conformance.targets import Answer, Target, TargetError, TargetUnavailable
+from voxline.spec import TIES
 
 Point = tuple[int, ...]
 Line = list[Point]
@@ -103,6 +106,9 @@ class Options:
     budget: float = 30.0
     #: how far the tie search goes
     tie_sizes: tie_search.Sizes = tie_search.DEFAULT_SIZES
+    #: judge int32 requests in batches with voxline's C kernel (:mod:`.truth`); False:
+    #: every answer by the exact oracle, one at a time (the same verdict, slower)
+    batch_truth: bool = True
 
 
 def magnitude(p: Point, q: Point) -> int:
@@ -172,6 +178,13 @@ class Nondeterminism:
     q: Point
     first: Any
     second: Any
+
+
+@dataclass(frozen=True)
+class Same:
+    """A stored answer that was the spec's line under ``ties`` (rebuilt when read)."""
+
+    ties: str
 
 
 @dataclass(frozen=True)
@@ -338,7 +351,9 @@ class Check:
         self.max_length = self.domain.clip(options.max_length)
         self.result.coverage = coverage.Coverage(options.dim, coverage.top_band(self.domain),
                                                  self.max_length)
-        self._answers: dict[tuple[Point, Point, str | None], Answer | str] = {}
+        self._answers: dict[tuple[Point, Point, str | None], Answer | Same | str] = {}
+        self._batch_truth = options.batch_truth and not target.policy_aware and (
+            truth.available())
         self._outcomes: dict[tuple[Point, Point], dict[str, bool | None]] = {}
         #: the size of each policy's smallest counterexample so far
         self._best: dict[str, tuple[Any, ...]] = {}
@@ -380,13 +395,15 @@ class Check:
         self.result.largest_answered = max(self.result.largest_answered, magnitude(p, q))
         return answer
 
-    def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str) -> list[Answer | str]:
-        """The target's answers to ``requests`` under ``ties``, failures judged.
+    def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
+               arrays: bool = False) -> list[Answer | np.ndarray | str]:
+        """The target's answers to ``requests`` under ``ties``, failures judged
+        (``arrays``: see :meth:`.Target.line`).
 
         After a failure the time lost is counted against the budget before
         the next request; past it, the rest are not asked (and not counted).
         """
-        judged: list[Answer | str] = []
+        judged: list[Answer | np.ndarray | str] = []
         while len(judged) < len(requests):
             if stop_requested():
                 raise Stopped(stop_requested())
@@ -395,7 +412,7 @@ class Check:
             rest = requests[len(judged):]
             start, failed = time.monotonic(), self.result.failed
             try:
-                raw = self.target.lines(rest, ties)
+                raw = self.target.lines(rest, ties, arrays=arrays)
             except TargetUnavailable as exc:
                 if not self.result.answered:
                     self.result.unavailable = str(exc)
@@ -441,6 +458,13 @@ class Check:
         if isinstance(got, list):
             self._inspect(key[0], key[1], key[2], got, expected)
 
+    def _stored(self, key: tuple[Point, Point, str | None]) -> Line | None:
+        """The stored answer line of ``key`` (rebuilt by the oracle if :class:`Same`)."""
+        got = self._answers.get(key)
+        if isinstance(got, Same):
+            return oracle.lines_of(key[0], key[1], (got.ties,))[got.ties]
+        return got if isinstance(got, list) else None
+
     def _inspect(self, p: Point, q: Point, ties: str | None, got: Line,
                  expected: dict[str, Line]) -> None:
         """Record whether ``got`` is nearest and, for the properties, what it shows.
@@ -462,13 +486,22 @@ class Check:
             r.nearest.see(None, at)
         else:
             r.nearest.see(geometry.far_from_segment(p, q, got), at)
+        self._properties(p, q, ties, got)
+
+    def _properties(self, p: Point, q: Point, ties: str | None, got: Line) -> None:
+        """Measure the properties on ``got`` (not in the tie search: it is too large)."""
+        r = self.result
         if (ties is not None and ties != r.scope[0]) or self._mode == "ties":
-            return  # (the tie search is too large to measure the properties on)
+            return
+
+        def at(index: int, line: Line = got) -> Violation:
+            return Violation(p, q, index, line, ties)
+
         r.properties["endpoints included"].see(geometry.missing_endpoint(p, q, got), at)
         r.properties["26-connected"].see(geometry.not_26_connected(got), at)
         r.properties["centrally symmetric"].see(geometry.not_centrally_symmetric(p, q, got), at)
-        back = self._answers.get((q, p, ties))
-        if isinstance(back, list) and p != q:
+        back = self._stored((q, p, ties))
+        if back is not None and p != q:
             r.properties["reversal-invariant"].see(geometry.not_reversal_of(got, back), at)
 
     # -- judging segments --------------------------------------------------------------
@@ -494,20 +527,22 @@ class Check:
                       given: dict[tuple[Point, Point], dict[str, Line]] | None = None) -> None:
         """:meth:`evaluate` every segment, asking the target in batches."""
         self._mode = mode
-        batch: list[tuple[Point, Point]] = []
+        batch: dict[tuple[Point, Point], None] = {}
         for segment in segments:
             if self._stopped:
                 return
-            if self._wanted(*segment) and segment not in batch:
-                batch.append(segment)
+            if segment not in batch and self._wanted(*segment):
+                batch[segment] = None
             if len(batch) >= BATCH:
-                self._evaluate_batch(batch, mode, given)
-                batch = []
+                self._evaluate_batch(list(batch), mode, given)
+                batch = {}
         if batch:
-            self._evaluate_batch(batch, mode, given)
+            self._evaluate_batch(list(batch), mode, given)
 
     def _evaluate_batch(self, batch: list[tuple[Point, Point]], mode: str,
                         given: dict[tuple[Point, Point], dict[str, Line]] | None) -> None:
+        if self._batch_truth and given is None:
+            batch = self._evaluate_matching(batch, mode)
         names = (None,) if not self.target.policy_aware else self.result.scope
         wants = {s: self._expected(*s, given) for s in batch}
         for ties_ in names:
@@ -520,6 +555,64 @@ class Check:
         for p, q in batch:
             self._judge_segment(p, q, mode, wants[(p, q)])
         self._progress(mode)
+
+    def _evaluate_matching(self, batch: list[tuple[Point, Point]], mode: str
+                           ) -> list[tuple[Point, Point]]:
+        """Ask the int32 requests of ``batch`` and judge at once (:mod:`.truth`) every
+        answer that is the spec's line under some policy; return the other requests,
+        their answers stored, for the exact path (the oracle, one at a time)."""
+        todo = [s for s in batch if (*s, None) not in self._answers and truth.eligible(*s)]
+        if not todo:
+            return batch
+        got = self._fetch(todo, self.result.scope[0], arrays=True)
+        arrays = [(s, a) for s, a in zip(todo, got, strict=True) if isinstance(a, np.ndarray)]
+        asked = [s for s, _ in arrays]
+        found = truth.matches(asked, [a for _, a in arrays])
+        rows = dict(zip(asked, zip(found.tolist(), truth.tied(asked), strict=True),
+                        strict=True)) if asked else {}
+        done: set[tuple[Point, Point]] = set()
+        for (p, q), a in zip(todo, got, strict=True):  # stored in request order
+            row, tie = rows.get((p, q), ((), False))
+            if isinstance(a, np.ndarray) and any(row):
+                self._judge_matching(p, q, a, dict(zip(TIES, row, strict=True)), mode, tie)
+                done.add((p, q))
+                continue
+            line = [tuple(v) for v in a.tolist()] if isinstance(a, np.ndarray) else a
+            self._store((p, q, None), line, policies.expected(p, q, self.result.scope))
+        return [s for s in batch if s not in done]
+
+    def _judge_matching(self, p: Point, q: Point, got: np.ndarray, same: dict[str, bool],
+                        mode: str, tie: bool) -> None:
+        """Record an answer equal to the spec's line under some policy (``same[t]``: under
+        policy ``t``; ``tie``: the line has a tie step), as :meth:`_inspect` and
+        :meth:`_judge_segment` would."""
+        r = self.result
+        self._answers[(p, q, None)] = Same(next(t for t in TIES if same[t]))
+        r.received += 1
+        r.nearest.see(None, lambda index: None)  # a policy's line is nearest by definition
+        line: Line | None = None
+        if mode != "ties":
+            line = [tuple(v) for v in got.tolist()]
+            self._properties(p, q, None, line)
+        outcome = {name: same[base] for name, base in zip(
+            r.scope, policies.bases(p, q, r.scope), strict=True)}
+        r.compared.update(outcome.keys())
+        differing = [name for name, matches in outcome.items() if not matches]
+        r.differing.update(differing)
+        size = _size(p, q) if differing else None
+        for name in differing:
+            if name not in self._best or size < self._best[name]:
+                line = line or [tuple(v) for v in got.tolist()]
+                want = policies.expected(p, q, (name,))[name]
+                if want == line:
+                    raise RuntimeError(f"voxline.lines and the spec disagree on {p} -> {q} "
+                                       f"under {name}: the checker cannot judge here")
+                self._best[name] = size
+                index = geometry.first_difference(want, line)
+                r.mismatches[name] = Mismatch(name, p, q, want, line, index or 0)
+        self._outcomes[(p, q)] = outcome
+        r.cases[mode] += 1
+        self._count(p, q, outcome, tie)
 
     def _expected(self, p: Point, q: Point,
                   given: dict[tuple[Point, Point], dict[str, Line]] | None) -> dict[str, Line]:
@@ -560,15 +653,18 @@ class Check:
         self._count(p, q, outcome)
         return outcome
 
-    def _count(self, p: Point, q: Point, outcome: dict[str, bool | None]) -> None:
-        """Count the request in its coverage cell (:mod:`.coverage`)."""
+    def _count(self, p: Point, q: Point, outcome: dict[str, bool | None],
+               tie: bool | None = None) -> None:
+        """Count the request in its coverage cell (:mod:`.coverage`); ``tie``: whether the
+        line has a tie step, if known."""
         answered = any(v is not None for v in outcome.values())
         if self.options.ties == "auto":
             failed = not any(outcome.values())
         else:
             failed = outcome.get(self.options.ties) is not True
-        n = geometry.steps(p, q)
-        tie = any(tie_search.has_tie(abs(b - a), n) for a, b in zip(p, q, strict=True))
+        if tie is None:
+            n = geometry.steps(p, q)
+            tie = any(tie_search.has_tie(abs(b - a), n) for a, b in zip(p, q, strict=True))
         assert self.result.coverage is not None
         self.result.coverage.count(p, q, answered=answered, tie=tie, failed=failed)
 
@@ -699,7 +795,7 @@ class Check:
         counterexample: a changed answer makes the target nondeterministic (no verdict
         of conformance), reported with the request and both answers."""
         r = self.result
-        answered = [key for key, got in self._answers.items() if isinstance(got, list)]
+        answered = [key for key, got in self._answers.items() if isinstance(got, list | Same)]
         step = max(1, len(answered) // RECHECKED)
         chosen = dict.fromkeys(answered[::step][:RECHECKED])
         wrong = {(m.p, m.q) for m in r.mismatches.values() if m is not None}
@@ -710,7 +806,7 @@ class Check:
             again = self._fetch([k[:2] for k in group], ties_ or r.scope[0])
             for key, got in zip(group, again, strict=True):
                 r.rechecked += 1
-                first = self._answers[key]
+                first = self._stored(key) or self._answers[key]
                 if isinstance(got, list) and got != first and r.nondeterministic is None:
                     r.nondeterministic = Nondeterminism(key[0], key[1], first, got)
 

@@ -14,6 +14,8 @@ lower end of the driving axis)``; ``--ties`` also accepts the short forms
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from voxline.conformance import oracle
 from voxline.spec import TIES
 
@@ -64,20 +66,31 @@ def _flipped(p: Point, q: Point, orientation: str) -> bool:
 MIRROR = {"start": "end", "end": "start"}
 
 
-def expected(p: Point, q: Point, names: tuple[str, ...]) -> dict[str, Line]:
-    """``{name: the line a target of policy name returns from p to q}``.
+def bases(p: Point, q: Point, names: tuple[str, ...]) -> tuple[str, ...]:
+    """For each name, the spec policy whose line ``line(p, q, policy)`` a target of that
+    name returns from ``p`` to ``q`` (a variant drawn from ``q`` returns
+    ``reversed(line(q, p, t))``, which is ``line(p, q, MIRROR.get(t, t))``)."""
+    return _bases(names, _flipped(p, q, "smaller"), _flipped(p, q, "driving"))
 
-    ``p`` and ``q`` are tuples of ``int`` of one dimension (the checker's own
-    requests). A variant drawn from ``q`` returns ``reversed(line(q, p, t))``,
-    which is ``line(p, q, MIRROR.get(t, t))``.
-    """
-    forward = oracle.lines_of(p, q, TIES)
-    flipped = {o: _flipped(p, q, o) for o in ORIENTATIONS}
-    lines: dict[str, Line] = {}
+
+@lru_cache(maxsize=256)
+def _bases(names: tuple[str, ...], smaller: bool, driving: bool) -> tuple[str, ...]:
+    flipped = {"smaller": smaller, "driving": driving}
+    found = []
     for name in names:
         if name not in VARIANTS:
-            lines[name] = forward[name]
+            found.append(name)
             continue
         policy, orientation = VARIANTS[name]
-        lines[name] = forward[MIRROR.get(policy, policy) if flipped[orientation] else policy]
-    return lines
+        found.append(MIRROR.get(policy, policy) if flipped[orientation] else policy)
+    return tuple(found)
+
+
+def expected(p: Point, q: Point, names: tuple[str, ...]) -> dict[str, Line]:
+    """``{name: the line a target of policy name returns from p to q}`` (see :func:`bases`).
+
+    ``p`` and ``q`` are tuples of ``int`` of one dimension (the checker's own
+    requests).
+    """
+    forward = oracle.lines_of(p, q, TIES)
+    return {name: forward[base] for name, base in zip(names, bases(p, q, names), strict=True)}

@@ -13,11 +13,14 @@ with the request that caused it, never the checker's own crash.
 from __future__ import annotations
 
 import operator
+import re
 import shlex
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from voxline.conformance.escape import one_line
 from voxline.conformance.process import Child, ChildError
@@ -29,12 +32,18 @@ from voxline.conformance.protocol import (
     parse_answer,
     request_line,
 )
+from voxline.conformance.truth import voxel_array
 from voxline.spec import TIES
 from voxline.spec.inputs import SHOWN, shown
 
 Point = tuple[int, ...]
 Answer = list[Point] | Declined
+Array = np.ndarray
 KINDS = "python:MODULE:FUNCTION, cmd:'PROGRAM ARGS', lib:PATH.so:SYMBOL"
+
+
+#: an answer of integers of at most 18 digits (int64 holds them) and nothing else
+_SMALL = re.compile(rb"[ \t\r]*(?:-?[0-9]{1,18}(?:[ \t\r]+|\Z))+")
 
 
 class TargetError(Exception):
@@ -66,18 +75,24 @@ class Target:
     #: True when requests outside int64 are never sent (declined for it)
     int64_only: bool = False
 
-    def line(self, p: Point, q: Point, ties: str) -> Answer:
-        """The target's line from ``p`` to ``q`` (``ties`` only for policy-aware targets)."""
+    def line(self, p: Point, q: Point, ties: str, *, arrays: bool = False) -> Answer | Array:
+        """The target's line from ``p`` to ``q`` (``ties`` only for policy-aware targets).
+
+        With ``arrays``, an answer that is plainly integers of the request's
+        dimension may come back as an ``(m, D)`` int64 NumPy array instead
+        (:func:`.truth.voxel_array`); anything else comes back as without it.
+        """
         raise NotImplementedError
 
-    def lines(self, requests: Sequence[tuple[Point, Point]],
-              ties: str) -> list[Answer | TargetError]:
+    def lines(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
+              arrays: bool = False) -> list[Answer | Array | TargetError]:
         """The answers to the first requests, in order (at least one; a target may stop
-        early after a failure); a failed one is its :class:`TargetError`."""
-        answers: list[Answer | TargetError] = []
+        early after a failure); a failed one is its :class:`TargetError`. ``arrays``:
+        see :meth:`line`."""
+        answers: list[Answer | Array | TargetError] = []
         for p, q in requests:
             try:
-                answers.append(self.line(p, q, ties))
+                answers.append(self.line(p, q, ties, arrays=arrays))
             except TargetError as exc:
                 answers.append(exc)
         return answers
@@ -98,10 +113,13 @@ class FunctionTarget(Target):
         #: True when ``func`` already returns a list of tuples of ``int``
         self._normalized = normalized
 
-    def line(self, p: Point, q: Point, ties: str) -> Answer:
+    def line(self, p: Point, q: Point, ties: str, *, arrays: bool = False) -> Answer | Array:
         try:
             result = self._func(p, q, ties) if self.policy_aware else self._func(p, q)
-            return result if self._normalized else as_voxels(result)  # type: ignore[no-any-return]
+            if self._normalized:
+                return result  # type: ignore[no-any-return]
+            fast = voxel_array(result, len(p)) if arrays else None
+            return fast if fast is not None else as_voxels(result)
         except TargetError as exc:
             raise TargetError(str(exc), answered=True) from None
         except OverflowError:
@@ -139,13 +157,18 @@ def as_voxels(result: Any, limit: int | None = None) -> list[Point]:
 class ChildTarget(Target):
     """A program speaking the line protocol, restarted after each failure.
 
-    :meth:`lines` sends up to :data:`WINDOW` requests before reading their
-    answers (the program answers them in order), so the program computes while
-    the checker judges; a failure is blamed on the first unanswered request.
+    :meth:`lines` sends up to :data:`WINDOW` requests (at most
+    :data:`WINDOW_BYTES` bytes of them) before reading their answers (the
+    program answers them in order, one line each), so the program computes
+    while the checker judges; a failure is blamed on the first unanswered
+    request.
     """
 
-    #: requests in flight at once (their bytes stay far below a pipe's buffer)
-    WINDOW = 32
+    #: requests in flight at once
+    WINDOW = 256
+    #: their bytes: below a pipe's buffer (64 KiB on Linux), so sending a window never
+    #: waits for the program, which may be blocked writing answers nobody reads yet
+    WINDOW_BYTES = 32768
 
     def __init__(self, argv: Sequence[str], label: str, dim: int, timeout: float, *,
                  handshake: bool = False) -> None:
@@ -187,22 +210,45 @@ class ChildTarget(Target):
         except ProtocolError as exc:
             raise TargetError(str(exc), answered=True) from None
 
-    def line(self, p: Point, q: Point, ties: str) -> Answer:
+    def _array(self, raw: bytes) -> Array | None:
+        """A well-formed answer of small integers as an ``(m, D)`` int64 array, else None."""
+        if not raw or not _SMALL.fullmatch(raw):
+            return None
+        values = np.fromstring(raw, dtype=np.int64, sep=" ")
+        if not values.size or values.size % self._dim:
+            return None
+        return values.reshape(-1, self._dim)
+
+    def line(self, p: Point, q: Point, ties: str, *, arrays: bool = False) -> Answer | Array:
         try:
             raw = self._started().exchange(request_line(p, q), self._timeout, self._limit(p, q))
         except ChildError as exc:
             self._child = None
             raise TargetError(str(exc)) from None
-        return self._parse(raw)
+        fast = self._array(raw) if arrays else None
+        return fast if fast is not None else self._parse(raw)
 
-    def lines(self, requests: Sequence[tuple[Point, Point]],
-              ties: str) -> list[Answer | TargetError]:
-        answers: list[Answer | TargetError] = []
+    def _window(self, requests: Sequence[tuple[Point, Point]]) -> list[bytes]:
+        """The request lines of the next window (at least one)."""
+        out: list[bytes] = []
+        size = 0
+        for p, q in requests[: self.WINDOW]:
+            line = request_line(p, q)
+            size += len(line)
+            if out and size > self.WINDOW_BYTES:
+                break
+            out.append(line)
+        return out
+
+    def lines(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
+              arrays: bool = False) -> list[Answer | Array | TargetError]:
+        answers: list[Answer | Array | TargetError] = []
         while len(answers) < len(requests):
-            window = requests[len(answers): len(answers) + self.WINDOW]
+            sent = self._window(requests[len(answers):])
+            window = requests[len(answers): len(answers) + len(sent)]
             try:
                 child = self._started()
-                child.send_all([request_line(p, q) for p, q in window], self._timeout)
+                child.send_all(sent, self._timeout)
             except ChildError as exc:
                 self._child = None
                 answers.append(TargetError(str(exc)))
@@ -214,6 +260,10 @@ class ChildTarget(Target):
                     self._child = None
                     answers.append(TargetError(str(exc)))
                     return answers  # the caller decides whether to go on (its budget)
+                fast = self._array(raw) if arrays else None
+                if fast is not None:
+                    answers.append(fast)
+                    continue
                 try:
                     answers.append(self._parse(raw))
                 except TargetError as exc:

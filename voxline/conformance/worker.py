@@ -103,15 +103,17 @@ def lib_answerer(path: str, symbol: str, dim: int = 3) -> Answer:
     func.argtypes = [int64_p, int64_p, int64_p, ctypes.c_int64]
     func.restype = ctypes.c_int64
 
+    word = ctypes.sizeof(ctypes.c_int64)
+    guard = b"\x5a" * (word * dim * SLACK)  # SLACK voxels of SENTINEL, byte by byte
+
     def call(p: Point, q: Point, capacity: int) -> tuple[int, list[int]]:
         out = (ctypes.c_int64 * (dim * (capacity + SLACK)))()
-        sentinel = ctypes.c_int64(SENTINEL).value
-        for k in range(dim * capacity, len(out)):
-            out[k] = sentinel
+        end = ctypes.addressof(out) + word * dim * capacity
+        ctypes.memmove(end, guard, len(guard))
         count = func((ctypes.c_int64 * dim)(*p), (ctypes.c_int64 * dim)(*q), out, capacity)
-        if any(out[k] != sentinel for k in range(dim * capacity, len(out))):
+        if ctypes.string_at(end, len(guard)) != guard:
             raise TargetFault(f"wrote past the capacity of {capacity} voxels it was given")
-        return count, list(out[: dim * min(max(count, 0), capacity)])
+        return count, out[: dim * min(max(count, 0), capacity)]
 
     def answer(p: Point, q: Point) -> bytes:
         if len(p) != dim:
@@ -124,7 +126,7 @@ def lib_answerer(path: str, symbol: str, dim: int = 3) -> Answer:
             return b"overflow\n"
         if count > capacity:
             count, values = call(p, q, min(count, capacity + SLACK))
-        return answer_line([tuple(values[i : i + dim]) for i in range(0, len(values), dim)])
+        return (" ".join(map(str, values)) + "\n").encode("ascii")
 
     return answer
 
