@@ -1,8 +1,9 @@
 """``voxline check`` on the examples: one target of each kind, with the verdict each deserves.
 
 The C examples are compiled once per session with the system compiler. A whole
-default run is the costly part, so each target's default run is done once per
-module (a fixture) and shared by the tests that read it.
+default run is the costly part, so each target's default run is done once (a
+fixture) and shared by the tests that read it; those tests are one xdist group,
+so ``make test``'s workers do not each repeat the run.
 """
 
 from __future__ import annotations
@@ -51,20 +52,24 @@ def check(argv, tmp_path, capsys=None):
     return status, out.getvalue(), json.loads(report.read_text())
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def bresenham_default(built, tmp_path_factory):
     """One default run of the C Bresenham (``--examples 40``), shared."""
     return check([f"cmd:{built['bresenham3d']}", "--examples", "40"],
                  tmp_path_factory.mktemp("bresenham"))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def libnearest_default(built, tmp_path_factory):
     """One default run of the C library (``--examples 40 --cube 1``), shared."""
     return check([f"lib:{built['libnearest.so']}:voxline_line", "--examples", "40",
                   "--cube", "1"], tmp_path_factory.mktemp("libnearest"))
 
 
+SHARED_BRESENHAM = pytest.mark.xdist_group("check-bresenham-default")
+
+
+@SHARED_BRESENHAM
 def test_classic_bresenham_is_found_to_follow_the_start_policy(bresenham_default):
     status, text, report = bresenham_default
     assert status == 0 and report["verdict"] == "conforms"
@@ -76,6 +81,7 @@ def test_classic_bresenham_is_found_to_follow_the_start_policy(bresenham_default
     assert report["cases"]["outside_domain"] > 0  # the vectors beyond int64: not sent
 
 
+@SHARED_BRESENHAM
 def test_classic_bresenham_fails_symmetric_with_a_minimal_real_difference(
         built, bresenham_default):
     _, text, report = bresenham_default  # (the same run: symmetric is one policy in scope)
