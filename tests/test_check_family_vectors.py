@@ -14,6 +14,7 @@ from voxline.spec.supercover import touch_interval
 
 from voxline import reference, spec
 from voxline.cli import main
+from voxline.conformance import real_vectors
 from voxline.conformance import traversal_vectors as tv
 from voxline.conformance import vectors
 
@@ -32,6 +33,7 @@ def test_committed_files_equal_a_fresh_regeneration():
 
 def test_voxline_vectors_writes_the_traversal_files(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(vectors, "documents", dict)  # the line files: tests/test_vectors.py
+    monkeypatch.setattr(real_vectors, "texts", dict)  # the float files: test_real_spec_vectors.py
     assert main(["vectors", "--out", str(tmp_path)]) == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(tv.FILES)
     assert capsys.readouterr().out.split() == [str(tmp_path / n) for n in tv.FILES]

@@ -167,6 +167,44 @@ def test_a_stale_temporary_file_is_removed_by_the_next_write(tmp_path):
     assert sorted(os.listdir(tmp_path)) == [fresh.name, "r.json"]
 
 
+def test_a_reserved_file_older_than_the_stale_age_is_still_written(tmp_path):
+    """A long run (``check --json`` of more than STALE_SECONDS) reserves its temporary
+    file at the start; its own final write must not remove it as stale."""
+    out = tmp_path / "report.json"
+    files.writable_target(out, option="--json")
+    (reserved,) = [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+    old = time.time() - files.STALE_SECONDS - 5
+    os.utime(reserved, (old, old))
+    files.write_atomic(out, "{}\n")
+    assert out.read_text() == "{}\n"
+    assert sorted(os.listdir(tmp_path)) == ["report.json"]
+
+
+_HOLDER = """
+import fcntl, os, sys, time
+fd = os.open(sys.argv[1], os.O_RDWR)
+fcntl.flock(fd, fcntl.LOCK_EX)
+os.utime(sys.argv[1], (time.time() - 10**4,) * 2)
+print("held", flush=True)
+sys.stdin.read()
+"""
+
+
+def test_an_old_temporary_file_another_process_holds_is_left_alone(tmp_path):
+    held = tmp_path / ".r.json.h0ld3r.tmp"
+    held.write_text("in use")
+    holder = subprocess.Popen([sys.executable, "-c", _HOLDER, str(held)],
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline() == "held\n"
+        files.write_atomic(tmp_path / "r.json", "{}\n")
+        assert held.exists()
+    finally:
+        holder.communicate("")
+    files.write_atomic(tmp_path / "r.json", "{}\n")  # released: now it is stale
+    assert sorted(os.listdir(tmp_path)) == ["r.json"]
+
+
 _KILLED_WRITER = """
 import os, signal, sys
 from voxline import files

@@ -22,8 +22,10 @@ Guarantees:
   its target replaced atomically (the link stays a link).
 - A temporary file an earlier run left behind (``.NAME.*.tmp``, after a
   SIGKILL inside a write) is removed by the next write into that directory,
-  once it is older than :data:`STALE_SECONDS` (so a concurrent writer's file
-  is left alone).
+  once it is older than :data:`STALE_SECONDS` and no process holds it: every
+  temporary file is locked (``flock``) by its writer while it is in use, so the
+  file a long run reserved at its start (``--json`` of an hour-long check) or a
+  concurrent writer's file is left alone however old it is.
 - :func:`write_set` writes several files of one folder as a set: all of them
   complete as temporary files first, then a journal naming them, then the
   renames. An interrupted set is finished (rolled forward) by the next write
@@ -38,6 +40,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import fcntl
 import json
 import os
 import stat
@@ -117,8 +120,8 @@ def _reserve(target: Path, option: str) -> None:
     real = _resolved(target)
     directory = real.parent if str(real.parent) else Path(".")
     try:
-        _RESERVED[key] = tempfile.mkstemp(prefix=f".{real.name}.", suffix=".tmp",
-                                          dir=directory)
+        _RESERVED[key] = _locked(tempfile.mkstemp(prefix=f".{real.name}.", suffix=".tmp",
+                                                  dir=directory))
     except OSError as exc:
         raise OutputError(f"{option}: directory {directory} is not writable: "
                           f"{_reason(exc)}") from None
@@ -221,26 +224,56 @@ def _write_in_place(target: Path, write: Callable[[IO[bytes]], None]) -> None:
         raise OutputError(f"cannot write {target}: {_reason(exc)}") from None
 
 
+def _locked(reserved: tuple[int, str]) -> tuple[int, str]:
+    """Hold an exclusive ``flock`` on a temporary file while it is in use, so that
+    :func:`remove_stale` (in this process or another) never takes it away."""
+    with contextlib.suppress(OSError):
+        fcntl.flock(reserved[0], fcntl.LOCK_EX | fcntl.LOCK_NB)
+    return reserved
+
+
+def _unlink_if_unused(path: str) -> bool:
+    """Remove ``path`` unless some open descriptor holds its lock (or it cannot be
+    opened to find out: then it is left alone)."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except OSError:
+        return False
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        os.unlink(path)
+        return True
+    except OSError:  # locked by its writer (BlockingIOError), or gone already
+        return False
+    finally:
+        os.close(fd)
+
+
 def remove_stale(directory: Path, *, older: float = STALE_SECONDS) -> list[Path]:
-    """Remove the ``.NAME.*.tmp`` files an interrupted write left in ``directory``."""
+    """Remove the ``.NAME.*.tmp`` files an interrupted write left in ``directory``:
+    older than ``older`` seconds and held by no writer (see the module doc)."""
     removed = []
     now = time.time()
+    mine = {os.path.abspath(name) for _, name in _RESERVED.values()}
     with contextlib.suppress(OSError):
         for entry in os.scandir(directory):
             name = entry.name
             if not (name.startswith(".") and name.endswith(".tmp") and name.count(".") >= 3):
                 continue
+            if os.path.abspath(entry.path) in mine:
+                continue
             with contextlib.suppress(OSError):
                 if entry.is_file(follow_symlinks=False) and (
-                        now - entry.stat(follow_symlinks=False).st_mtime) >= older:
-                    os.unlink(entry.path)
+                        now - entry.stat(follow_symlinks=False).st_mtime) >= older and (
+                        _unlink_if_unused(entry.path)):
                     removed.append(Path(entry.path))
     return removed
 
 
 def _temporary(target: Path, directory: Path) -> tuple[int, str]:
     try:
-        return tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
+        return _locked(tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
+                                        dir=directory))
     except OSError as exc:
         raise OutputError(f"cannot write {target}: {_reason(exc)}") from None
 
