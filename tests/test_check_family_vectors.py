@@ -14,9 +14,8 @@ from voxline.spec.supercover import touch_interval
 
 from voxline import reference, spec
 from voxline.cli import main
-from voxline.conformance import real_vectors
+from voxline.conformance import real_vectors, vectors
 from voxline.conformance import traversal_vectors as tv
-from voxline.conformance import vectors
 
 
 @pytest.fixture(scope="module")
