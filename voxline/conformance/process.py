@@ -224,13 +224,16 @@ class Child:
         environment[MARKER] = self._marker.partition("=")[2]
         self._before = self._own_children()
         self._cgroup = sandbox.Cgroup()
+        self._init = sandbox.Init()
         try:
             self._proc = subprocess.Popen(
-                sandbox.wrapped(self.argv), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE, start_new_session=True, bufsize=0, env=environment,
+                sandbox.wrapped(self.argv, self._init.write_fd), stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True,
+                bufsize=0, env=environment, pass_fds=self._init.pass_fds(),
                 preexec_fn=_before_exec(self._cgroup.joiner()),  # noqa: PLW1509 - no imports
             )
         except (OSError, ValueError, subprocess.SubprocessError) as exc:
+            self._init.close()
             self._cgroup.kill()
             reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
             raise ChildError(f"cannot start {one_line(self.argv[0], 40)}: {reason}") from None
@@ -243,6 +246,16 @@ class Child:
         self._buffer = bytearray()
         self._stderr = bytearray()
         self._selector = selectors.DefaultSelector()
+        self._not_started(self._init.started())
+
+    def _not_started(self, reason: str | None) -> None:
+        """Raise "cannot start" (after ending everything) when nsinit says so."""
+        if reason is None:
+            return
+        tail = self.stderr_tail()
+        self.close(grace=0.0)
+        raise ChildError(f"cannot start {one_line(self.argv[0], 40)}: {reason}"
+                         + (f"; stderr: {tail}" if tail else ""))
 
     @staticmethod
     def _own_children() -> set[int]:
@@ -285,7 +298,8 @@ class Child:
     def _died(self, doing: str) -> ChildError:
         try:
             status = self._proc.wait(timeout=2.0)
-            how = describe_exit(status)
+            reported = self._init.status()  # the target's own status inside a namespace
+            how = describe_exit(status if reported is None else reported)
         except subprocess.TimeoutExpired:
             how = "closed its output but kept running"
         tail = self.stderr_tail()
@@ -399,6 +413,7 @@ class Child:
         with contextlib.suppress(subprocess.TimeoutExpired):
             self._proc.wait(timeout=5.0)
         self._cgroup.kill()
+        self._init.close()
         self._selector.close()
 
     def _kill_descendants(self) -> None:

@@ -8,13 +8,15 @@ Levels (docs/reliability.md, "Hostile ``voxline check`` targets"):
   every process in the cgroup at once, so no chain of forks can outrun it.
   Available where a cgroup v2 hierarchy is mounted, the checker may create a
   cgroup in it, and the kernel has ``cgroup.kill`` (Linux 5.14).
-- ``pid-namespace``: the target is started by ``unshare --pid --fork
-  --mount-proc --kill-child`` as the first process of a new PID namespace with
-  its own ``/proc`` and its own ``/dev/pts``: it cannot name the checker's
-  pid (no signal, ``prlimit``, ``/proc/PID/fd`` or ``ptrace`` reaches it, nor
-  the user's terminal), and when that first process dies the kernel kills
-  every process of the namespace. Available where ``unshare`` is installed
-  and may create namespaces (root, or user namespaces allowed).
+- ``pid-namespace``: ``unshare --pid --fork --mount-proc --kill-child``
+  starts :mod:`.nsinit` as the first process (PID 1) of a new PID namespace with
+  its own ``/proc`` and its own ``/dev/pts``, and nsinit starts the target as
+  PID 2: the target cannot name the checker's pid (no signal, ``prlimit``,
+  ``/proc/PID/fd`` or ``ptrace`` reaches it, nor the user's terminal); nsinit
+  reaps the namespace and reports the target's real exit status or signal on a
+  pipe (:class:`Init`), and when it exits the kernel kills every process of the
+  namespace. Available where ``unshare`` is installed and may create
+  namespaces (root, or user namespaces allowed).
 - ``subreaper``: always on, and the only level elsewhere: the target's own
   session and process group, the checker a child subreaper, and the kill loop
   of :mod:`.process` over ``/proc`` (racing a fast enough fork chain).
@@ -22,9 +24,7 @@ Levels (docs/reliability.md, "Hostile ``voxline check`` targets"):
 :func:`levels` says which levels this process can use (probed once);
 ``VOXLINE_CHECK_CONTAINMENT`` (``cgroup,pid-namespace``, ``pid-namespace``,
 ``subreaper``, ...) chooses the levels to try (tests use it to exercise each
-level); unset, :data:`DEFAULT` (``cgroup`` and ``subreaper``: the PID
-namespace is asked for explicitly, see :data:`DEFAULT`). Linux only;
-standard library only.
+level); unset, every level. Linux only; standard library only.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import os
+import select
 import shutil
 import subprocess
 import sys
@@ -41,21 +42,18 @@ from pathlib import Path
 
 #: every level, strongest first
 LEVELS = ("cgroup", "pid-namespace", "subreaper")
-#: the levels used when ``VOXLINE_CHECK_CONTAINMENT`` is not set. The PID namespace is
-#: not among them yet: its first process is the target itself, and a namespace's first
-#: process ignores the signals it sends itself without a handler (``abort``, ``raise``:
-#: a crash would be reported as a normal exit), an ``exec`` failure is reported as exit
-#: 127 instead of "cannot start", and pids the target reports are the namespace's.
-DEFAULT = ("cgroup", "subreaper")
+#: the levels used when ``VOXLINE_CHECK_CONTAINMENT`` is not set: every one this machine
+#: has. (Pids a target reports about itself are then its namespace's, not the checker's.)
+DEFAULT = LEVELS
 #: the environment variable that restricts the levels used (comma-separated)
 SWITCH = "VOXLINE_CHECK_CONTAINMENT"
 _PROBED: dict[str, object] = {}
 _SERIAL = itertools.count()
 
-# The first process of the namespace gets a fresh devpts (no terminal of the user is
-# reachable by name) and then becomes the target; a failing mount changes nothing else.
-_NS_INIT = ('mount -t devpts -o newinstance,ptmxmode=0666 devpts /dev/pts 2>/dev/null; '
-            'exec "$@"')
+#: the namespace's first process (a script: it starts without importing voxline)
+NS_INIT = Path(__file__).with_name("nsinit.py")
+#: how long the checker waits for nsinit to say whether the target started
+START_SECONDS = 60.0
 
 
 def _cgroup2_mount() -> Path | None:
@@ -139,18 +137,33 @@ def _remove(folder: Path, wait: float = 2.0) -> bool:
             time.sleep(0.005)
 
 
+def _unshare_argv(program: str, fd: int, argv: list[str]) -> list[str]:
+    return [program, "--pid", "--fork", "--mount-proc", "--kill-child", "--", sys.executable,
+            "-I", "-S", str(NS_INIT), str(fd), *argv]
+
+
 def _probe_unshare() -> str | None:
-    """The ``unshare`` program, if it can start a process in a new PID namespace here."""
+    """The ``unshare`` program, if nsinit runs under it as PID 1 of a new PID namespace
+    here and reports a trial target's status (``sh -c 'test $PPID = 1 && exit 3'``)."""
     program = shutil.which("unshare")
-    if program is None or not sys.platform.startswith("linux"):
+    if program is None or not sys.platform.startswith("linux") or not NS_INIT.is_file():
         return None
+    read_end, write_end = os.pipe()
     try:
-        done = subprocess.run([program, "--pid", "--fork", "--mount-proc", "--kill-child",
-                               "sh", "-c", "test $$ = 1"], stdin=subprocess.DEVNULL,
-                              capture_output=True, timeout=10, check=False)
+        done = subprocess.run(_unshare_argv(program, write_end, ["/bin/sh", "-c",
+                                                                 "test $PPID = 1 && exit 3"]),
+                              stdin=subprocess.DEVNULL, capture_output=True, timeout=30,
+                              check=False, pass_fds=(write_end,))
+        os.close(write_end)
+        write_end = -1
+        lines = os.read(read_end, 256).decode("ascii", "replace").split()
     except (OSError, subprocess.SubprocessError):
         return None
-    return program if done.returncode == 0 else None
+    finally:
+        for fd in (read_end, write_end):
+            if fd >= 0:
+                os.close(fd)
+    return program if done.returncode == 3 and lines == ["started", "exited", "3"] else None
 
 
 def _allowed() -> tuple[str, ...]:
@@ -194,13 +207,77 @@ def contains(label: str) -> bool:
     return label.partition(":")[0] in ("cmd", "python", "lib")
 
 
-def wrapped(argv: list[str]) -> list[str]:
-    """``argv`` as started: inside a new PID namespace when that level is on."""
+def wrapped(argv: list[str], fd: int) -> list[str]:
+    """``argv`` as started: under nsinit in a new PID namespace, reporting on the pipe
+    ``fd``, when that level is on."""
     if "pid-namespace" not in levels():
         return argv
-    unshare = str(_PROBED["unshare"])
-    return [unshare, "--pid", "--fork", "--mount-proc", "--kill-child", "--",
-            "/bin/sh", "-c", _NS_INIT, "voxline-target", *argv]
+    return _unshare_argv(str(_PROBED["unshare"]), fd, argv)
+
+
+class Init:
+    """The checker's end of nsinit's report pipe (every method a no-op without the
+    namespace): whether the target started, then how it ended."""
+
+    def __init__(self) -> None:
+        self.fd = self._write = -1
+        self.ended: int | None = None  # as Popen.returncode: the status, or -signal
+        if "pid-namespace" in levels():
+            self.fd, self._write = os.pipe()
+
+    @property
+    def write_fd(self) -> int:
+        """The descriptor nsinit writes to (the same number in the child)."""
+        return self._write
+
+    def pass_fds(self) -> tuple[int, ...]:
+        """The descriptors the child must inherit."""
+        return () if self._write < 0 else (self._write,)
+
+    def started(self, timeout: float = START_SECONDS) -> str | None:
+        """After the child was started: None when the target runs, else why not."""
+        if self._write >= 0:
+            os.close(self._write)
+            self._write = -1
+        if self.fd < 0:
+            return None
+        words = self._line(timeout)
+        if words == ["started"]:
+            return None
+        if len(words) == 2 and words[0] == "cannot-start" and words[1].isdigit():
+            return os.strerror(int(words[1]))
+        return "the PID namespace could not be set up"
+
+    def status(self, timeout: float = 2.0) -> int | None:
+        """How the target ended (None when not reported within ``timeout`` s)."""
+        if self.ended is None and self.fd >= 0:
+            words = self._line(timeout)
+            if len(words) == 2 and words[1].isdigit():
+                if words[0] == "exited":
+                    self.ended = int(words[1])
+                elif words[0] == "killed":
+                    self.ended = -int(words[1])
+        return self.ended
+
+    def _line(self, timeout: float) -> list[str]:
+        data = b""
+        deadline = time.monotonic() + timeout
+        while not data.endswith(b"\n") and len(data) < 256:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0 or not select.select([self.fd], [], [], remaining)[0]:
+                break
+            chunk = os.read(self.fd, 1)
+            if not chunk:
+                break
+            data += chunk
+        return data.decode("ascii", "replace").split()
+
+    def close(self) -> None:
+        for fd in (self.fd, self._write):
+            if fd >= 0:
+                with contextlib.suppress(OSError):
+                    os.close(fd)
+        self.fd = self._write = -1
 
 
 class Cgroup:

@@ -22,9 +22,10 @@ SLOW = pytest.mark.skipif(os.environ.get("VOXLINE_HOSTILE_SLOW") != "1",
                           reason="slow hostile case: VOXLINE_HOSTILE_SLOW=1 (make test-hostile)")
 
 
-def voxline(*argv: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
+def voxline(*argv: str, timeout: float = 120,
+            env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "voxline", *argv], capture_output=True,
-                          text=True, timeout=timeout, check=False)
+                          text=True, timeout=timeout, check=False, env=env)
 
 
 def alive(pid: int) -> bool:
@@ -35,25 +36,39 @@ def alive(pid: int) -> bool:
     return state not in ("Z", "X")
 
 
-def test_an_escaped_grandchild_is_killed(tmp_path):
+def with_argument(word: str) -> list[int]:
+    """Live processes with ``word`` on their command line (pids of this namespace: a pid
+    the target writes is its own namespace's once the PID-namespace level is on)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and alive(int(entry.name)):
+            try:
+                if word.encode() in (entry / "cmdline").read_bytes().split(b"\0"):
+                    found.append(int(entry.name))
+            except OSError:
+                continue
+    return found
+
+
+@pytest.mark.parametrize("level", ["default", "subreaper"])
+def test_an_escaped_grandchild_is_killed(level, tmp_path):
     cc = shutil.which("cc") or shutil.which("gcc")
     if cc is None or not Path("/proc").is_dir():
         pytest.skip("needs a C compiler and /proc")
     program = tmp_path / "escape"
     subprocess.run([cc, "-O1", "-o", str(program), str(HERE / "escape.c")], check=True)
     pidfile = tmp_path / "grandchild.pid"
+    env = None if level == "default" else {**os.environ, "VOXLINE_CHECK_CONTAINMENT": level}
     run = voxline("check", f"cmd:{program} {pidfile}", "--mode", "exhaustive", "--cube", "1",
-                  "--quiet")
+                  "--quiet", env=env)
     assert run.returncode == 1 and "Traceback" not in run.stderr
-    pid = int(pidfile.read_text())
-    try:
-        deadline = time.monotonic() + 5
-        while alive(pid) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        assert not alive(pid), "the setsid + double-fork grandchild survived the check"
-    finally:
-        if alive(pid):
-            os.kill(pid, signal.SIGKILL)
+    assert pidfile.read_text().strip().isdigit()  # the grandchild ran
+    deadline = time.monotonic() + 5
+    while (left := with_argument(str(pidfile))) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert not left, "the setsid + double-fork grandchild survived the check"
 
 
 def test_a_4400_digit_token_is_garbage_with_a_clear_message(tmp_path):
