@@ -9,6 +9,7 @@ is an error (exit 2), one that failed some requests does not conform (exit 1).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -38,7 +39,7 @@ PROGRAMS = {
 HANG = """
 import os, subprocess, sys, time
 folder = sys.argv[1]
-grandchild = subprocess.Popen(['sleep', '300'])
+grandchild = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(300)', folder])
 with open(os.path.join(folder, f'pids-{os.getpid()}'), 'w') as f:
     f.write(f'{os.getpid()} {grandchild.pid}')
 sys.stdin.readline()
@@ -121,18 +122,30 @@ def test_too_few_voxels_is_a_wrong_answer_not_an_error(tmp_path, capsys):
 def test_a_hanging_program_times_out_and_leaves_no_process(tmp_path, capsys):
     target = script(tmp_path, "hang", HANG) + f" {tmp_path}"
     start = time.monotonic()
-    status, _, report = run_check(target, tmp_path, capsys, "--timeout", "1")
+    status, _, report = run_check(target, tmp_path, capsys, "--timeout", "1", "--budget", "6")
     assert time.monotonic() - start < 30
     assert status == 2
     assert all("did not answer within 1 s" in e["message"] for e in report["errors"])
     assert report["cases"]["failed"] >= 3  # restarted after each failure
     assert "budget" in report["stopped"]  # then stopped by the --budget
-    pids = [int(pid) for f in tmp_path.glob("pids-*") for pid in f.read_text().split()]
-    assert len(pids) >= 2  # (a very slow start may be killed before it writes its pids)
+    # (a very slow start may be killed before it writes its pids); the pids are those of
+    # the target's PID namespace, so the leftover search is by the folder on the command line
+    assert list(tmp_path.glob("pids-*"))
     deadline = time.monotonic() + 5
-    while any(alive(pid) for pid in pids) and time.monotonic() < deadline:
+    while (left := with_argument(str(tmp_path))) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not any(alive(pid) for pid in pids), "a child or grandchild survived"
+    assert not left, "a child or grandchild survived"
+
+
+def with_argument(word: str) -> list[int]:
+    """Live processes with ``word`` as one of their command-line arguments."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        with contextlib.suppress(OSError):
+            if entry.name.isdigit() and alive(int(entry.name)) and word.encode() in (
+                    entry / "cmdline").read_bytes().split(b"\0"):
+                found.append(int(entry.name))
+    return found
 
 
 def test_a_missing_program_cannot_be_run(tmp_path, capsys):
@@ -208,9 +221,10 @@ def _checker_with_a_hanging_target(tmp_path: Path) -> tuple[subprocess.Popen, li
     while not list(tmp_path.glob("pids-*")) and time.monotonic() < deadline:
         time.sleep(0.05)
     time.sleep(0.2)  # let the file be written completely
-    files = list(tmp_path.glob("pids-*"))
-    assert files, "the hanging target never started"
-    return checker, [int(pid) for pid in files[0].read_text().split()]
+    assert list(tmp_path.glob("pids-*")), "the hanging target never started"
+    # the target and its child, by this namespace's pids (not the ones it wrote: inside
+    # the target's PID namespace they are that namespace's)
+    return checker, sorted(with_argument(str(tmp_path)))
 
 
 def _all_dead(pids: list[int]) -> bool:
