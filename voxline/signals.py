@@ -28,6 +28,7 @@ import contextlib
 import glob
 import os
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from types import FrameType
@@ -68,6 +69,18 @@ def raise_if_stopped() -> None:
         raise KeyboardInterrupt
     if signum:
         raise Terminated(signum)
+
+
+#: taken by the watchdog for good before it prints the stop line and exits
+_LAST_WORDS = threading.Lock()
+
+
+def say_before_stopping(text: str) -> None:
+    """Print ``text`` on stderr while a command stops (a note about what finished): before
+    the stop line, always. If the watchdog is already ending the process, ``text`` is
+    dropped (this waits for the exit instead of printing after the stop line)."""
+    with _LAST_WORDS, contextlib.suppress(OSError, ValueError):
+        print(text, file=sys.stderr, flush=True)
 
 
 def stop_message(command: str, signum: int) -> str:
@@ -137,6 +150,7 @@ class StopSignals:
                 self._force_exit(data[0])
 
     def _force_exit(self, signum: int) -> NoReturn:
+        _LAST_WORDS.acquire(timeout=1.0)  # held until the exit: nothing is said after the line
         with contextlib.suppress(OSError):
             os.write(2, (stop_message(self.command, signum) + "\n").encode())
         _kill_children()

@@ -103,6 +103,19 @@ def test_ctrl_c_during_a_proof_stops_prove_with_130():
     assert err.strip().splitlines()[-1] == "voxline prove: interrupted"
 
 
+def test_ctrl_c_during_the_bench_tables_says_what_finished_then_the_stop_line():
+    # the progress lines (on a pipe only when asked for) show the native section runs
+    status, err, took = stop_with_signal([*VOXLINE, "bench", "--x", "100", "--repeat", "100",
+                                          "--no-python"],
+                                         signal.SIGINT, ready=": round ", after=0.3,
+                                         limit=LIMIT, env={"VOXLINE_PROGRESS": "1"})
+    lines = err.strip().splitlines()
+    assert status == 130, err[-2000:]
+    assert lines[-2:] == ["interrupted during the native section; tables above are what "
+                          "finished", "voxline bench: interrupted"], err[-2000:]
+    assert took < LIMIT
+
+
 # -- issue 24: stop signals during start-up -----------------------------------------------
 
 _SIGNAL_IN_NUMPY_IMPORT = """

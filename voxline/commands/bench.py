@@ -159,6 +159,7 @@ def _emitter(repeat: int) -> Callable[[str, BenchRun], None]:
 def _print_partial(bench: BenchRun, repeat: int) -> None:
     """After Ctrl-C: the table that was running, with the rounds that finished."""
     from voxline.bench import report
+    from voxline.signals import say_before_stopping
 
     if bench.interrupted == "native":
         current = bench.random if bench.random is not None else (
@@ -167,8 +168,9 @@ def _print_partial(bench: BenchRun, repeat: int) -> None:
             print(report.native_table(current, repeat), end="\n\n")
     elif bench.interrupted == "python" and bench.python and bench.python.sample.summaries():
         print(report.python_table(bench.python, repeat), end="\n\n")
-    print(f"interrupted during the {bench.interrupted} section; tables above are what "
-          "finished", file=sys.stderr)
+    sys.stdout.flush()
+    say_before_stopping(f"interrupted during the {bench.interrupted} section; tables above "
+                        "are what finished")
 
 
 def _write_record(bench: BenchRun, path: Path) -> None:
@@ -237,8 +239,8 @@ def run(args: argparse.Namespace) -> int:
 
         plot(bench, args.plot)
         print(f"wrote {args.plot}")
-    if bench.interrupted:
-        return 130
+    if bench.interrupted:  # the command line prints the stop line, last, and exits 130
+        raise KeyboardInterrupt
     agree = all(r.checksums_agree() for r in bench.native)
     if bench.random is not None:
         agree = agree and bench.random.checksums_agree()
