@@ -113,7 +113,7 @@ setup(
         Extension(
             "voxline.fast._native",
             sources=["fast/_native.c"],
-            depends=["fast/_kernels.h"],
+            depends=["fast/_kernels.h", "fast/_clip.h"],
             extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
             extra_link_args=THREAD_FLAGS,
         ),

@@ -490,76 +490,90 @@ static inline void ISA(lane_step)(ISA(lanes_t) *st, const ISA(lanes_k) *k)
     st->w0 += k->w_add + (carry & k->s);
 }
 
-/* Whole blocks from *j0 while they end at or before `stop` (stop <= n + 1). */
-static inline void ISA(lanes_run)(int32_t *row, int64_t *j0, int64_t stop, ISA(lanes_t) *st,
-                                  const ISA(lanes_k) *k, int mode)
+/* Whole blocks from step *j0 while they end at or before step `stop` (stop <= n + 1); the
+ * value of step j goes to row[j - first]. */
+static inline void ISA(lanes_run)(int32_t *row, int64_t first, int64_t *j0, int64_t stop,
+                                  ISA(lanes_t) *st, const ISA(lanes_k) *k, int mode)
 {
     int64_t j = *j0;
     ISA(lanes_u) v;
     for (; j + VLANES <= stop; j += VLANES) {
         ISA(lane_values)(&v, st, k, j, mode);
-        memcpy(row + j, &v, sizeof v);
+        memcpy(row + (j - first), &v, sizeof v);
         ISA(lane_step)(st, k);
     }
     *j0 = j;
 }
 
-/* row[j0..n] (fewer than VLANES steps) from the lanes, the lanes past n dropped. */
-static inline void ISA(lanes_tail)(int32_t *row, int64_t j0, int64_t n, const ISA(lanes_t) *st,
-                                   const ISA(lanes_k) *k, int mode)
+/* Steps j0..last (fewer than VLANES) from the lanes into row[j0 - first..], the lanes past
+ * last dropped. */
+static inline void ISA(lanes_tail)(int32_t *row, int64_t first, int64_t j0, int64_t last,
+                                   const ISA(lanes_t) *st, const ISA(lanes_k) *k, int mode)
 {
     ISA(lanes_u) v;
     ISA(lane_values)(&v, st, k, j0, mode);
 #ifdef STORE_LANES_PART
-    STORE_LANES_PART(row + j0, v, (int)(n + 1 - j0));
+    STORE_LANES_PART(row + (j0 - first), v, (int)(last + 1 - j0));
 #else
-    uint32_t last[VLANES];
-    memcpy(last, &v, sizeof v);
-    for (int l = 0; j0 + l <= n; l++)
-        row[j0 + l] = (int32_t)last[l];
+    uint32_t values[VLANES];
+    memcpy(values, &v, sizeof v);
+    for (int l = 0; j0 + l <= last; l++)
+        row[j0 - first + l] = (int32_t)values[l];
 #endif
 }
 
-/* row[0..n] of a minor axis, under the tie rule `mode` (the symmetric rule split by j). */
-static inline void ISA(lanes_row)(int32_t *row, int64_t n, ISA(lanes_t) *st,
-                                  const ISA(lanes_k) *k, int mode)
+/* Steps first..last of a minor axis into row[0..last - first], under the tie rule `mode`
+ * (the symmetric rule split by j: the blocks before the middle one have every 2j < n, the
+ * blocks after it every 2j > n). */
+static inline void ISA(lanes_row)(int32_t *row, int64_t first, int64_t last, int64_t n,
+                                  ISA(lanes_t) *st, const ISA(lanes_k) *k, int mode)
 {
-    int64_t j0 = 0;
+    int64_t j0 = first, stop = last + 1;
     if (mode == TIES_SYMMETRIC) {
-        ISA(lanes_run)(row, &j0, (n + 1) / 2, st, k, TIES_ALL); /* every 2j < n */
+        ISA(lanes_run)(row, first, &j0, (n + 1) / 2 < stop ? (n + 1) / 2 : stop, st, k,
+                       TIES_ALL); /* every 2j < n */
         if (2 * j0 <= n)
-            ISA(lanes_run)(row, &j0, j0 + VLANES <= n + 1 ? j0 + VLANES : j0, st, k,
+            ISA(lanes_run)(row, first, &j0, j0 + VLANES <= stop ? j0 + VLANES : j0, st, k,
                            TIES_SYMMETRIC);
-        ISA(lanes_run)(row, &j0, n + 1, st, k, TIES_NONE); /* every 2j > n */
+        ISA(lanes_run)(row, first, &j0, stop, st, k, TIES_NONE); /* every 2j > n */
     } else {
-        ISA(lanes_run)(row, &j0, n + 1, st, k, mode);
+        ISA(lanes_run)(row, first, &j0, stop, st, k, mode);
     }
-    if (j0 <= n)
-        ISA(lanes_tail)(row, j0, n, st, k, mode);
+    if (j0 <= last)
+        ISA(lanes_tail)(row, first, j0, last, st, k, mode);
 }
 
-/* One row by the lane DDA (any e: iota, fill, or minor axis); n <= LANES_MAX_STEPS. */
-static void ISA(axis_lanes)(int32_t *row, int64_t n, int64_t a, int64_t b, int policy)
+/*
+ * Steps first..first + count - 1 (count >= 1, first + count <= n + 1) of one row by the lane
+ * DDA (any e: iota, fill, or minor axis) into row[0..count); n <= LANES_MAX_STEPS. The
+ * clipped line of _native.c starts here at its first kept step, from the exact state.
+ */
+static void ISA(axis_lanes_from)(int32_t *row, int64_t n, int64_t a, int64_t b, int policy,
+                                 int64_t first, int64_t count)
 {
     int64_t e = b >= a ? b - a : a - b;
     if (e == 0) {
-        ISA(fill_run)(row, 0, n + 1, a);
+        ISA(fill_run)(row, 0, count, a);
         return;
     }
-    if (e == n) {
-        ISA(fill_iota)(row, n, a, b >= a ? 1 : -1);
+    if (e == n) { /* the driving axis: a + s*first, then one move per step */
+        ISA(fill_iota)(row, count - 1, b >= a ? a + first : a - first, b >= a ? 1 : -1);
         return;
     }
     const uint32_t un = (uint32_t)n, two_n = 2 * un, s = b >= a ? 1u : ~0u;
     const int refl = b < a;
     /*
-     * Lane l starts at j = l: from N(0) = n (Y0 = 0, R = n), add 2e*2**i for
-     * every bit i of l. (big, b_add) holds 2e*2**i = big*2n + b_add (b_add < 2n),
-     * doubled after each bit, so after the last bit it is the step of VLANES.
+     * Lane l starts at j = first + l: from N(first) = 2*first*e + n = Y0*2n + R (exact in
+     * int64: first, e <= n <= LANES_MAX_STEPS, so N < 2**59; Y0 <= e, so a + s*Y0 lies
+     * between a and b), add 2e*2**i for every bit i of l. (big, b_add) holds
+     * 2e*2**i = big*2n + b_add (b_add < 2n), doubled after each bit, so after the last bit
+     * it is the step of VLANES.
      */
+    const int64_t start = 2 * first * e + n, y0 = start / (2 * n);
     ISA(lanes_u) idx;
     ISA(lane_index)(&idx);
-    ISA(lanes_t) st = {idx * 0u + (uint32_t)a, idx * 0u + un};
+    ISA(lanes_t) st = {idx * 0u + (uint32_t)(b >= a ? a + y0 : a - y0),
+                       idx * 0u + (uint32_t)(start % (2 * n))};
     uint32_t big = 0, b_add = 2 * (uint32_t)e;
     for (uint32_t bit = 1; bit < VLANES; bit <<= 1) {
         ISA(lanes_u) on = ~LANE_EQ(idx & bit, idx * 0u);
@@ -583,12 +597,19 @@ static void ISA(axis_lanes)(int32_t *row, int64_t n, int64_t a, int64_t b, int p
         default: mode = TIES_ODD; break; /* even */
         }
     }
+    const int64_t last = first + count - 1;
     switch (mode) { /* one copy of the row loop per mode */
-    case TIES_ALL: ISA(lanes_row)(row, n, &st, &k, TIES_ALL); break;
-    case TIES_NONE: ISA(lanes_row)(row, n, &st, &k, TIES_NONE); break;
-    case TIES_ODD: ISA(lanes_row)(row, n, &st, &k, TIES_ODD); break;
-    default: ISA(lanes_row)(row, n, &st, &k, TIES_SYMMETRIC); break;
+    case TIES_ALL: ISA(lanes_row)(row, first, last, n, &st, &k, TIES_ALL); break;
+    case TIES_NONE: ISA(lanes_row)(row, first, last, n, &st, &k, TIES_NONE); break;
+    case TIES_ODD: ISA(lanes_row)(row, first, last, n, &st, &k, TIES_ODD); break;
+    default: ISA(lanes_row)(row, first, last, n, &st, &k, TIES_SYMMETRIC); break;
     }
+}
+
+/* One whole row by the lane DDA: steps 0..n. */
+static void ISA(axis_lanes)(int32_t *row, int64_t n, int64_t a, int64_t b, int policy)
+{
+    ISA(axis_lanes_from)(row, n, a, b, policy, 0, n + 1);
 }
 
 /*
@@ -639,6 +660,19 @@ static void ISA(kernel_auto)(const int64_t *p, const int64_t *q, int dim, int64_
         else
             ISA(axis_lanes)(out + k * stride, n, p[k], q[k], policy);
     }
+}
+
+/*
+ * The clipped line: steps first..first + count - 1 (count >= 1) of p..q, row k of the
+ * (D, count) block at out + k*stride, every axis by the lanes from its exact state at
+ * step first (n <= LANES_MAX_STEPS; checked by the caller).
+ */
+static void ISA(kernel_lanes_from)(const int64_t *p, const int64_t *q, int dim, int64_t n,
+                                   int policy, int64_t first, int64_t count, int32_t *out,
+                                   int64_t stride)
+{
+    for (int k = 0; k < dim; k++)
+        ISA(axis_lanes_from)(out + k * stride, n, p[k], q[k], policy, first, count);
 }
 
 static const kernel_fn ISA(kernels)[NKERNELS] = {

@@ -67,6 +67,8 @@ static const char *const KERNEL_NAMES[NKERNELS] = {"kaufman", "spans", "spans2",
 /* The longest line workload() allocates a buffer for (ValueError beyond). */
 #define MAX_COLUMNS ((int64_t)1 << 28)
 
+#include "_clip.h"
+
 typedef void (*kernel_fn)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                           int policy, int32_t *out, int64_t stride);
 
@@ -183,16 +185,21 @@ enum { TIES_ALL, TIES_NONE, TIES_ODD, TIES_SYMMETRIC };
 #endif
 #endif
 
+/* kernel_lanes_from of _kernels.h: the kept steps of a clipped line */
+typedef void (*clipped_fn)(const int64_t *p, const int64_t *q, int dim, int64_t n, int policy,
+                           int64_t first, int64_t count, int32_t *out, int64_t stride);
+
 typedef struct {
     const char *name;
     const kernel_fn *kernels;
+    clipped_fn clipped;
 } isa_t;
 
 static const isa_t ISAS[] = {
-    {"baseline", kernels_baseline},
+    {"baseline", kernels_baseline, kernel_lanes_from_baseline},
 #ifdef VOXLINE_X86_DISPATCH
-    {"avx2", kernels_avx2},
-    {"avx512", kernels_avx512},
+    {"avx2", kernels_avx2, kernel_lanes_from_avx2},
+    {"avx512", kernels_avx512, kernel_lanes_from_avx512},
 #endif
 };
 #define NISAS ((int)(sizeof ISAS / sizeof ISAS[0]))
@@ -498,8 +505,84 @@ static int shape_holds(PyObject *shape, const int64_t *p, const int64_t *q, Py_s
     return 1;
 }
 
+/* `face` (an exact tuple of `dim` exact ints, each >= low and <= INT32_MAX) into v: 1, else 0
+ * (nothing raised). */
+static int faces_of(PyObject *face, int64_t *v, Py_ssize_t dim, int64_t low)
+{
+    if (!PyTuple_CheckExact(face) || PyTuple_GET_SIZE(face) != dim)
+        return 0;
+    for (Py_ssize_t k = 0; k < dim; k++) {
+        PyObject *item = PyTuple_GET_ITEM(face, k);
+        int overflow = 0;
+        long long c = PyLong_CheckExact(item) ? PyLong_AsLongLongAndOverflow(item, &overflow)
+                                              : low - 1;
+        if (c == -1 && PyErr_Occurred()) {
+            PyErr_Clear();
+            return 0;
+        }
+        if (overflow || c < low || c > INT32_MAX)
+            return 0;
+        v[k] = c;
+    }
+    return 1;
+}
+
+/* The box [lo, hi) of shape= (lo = 0) or box= (an exact tuple (lo, hi), lo <= hi, in int32):
+ * 1, else 0 (nothing raised: the caller then takes the validated path and its errors). */
+static int region_of(PyObject *shape, PyObject *box, Py_ssize_t dim, int64_t *lo, int64_t *hi)
+{
+    if (shape != NULL) {
+        for (Py_ssize_t k = 0; k < dim; k++)
+            lo[k] = 0;
+        return faces_of(shape, hi, dim, 0);
+    }
+    if (!PyTuple_CheckExact(box) || PyTuple_GET_SIZE(box) != 2 ||
+        !faces_of(PyTuple_GET_ITEM(box, 0), lo, dim, INT32_MIN) ||
+        !faces_of(PyTuple_GET_ITEM(box, 1), hi, dim, INT32_MIN))
+        return 0;
+    for (Py_ssize_t k = 0; k < dim; k++)
+        if (hi[k] < lo[k])
+            return 0;
+    return 1;
+}
+
+/*
+ * line_of() with shape= when the shape does not hold both endpoints: the kept steps
+ * (clip_range, O(D)) written by the lane kernel from its exact state at the first kept
+ * step, so the cost is the kernel's on the kept steps plus O(D). None (nothing raised) when
+ * the shape is not `dim` ints in 0..INT32_MAX, the policy is unknown, the line has more than
+ * LANES_MAX_STEPS steps or the kept part more than limit values: the caller then clips the
+ * slow way (fast/clip.py), with the spec's checks and errors.
+ */
+static PyObject *clipped_line(const int64_t *p, const int64_t *q, Py_ssize_t dim,
+                              PyObject *ties, long long limit, int voxels, PyObject *shape,
+                              PyObject *box)
+{
+    int64_t lo[3], hi[3], first = 0;
+    int policy = policy_of(ties);
+    int64_t n = chebyshev(p, q, (int)dim);
+    if (!region_of(shape, box, dim, lo, hi) || policy < 0 || n < 0 || n > LANES_MAX_STEPS)
+        return Py_NewRef(Py_None);
+    int64_t count = clip_range(p, q, (int)dim, n, lo, hi, policy, &first);
+    if (dim * count > limit)
+        return Py_NewRef(Py_None);
+    PyObject *out = new_rows((int)dim, count, voxels, NPY_INT32);
+    if (out == NULL || count == 0)
+        return out;
+    int32_t *rows = PyArray_DATA((PyArrayObject *)out);
+    clipped_fn fn = ISAS[active_isa].clipped; /* read with the GIL held */
+    if (count < 4096) {
+        fn(p, q, (int)dim, n, policy, first, count, rows, count);
+    } else {
+        Py_BEGIN_ALLOW_THREADS
+        fn(p, q, (int)dim, n, policy, first, count, rows, count);
+        Py_END_ALLOW_THREADS
+    }
+    return out;
+}
+
 static PyObject *line_of(int kernel, PyObject *pobj, PyObject *qobj, PyObject *ties,
-                         long long limit, int voxels, PyObject *shape)
+                         long long limit, int voxels, PyObject *shape, PyObject *box)
 {
     int64_t p[3], q[3];
     Py_ssize_t dim = -1;
@@ -507,8 +590,8 @@ static PyObject *line_of(int kernel, PyObject *pobj, PyObject *qobj, PyObject *t
     int fq = fp == 1 ? fast_point(qobj, q, &dim) : fp;
     if (fq <= 0)
         return fq < 0 ? NULL : Py_NewRef(Py_None);
-    if (shape != NULL && !shape_holds(shape, p, q, dim))
-        return Py_NewRef(Py_None);
+    if (box != NULL || (shape != NULL && !shape_holds(shape, p, q, dim)))
+        return clipped_line(p, q, dim, ties, limit, voxels, shape, box);
     int policy = policy_of(ties);
     int64_t n = chebyshev(p, q, (int)dim); /* -1 outside int32: cannot happen here */
     if (n < 0 || policy < 0 || dim * (n + 1) > limit)
@@ -544,15 +627,16 @@ static PyObject *py_line(PyObject *self, PyObject *const *args, Py_ssize_t nargs
     long long limit = PyLong_AsLongLong(args[4]);
     if (voxels < 0 || (limit == -1 && PyErr_Occurred()))
         return NULL;
-    return line_of(kernel, args[1], args[2], args[3], limit, voxels, NULL);
+    return line_of(kernel, args[1], args[2], args[3], limit, voxels, NULL, NULL);
 }
 
 /*
  * entry(function, kernel, max_values): `function` (voxline.fast.native.line) with
- * its common call taken in C. A call f(p, q), with the keywords ties=t and/or
- * shape=s, first tries line_of() (the (n + 1, D) array; with shape=, only when
- * the shape holds both endpoints, so nothing is clipped: one comparison per axis
- * and endpoint); any other call, or one line_of() declines,
+ * its common call taken in C. A call f(p, q), with the keywords ties=t and shape=s
+ * or box=b, first tries line_of() (the (n + 1, D) array; with shape= holding both
+ * endpoints nothing is clipped: one comparison per axis and endpoint, then the
+ * unclipped kernel; otherwise clipped_line(): O(D) clip, then the lane kernel on the
+ * kept steps only); any other call, or one line_of() declines,
  * goes to `function` with the very same arguments, so results and errors are
  * the function's. The entry
  * carries the function's attributes (__wrapped__, __doc__, __name__, ...: set by
@@ -567,7 +651,7 @@ typedef struct {
     long long limit;
 } entry_t;
 
-static PyObject *TIES_NAME, *SYMMETRIC_NAME, *SHAPE_NAME; /* interned "ties", "symmetric", "shape" */
+static PyObject *TIES_NAME, *SYMMETRIC_NAME, *SHAPE_NAME, *BOX_NAME; /* interned names */
 
 static PyObject *entry_call(PyObject *self, PyObject *const *args, size_t nargsf,
                             PyObject *kwnames)
@@ -576,20 +660,23 @@ static PyObject *entry_call(PyObject *self, PyObject *const *args, size_t nargsf
     Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
     Py_ssize_t nkw = kwnames == NULL ? 0 : PyTuple_GET_SIZE(kwnames);
     int plain = nargs == 2 && nkw <= 2;
-    PyObject *ties = SYMMETRIC_NAME, *shape = NULL;
+    PyObject *ties = SYMMETRIC_NAME, *shape = NULL, *box = NULL;
     for (Py_ssize_t k = 0; plain && k < nkw; k++) {
         PyObject *name = PyTuple_GET_ITEM(kwnames, k);
         if ((name == TIES_NAME || PyUnicode_Compare(name, TIES_NAME) == 0))
             ties = args[2 + k];
         else if ((name == SHAPE_NAME || PyUnicode_Compare(name, SHAPE_NAME) == 0))
             shape = args[2 + k];
+        else if ((name == BOX_NAME || PyUnicode_Compare(name, BOX_NAME) == 0))
+            box = args[2 + k];
         else
             plain = 0;
     }
+    plain = plain && !(shape != NULL && box != NULL); /* both: the function's error */
     if (PyErr_Occurred()) /* PyUnicode_Compare cannot fail on str names; be safe */
         return NULL;
     if (plain) {
-        PyObject *got = line_of(e->kernel, args[0], args[1], ties, e->limit, 1, shape);
+        PyObject *got = line_of(e->kernel, args[0], args[1], ties, e->limit, 1, shape, box);
         if (got != Py_None)
             return got; /* the line, or NULL on an error (MemoryError) */
         Py_DECREF(got);
@@ -1325,7 +1412,8 @@ PyMODINIT_FUNC PyInit__native(void)
     TIES_NAME = PyUnicode_InternFromString("ties");
     SYMMETRIC_NAME = PyUnicode_InternFromString("symmetric");
     SHAPE_NAME = PyUnicode_InternFromString("shape");
-    if (TIES_NAME == NULL || SYMMETRIC_NAME == NULL || SHAPE_NAME == NULL)
+    BOX_NAME = PyUnicode_InternFromString("box");
+    if (TIES_NAME == NULL || SYMMETRIC_NAME == NULL || SHAPE_NAME == NULL || BOX_NAME == NULL)
         return NULL;
     PyObject *mod = PyModule_Create(&module);
     if (mod == NULL)
