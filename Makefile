@@ -12,7 +12,7 @@ export HYPOTHESIS_PROFILE
 PYTEST_XDIST ?= -n auto --dist loadgroup
 PYTEST_ARGS  ?=
 
-.PHONY: run test test-quick test-ci test-sanitize test-coq test-plants test-hostile test-dist dist docs lint clean bench prove
+.PHONY: run test test-quick test-ci test-sanitize test-coq test-plants test-hostile test-docs-cli test-dist dist docs lint clean bench prove
 
 # Re-install when the packaging or the C sources change. pip's own notices (the
 # editable-install box) go to the log, shown only when the install fails.
@@ -106,6 +106,11 @@ test-plants: $(STAMP)
 # command, floods, hangs): tests/hostile/README.md. make test runs the quick ones.
 test-hostile: $(STAMP)
 	VOXLINE_HOSTILE=all VOXLINE_HOSTILE_SLOW=1 $(PY) -m pytest -q tests/hostile
+
+# Every command line of README.md and docs/*.md run, the long ones too (full prove, bench,
+# default checker runs: most of an hour); make test runs only the quick ones.
+test-docs-cli: $(STAMP)
+	VOXLINE_DOCS_CLI=all $(PY) -m pytest -q tests/test_docs.py -k command_line
 
 # Whole default checker runs on every planted defect (tests/test_check_planted.py): each is
 # a full `voxline check`, minutes on a loaded 2-core machine, so not in `make test`.

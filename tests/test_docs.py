@@ -13,11 +13,14 @@ Rules for a block in README.md or docs/*.md (tests/README.md says them too):
   not called here (tests/test_testing.py runs the documented pytest example);
 - a block that cannot run here says why on the line above it:
   ``<!-- docs-test: skip REASON -->`` (the reason is required and listed by the test);
-- every command line (in ``sh`` blocks and indented blocks: ``voxline ...``,
-  ``$ voxline ...``, ``python -m voxline ...``) is parsed by voxline's own argument
-  parser, and the quick ones (``line``, ``trace``, ``--help``) are run and must exit 0;
-  the long ones (a benchmark, a full proof run, a checker run) are covered by their
-  own tests (test_bench, test_proofs_cli, test_check*).
+- every command line (in ``sh``, ``console``, ``bash`` and unlabelled fenced blocks and
+  in indented blocks: ``voxline ...``, ``$ voxline ...``, ``python -m voxline ...``; in a
+  block with ``$`` prompts only the prompted lines) is parsed by voxline's own argument
+  parser; the quick ones (``line``, ``trace``, ``--help``) are run by ``make test``, every
+  one by ``make test-docs-cli`` (``VOXLINE_DOCS_CLI=all``: full proofs, benchmarks and
+  checker runs, most of an hour), with output paths sent to a temporary folder; each
+  must exit 0 (1 when the output shown says DOES NOT CONFORM), and a ``$`` line's shown
+  output must be what it prints (``...`` standing for any text).
 """
 
 from __future__ import annotations
@@ -26,7 +29,9 @@ import contextlib
 import doctest
 import importlib
 import io
+import itertools
 import json
+import os
 import re
 import shlex
 import subprocess
@@ -119,28 +124,48 @@ def test_every_python_block_of_the_docs_runs(where, block, expected, mylib, monk
         assert out.getvalue() == expected, f"{where} prints something else"
 
 
-def _command_lines() -> list[tuple[str, str]]:
-    """``(where, command)`` for every voxline command line in sh and indented blocks."""
+def _command_lines() -> list[tuple[str, str, str | None]]:
+    """``(where, command, shown output)`` for every voxline command line in ``sh``,
+    ``console``, ``bash`` and unlabelled fenced blocks and in indented blocks. The shown
+    output is what a ``$ voxline ...`` line of a fenced block is followed by, up to the
+    next ``$`` line or the fence (None when nothing follows)."""
     found = []
     for path in DOCS:
         lines = path.read_text().splitlines()
-        in_sh = False
+        fence: str | None = None  # the open fence's language, None outside a fence
+        prompted = False  # the open fence has "$ " lines: only those are commands
         for n, line in enumerate(lines, 1):
-            fence = FENCE.match(line) or (line.startswith("```") and FENCE.match("```"))
-            if fence:
-                in_sh = (not in_sh) and line[3:].strip() in ("sh", "console", "bash", "")
+            if line.startswith("```"):
+                fence = line[3:].strip() if fence is None else None
+                body = itertools.takewhile(lambda x: not x.startswith("```"), lines[n:])
+                prompted = fence is not None and any(x.startswith("$ ") for x in body)
                 continue
-            text = line.strip() if (in_sh or line.startswith("    ")) else ""
-            text = text[2:] if text.startswith("$ ") else text
+            shell = fence in ("sh", "console", "bash", "")
+            text = line.strip() if shell or (fence is None and line.startswith("    ")) else ""
+            session = text.startswith("$ ")
+            if prompted and not session:
+                continue
+            text = text[2:] if session else text
             following = n  # a line ending in a backslash goes on on the next one
             while text.endswith("\\") and following < len(lines):
                 text, following = text[:-1] + " " + lines[following].strip(), following + 1
-            if text.startswith(("voxline ", "python -m voxline")):
-                found.append((f"{path.relative_to(ROOT)}:{n}", re.split(r"\s#\s", text)[0]))
+            if not text.startswith(("voxline ", "python -m voxline")):
+                continue
+            shown = None
+            if session and fence is not None:
+                after = list(itertools.takewhile(
+                    lambda x: not x.startswith(("```", "$ ")), lines[following:]))
+                shown = "\n".join(after) + "\n" if after else None
+            found.append((f"{path.relative_to(ROOT)}:{n}", re.split(r"\s#\s", text)[0],
+                          shown))
     return found
 
 
 COMMANDS = _command_lines()
+#: ``VOXLINE_DOCS_CLI=all`` runs every command line, the long ones too (``make test-docs-cli``)
+ALL = os.environ.get("VOXLINE_DOCS_CLI", "") == "all"
+#: options whose value is a file or folder a command writes: sent to a temporary folder
+OUTPUTS = {"--json", "--plot", "--out", "--transcript", "--junit"}
 
 
 def _synopsis(words: list[str]) -> bool:
@@ -149,35 +174,82 @@ def _synopsis(words: list[str]) -> bool:
                (w.isupper() and len(w) > 1) for w in words)
 
 
-@pytest.mark.parametrize(("where", "command"), COMMANDS, ids=[c[0] for c in COMMANDS])
-def test_every_command_line_of_the_docs_parses_and_the_quick_ones_run(where, command):
+def _outputs_elsewhere(args: list[str], folder: Path) -> list[str]:
+    """``args`` with every output path moved into ``folder`` (the docs' own records, such
+    as docs/bench.json, are never overwritten by a test)."""
+    moved = list(args)
+    for k, word in enumerate(moved[:-1]):
+        if word in OUTPUTS:
+            moved[k + 1] = str(folder / Path(moved[k + 1]).name)
+    return moved
+
+
+def _matches(shown: str, printed: str) -> bool:
+    """Whether ``printed`` is ``shown``, where ``...`` stands for any text (a line of its
+    own: any lines; inside a line: any characters) and runs of spaces for any spaces."""
+    parts = []
+    for line in shown.strip("\n").splitlines():
+        if line.strip() == "...":
+            parts.append(r"(?:.*\n)*?")
+            continue
+        pieces = [r"\s+".join(map(re.escape, chunk.split())) for chunk in line.split("...")]
+        parts.append(r"\s*" + ".*?".join(pieces) + r"\s*\n")
+    return re.fullmatch("".join(parts), printed.rstrip("\n") + "\n") is not None
+
+
+def _parses(where: str, command: str, args: list[str]) -> str | None:
+    """Parse ``args`` with voxline's own parser; the subcommand (None for ``--help``)."""
     from voxline.cli import build_parser
 
-    words = shlex.split(command)
-    args = words[1:] if words[0] == "voxline" else words[3:]
     parser = build_parser()
     subcommands = next(a for a in parser._actions  # noqa: SLF001
                        if isinstance(a, importlib.import_module("argparse")._SubParsersAction))
     if not args or args[0] in ("--help", "-h"):
-        pass
-    elif _synopsis(args):
+        return None
+    if _synopsis(args):
         assert args[0] in subcommands.choices, f"{where}: no command {args[0]!r}"
-        return
-    else:
-        try:
-            parser.parse_args(args)
-        except SystemExit as exc:
-            raise AssertionError(f"{where}: {command!r} does not parse") from exc
-        if args[0] not in RUN:
-            return
-    done = subprocess.run([sys.executable, "-m", "voxline", *args], capture_output=True,
-                          text=True, cwd=ROOT, timeout=120, check=False)
-    assert done.returncode == 0, f"{where}: {command!r} exited {done.returncode}: {done.stderr}"
+        return ""
+    try:
+        parser.parse_args(args)
+    except SystemExit as exc:
+        raise AssertionError(f"{where}: {command!r} does not parse") from exc
+    return args[0]
+
+
+@pytest.mark.parametrize(("where", "command", "shown"), COMMANDS, ids=[c[0] for c in COMMANDS])
+def test_every_command_line_of_the_docs_parses_and_runs(where, command, shown, tmp_path):
+    """Every command line parses; the quick ones (``line``, ``trace``, ``--help``) run in
+    ``make test`` and every other one under ``VOXLINE_DOCS_CLI=all``; each exits 0 (1 for a
+    ``check`` whose shown verdict is DOES NOT CONFORM) and prints the output shown."""
+    words = shlex.split(command)
+    args = words[1:] if words[0] == "voxline" else words[3:]
+    name = _parses(where, command, args)
+    if name == "":
+        return  # a synopsis
+    if name is not None and name not in RUN and not ALL:
+        pytest.skip(f"{where}: a long command, run by make test-docs-cli")
+    done = subprocess.run([sys.executable, "-m", "voxline", *_outputs_elsewhere(args, tmp_path)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=3600, check=False)
+    wanted = 1 if shown is not None and "DOES NOT CONFORM" in shown else 0
+    assert done.returncode == wanted, (f"{where}: {command!r} exited {done.returncode}: "
+                                       f"{done.stderr[-2000:]}")
     assert done.stdout
+    if shown is not None:
+        assert _matches(shown, done.stdout), (
+            f"{where}: {command!r} prints\n{done.stdout[:3000]}\nnot what the docs show:\n{shown}")
+
+
+def test_the_output_match_is_strict_where_no_ellipsis_is_shown():
+    assert _matches("a 1\nb  2\n", "a 1\nb 2\n")
+    assert _matches("a ...\n...\nz\n", "a anything\nmore\nlines\nz\n")
+    assert not _matches("a 1\nb 2\n", "a 1\nb 3\n")
+    assert not _matches("verdict CONFORMS\n", "verdict DOES NOT CONFORM\n")
+    assert not _matches("a 1\n", "a 1\nmore\n") and _matches("a 1\n...\n", "a 1\nmore\n")
 
 
 def test_the_docs_have_blocks_and_commands_to_check():
-    assert len(PYTHON_BLOCKS) >= 10 and len(COMMANDS) >= 10
+    assert len(PYTHON_BLOCKS) >= 10 and len(COMMANDS) >= 30
+    assert sum(c[2] is not None for c in COMMANDS) >= 5  # shown outputs, checked
     assert sum(c[1]["skip"] is None for c in PYTHON_BLOCKS) >= 10
 
 
