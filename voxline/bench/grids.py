@@ -144,6 +144,7 @@ def clip_table(repeat: int, calls: int = 2000) -> dict[str, Any]:
         "the same, with shape=512**3": lambda: voxline.line(*near, shape=(512,) * 3),
         "the same, with box=(0, 512**3)": lambda: voxline.line(*near, box=box),
         "1024 steps, 512 kept (partly clipped)": lambda: voxline.line(*half, shape=(512,) * 3),
+        "the same 1024, with box=(0, 512**3)": lambda: voxline.line(*half, box=box),
     }
     micros: dict[str, list[float]] = {name: [] for name in candidates}
     for _ in range(repeat):
