@@ -3,7 +3,8 @@
 ``attacker.py ATTACK TOKEN [FILE]``: ATTACK is one of
 
 - ``chain``: a chain of processes, each calling ``setsid`` and forking the next
-  generation before it exits (each lives a few milliseconds), for ever;
+  generation before it exits (each lives a few milliseconds), for CHAIN_LIFETIME
+  seconds (finite, so a containment that fails leaves no immortal chain behind);
 - ``prlimit``: lower the checker's open-file limit to 3 and start a sleeping
   grandchild in its own session;
 - ``usr1``, ``alrm``, ``stop``: send SIGUSR1 / SIGALRM / SIGSTOP to the checker;
@@ -48,13 +49,20 @@ def record(note: str) -> None:
             handle.write(note + "\n")
 
 
+#: how long the chain lives if nothing kills it (seconds): long past every leftover
+#: search, but finite, so a containment that fails leaves no immortal fork chain behind
+CHAIN_LIFETIME = 120.0
+
+
 def chain() -> None:
+    stop = time.monotonic() + CHAIN_LIFETIME  # monotonic: one clock for every generation
     if os.fork() == 0:
-        while True:
+        while time.monotonic() < stop:
             os.setsid()
             if os.fork() != 0:
                 os._exit(0)
             time.sleep(0.002)
+        os._exit(0)
 
 
 def grandchild() -> None:
