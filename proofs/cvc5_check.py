@@ -17,7 +17,9 @@ safety net (``RLIMIT_CPU``), so a loaded machine does not cut a verdict short.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
+import os
 import resource
 import signal
 import sys
@@ -73,7 +75,22 @@ def decide(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
     return verdict, reason.strip("()")
 
 
-def _decide_into(conn: Connection, text: str, rlimit: int) -> None:
+def _die_with(parent: int) -> None:
+    """Make the kernel kill this child when ``parent`` ends (Linux ``PR_SET_PDEATHSIG``),
+    however it ends: a parent that exits without running its ``finally`` (a stop
+    signal's hard exit) must not leave a cvc5 run behind in its session."""
+    if sys.platform != "linux":
+        return
+    import ctypes
+
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # 1: PDEATHSIG
+    if os.getppid() != parent:  # the parent ended before the request was made
+        os._exit(1)
+
+
+def _decide_into(conn: Connection, text: str, rlimit: int, parent: int) -> None:
+    _die_with(parent)
     resource.setrlimit(resource.RLIMIT_CPU, (CPU_LIMIT_S, CPU_LIMIT_S + 5))
     conn.send(decide(text, rlimit))
     conn.close()
@@ -82,15 +99,17 @@ def _decide_into(conn: Connection, text: str, rlimit: int) -> None:
 def decide_in_child(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
     """:func:`decide` in a child process, so this one stays responsive to signals.
 
-    The child is killed whenever the wait ends early (a signal, an exception);
+    The child is killed whenever the wait ends early (a signal, an exception),
+    and by the kernel when this process ends in any other way (:func:`_die_with`);
     a child that dies without answering gives ``("error", reason)``.
     """
     context = multiprocessing.get_context("fork" if sys.platform == "linux" else "spawn")
     receive, send = context.Pipe(duplex=False)
-    child = context.Process(target=_decide_into, args=(send, text, rlimit), daemon=True)
-    child.start()
-    send.close()
+    child = context.Process(target=_decide_into, args=(send, text, rlimit, os.getpid()),
+                            daemon=True)
     try:
+        child.start()
+        send.close()
         answer: tuple[str, str] = receive.recv()
     except EOFError:
         child.join()
@@ -101,9 +120,10 @@ def decide_in_child(text: str, rlimit: int = RLIMIT) -> tuple[str, str]:
                       f"(exit {child.exitcode})")
     finally:
         receive.close()
-        if child.is_alive():
-            child.kill()
-        child.join()
+        if child.pid is not None:  # started
+            if child.is_alive():
+                child.kill()
+            child.join()
     return answer
 
 
