@@ -174,3 +174,56 @@ def float_midpoint(p: Point, q: Point) -> Line:
             out.append(y)
         columns.append(out)
     return list(zip(*columns, strict=True))
+
+
+def exact_walk(p: Point, q: Point) -> Line:
+    """The spec's ``xyz`` walk, from voxline's C walk (the checker's oracle is Python)."""
+    return [tuple(v) for v in voxline.walk(p, q, corners="xyz").tolist()]
+
+
+def flip_first_corner(p: Point, q: Point) -> Line:
+    """The ``xyz`` walk with the first two moves of its first corner chain swapped:
+    the corner passed in another axis order (face-connected, in the supercover, the
+    float Amanatides-Woo kind of error)."""
+    walk = exact_walk(p, q)
+    d = [b - a for a, b in zip(p, q, strict=True)]
+    for i in range(1, len(walk) - 1):
+        a, b, c = walk[i - 1], walk[i], walk[i + 1]
+        if _is_corner_chain(p, d, a, b, c):
+            swapped = tuple(x + (z - y) for x, y, z in zip(a, b, c, strict=True))
+            return walk[:i] + [swapped] + walk[i + 1:]
+    return walk
+
+
+def _is_corner_chain(p: Point, d: list[int], a: Point, b: Point, c: Point) -> bool:
+    """Whether the moves a -> b and b -> c cross their two half-integer planes at the
+    same time (axis k's plane between a_k and b_k: ``t = (2 |b_k - p_k| - 1) / (2 |d_k|)``)."""
+    j = next(k for k in range(len(p)) if a[k] != b[k])
+    k = next(k for k in range(len(p)) if b[k] != c[k])
+    if j == k:
+        return False
+    tj = (2 * abs(b[j] - p[j]) - 1, 2 * abs(d[j]))
+    tk = (2 * abs(c[k] - p[k]) - 1, 2 * abs(d[k]))
+    return tj[0] * tk[1] == tk[0] * tj[1]
+
+
+@dataclass(frozen=True)
+class WalkPlant:
+    """The ``xyz`` walk with its first corner flipped on one signed delta ``d`` only (one
+    shape in one orientation): the corner search must ask that very request."""
+
+    d: tuple[int, ...]
+
+    @property
+    def name(self) -> str:
+        return f"first corner flipped on d = {self.d}"
+
+    def hit(self, p: Point, q: Point) -> bool:
+        return tuple(b - a for a, b in zip(p, q, strict=True)) == self.d
+
+    def __call__(self, p: Point, q: Point) -> Line:
+        p, q = tuple(p), tuple(q)
+        return flip_first_corner(p, q) if self.hit(p, q) else exact_walk(p, q)
+
+    def differs(self, p: Point, q: Point) -> bool:
+        return self.hit(p, q) and flip_first_corner(p, q) != exact_walk(p, q)

@@ -82,8 +82,8 @@ def test_the_vectors_alone_catch_the_float_walker():
 
 
 def test_a_line_check_of_a_walker_points_at_family_walk(capsys):
-    code = main(["check", f"python:{EXAMPLES / 'walk6.py'}:line", "--mode", "exhaustive",
-                 "--cube", "1", "--quiet"])
+    code = main(["check", f"python:{EXAMPLES / 'walk6.py'}:line", "--family", "line", "--mode",
+                 "exhaustive", "--cube", "1", "--quiet"])
     out = capsys.readouterr().out
     assert code == 1
     assert "answers are 6-connected traversals" in out and "--family walk" in out
@@ -151,7 +151,7 @@ def test_a_supercover_through_the_python_worker_comes_back_whole(capsys):
 
 def test_family_auto_on_the_command_line(capsys):
     code = main(["check", "--family", "auto", f"python:{EXAMPLES / 'walk4.py'}:line", "--dim",
-                 "2", "--mode", "exhaustive", "--cube", "1", "--quiet"])
+                 "2", "--mode", "exhaustive", "--cube", "1"])
     captured = capsys.readouterr()
     assert code == 0, captured.out
     assert "--family auto: walk" in captured.err

@@ -11,6 +11,10 @@ machine, so the end-to-end default runs (every plant, the exact line, the
 float midpoint under ``--domain 2**28``) run only with ``VOXLINE_PLANTED=all``
 (``make test-planted``); the default suite runs the construction tests and
 end-to-end runs restricted to the modes that matter (and smaller lines).
+
+The same for traversals (``--family walk``): a corner passed in another order
+on one signed delta just past the corner search's old 3D bound (12) is asked by
+the default search, never by the old one, and caught by a default family run.
 """
 
 from __future__ import annotations
@@ -21,10 +25,13 @@ import os
 import pytest
 
 from tests import planted
-from voxline.conformance import bands, coverage, ties, vectors
+from voxline import spec
+from voxline.conformance import bands, corner_search, coverage, ties, vectors
 from voxline.conformance.checker import DEFAULT_CUBE, MAX_LENGTH, Check, Options, magnitude
 from voxline.conformance.domain import DEFAULT, parse_domain
+from voxline.conformance.family import FamilyCheck
 from voxline.conformance.targets import FunctionTarget
+from voxline.conformance.traversal_oracle import corner_kinds
 
 ALL = os.environ.get("VOXLINE_PLANTED") == "all"
 
@@ -172,3 +179,85 @@ def test_a_float_midpoint_line_is_caught_under_domain_2_to_the_28(options):
     assert r.coverage.uncovered() == []
     policy, k, first = r.breaks()
     assert policy == "symmetric" and k >= 26 and first == magnitude(m.p, m.q)
+
+
+# -- traversals: the corner search of ``voxline check --family walk`` -------------------
+#: walk plants just past the old 3D bound of 12 (both classes were asked up to 12):
+#: (plant, its class); each flips one corner on one signed delta, one orientation only
+WALK_PLANTS = [
+    (planted.WalkPlant((5, -13, 3)), "every axis moving, n = 13"),
+    (planted.WalkPlant((-16, 9, 3)), "every axis moving, n = 16"),
+    (planted.WalkPlant((0, -21, 11)), "planar yz, n = 21"),
+    (planted.WalkPlant((40, 0, -24)), "planar xz, n = 40"),
+]
+OLD_CORNER_SIZES = corner_search.Sizes(48, 12, 8, max_planar=12)
+
+
+@pytest.fixture(scope="module")
+def corner_requests():
+    """The default corner search's 3D requests."""
+    return list(corner_search.requests(3))
+
+
+def _signed(top: int, dim: int):
+    """Every delta with every component in ``[-top, top] - {0}``, with a corner."""
+    side = [c for c in range(-top, top + 1) if c]
+    return [d for d in itertools.product(side, repeat=dim) if corner_kinds((0,) * dim, d)]
+
+
+def test_the_default_corner_search_asks_every_corner_shape_in_every_orientation(
+        corner_requests):
+    z = corner_search.DEFAULT_SIZES
+    sent = {q for p, q in corner_requests if p == (0, 0, 0)}
+    solid = _signed(z.max_3d + 1, 3)  # one past the bound: asked exactly up to it
+    assert {d for d in solid if max(map(abs, d)) <= z.max_3d} <= sent
+    assert not any(d in sent for d in solid if max(map(abs, d)) > z.max_3d)
+    for still in range(3):  # each plane, both axis orders, every sign
+        for a, b in _signed(z.planar + 1, 2):
+            d = [a, b]
+            d.insert(still, 0)
+            assert (tuple(d) in sent) == (max(abs(a), abs(b)) <= z.planar), d
+    assert z.max_3d >= 16 and z.planar >= 48
+
+
+@pytest.mark.parametrize(("plant", "cls"), WALK_PLANTS, ids=[c for _, c in WALK_PLANTS])
+def test_a_default_corner_search_asks_a_walk_plant_past_the_old_bound(
+        corner_requests, plant, cls):
+    asked = [s for s in corner_requests if plant.hit(*s)]
+    assert any(plant.differs(*s) for s in asked), plant.name
+    assert not any(plant.hit(*s) for s in corner_search.requests(3, OLD_CORNER_SIZES))
+
+
+def _walk_run(plant, **options):
+    target = FunctionTarget(plant, plant.name)
+    return FamilyCheck(target, Options(dim=3, progress=False, **options), "walk", "auto").run()
+
+
+@pytest.mark.parametrize(("plant", "cls"), WALK_PLANTS, ids=[c for _, c in WALK_PLANTS])
+def test_the_corner_search_requests_that_meet_a_walk_plant_refute_it(
+        corner_requests, plant, cls):
+    check = FamilyCheck(FunctionTarget(plant, plant.name), Options(dim=3, modes=("ties",)),
+                        "walk", "auto")
+    check.evaluate_many([s for s in corner_requests if plant.hit(*s)], "ties")
+    r = check.result
+    m = r.mismatches["xyz"]
+    assert m is not None and plant.hit(m.p, m.q) and m.received == plant(m.p, m.q)
+    assert m.expected == spec.walk(m.p, m.q, corners="xyz") != m.received
+    assert "order at voxel" in m.defect
+
+
+@slow
+@pytest.mark.parametrize(("plant", "cls"), WALK_PLANTS, ids=[c for _, c in WALK_PLANTS])
+def test_a_default_family_run_catches_a_walk_plant_past_the_old_bound(plant, cls):
+    r = _walk_run(plant)
+    assert r.verdict == "nonconforming" and r.matching == []
+    m = r.mismatches["xyz"]
+    assert m is not None and plant.hit(m.p, m.q) and m.received == plant(m.p, m.q)
+    assert m.expected == spec.walk(m.p, m.q, corners="xyz")
+    assert r.cases["ties"] > 40000 and r.corner_search.startswith("every corner shape")
+
+
+@slow
+def test_a_default_family_run_of_the_exact_walk_conforms():
+    r = _walk_run(planted.exact_walk)
+    assert r.verdict == "conforms" and r.matching == ["xyz"]

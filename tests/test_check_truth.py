@@ -340,8 +340,8 @@ def test_the_sorted_endpoint_c_bresenham_is_start_from_the_lower_end(tmp_path, c
 
 
 def test_a_6_connected_walk_is_said_to_be_one_first(tmp_path, capsys):
-    status, text, report = check([target("walk6"), "--mode", "vectors,exhaustive"],
-                                 tmp_path, capsys)
+    status, text, report = check([target("walk6"), "--family", "line", "--mode",
+                                  "vectors,exhaustive"], tmp_path, capsys)
     assert status == 1
     assert report["what"].startswith("answers are 6-connected traversals, not 26-connected")
     assert text.index("6-connected traversals") < text.index("symmetric ")

@@ -10,6 +10,7 @@ inside the domain failed, 2 for a usage error or a target that cannot be run.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from collections.abc import Callable
@@ -21,28 +22,22 @@ EXIT = {"conforms": 0, "nonconforming": 1, "error": 2}
 
 
 def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
-               show: Callable[[str], None], run_line: Callable[[argparse.Namespace], int]) -> int:
+               show: Callable[[str], None],
+               run_line: Callable[[argparse.Namespace, Any], int]) -> int:
     """Check ``args.target`` as a traversal of ``args.family``; print the report.
 
-    ``--family auto`` first tells the family from a few answers
-    (:mod:`~voxline.conformance.family_detect`), says which and why on stderr,
-    then checks that family (a line with ``run_line``, ``check``'s own)."""
+    ``--family auto`` (also the default, ``None``) first tells the family
+    (:func:`choose_family`); a line is checked with ``run_line``, ``check``'s
+    own, on the process that answered the probes."""
     from voxline.conformance import family_report
     from voxline.conformance.family import FamilyCheck, traversal_target
     from voxline.conformance.targets import TargetUnavailable
     from voxline.files import write_atomic
 
-    if args.family == "auto":
-        from voxline.conformance.family_detect import detect
-
-        try:
-            probe = traversal_target(args.target, dim=options.dim, timeout=options.timeout)
-        except TargetUnavailable as exc:
-            raise UsageError(str(exc)) from None
-        args.family, why = detect(probe, options.dim)
-        print(f"voxline check: --family auto: {args.family} ({why})", file=sys.stderr)
+    if args.family in (None, "auto"):
+        args.family, started = choose_family(args, options)
         if args.family == "line":
-            return run_line(args)
+            return run_line(args, started)
 
     if args.ties != "auto":
         raise UsageError("--ties is the line's tie policy; for --family walk give --corners")
@@ -62,6 +57,54 @@ def run_family(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
         write_atomic(outputs["--junit"], family_junit.document(result))
     show(family_report.text(result))
     return EXIT[result.verdict]
+
+
+#: the target kinds whose family is told from their answers (the others are the
+#: project's own lines, by name)
+PROBED_KINDS = ("python", "cmd", "lib")
+
+
+def choose_family(args: argparse.Namespace, options: Any) -> tuple[str, Any]:
+    """``(family, target)`` for ``--family auto``: the family of ``args.target`` and, for a
+    line, the target already started to tell it (``None`` when nothing was started).
+
+    ``--ties POLICY`` names a line and ``--corners POLICY`` a walk, and a project
+    implementation's name is a line: no probe then. Otherwise the target is asked
+    :func:`~voxline.conformance.family_detect.detect`'s probes through the line's
+    worker (:mod:`voxline.conformance.worker`, room for a line; the probes are so
+    short that a traversal's answer fits), and the family named is said on stderr
+    (unless ``--quiet``). A line target goes on on that process; a traversal target
+    is closed, to be started again in the traversal worker by :func:`run_family`.
+    A target that cannot start is left to the line check, which reports it once
+    (the target does not try to start again)."""
+    from voxline.conformance.family_detect import detect
+    from voxline.conformance.targets import TargetUnavailable, parse_target
+
+    if args.ties != "auto":
+        return "line", None
+    if args.corners != "auto":
+        return "walk", None
+    if args.target.partition(":")[0] not in PROBED_KINDS:
+        return "line", None
+    try:
+        target = parse_target(args.target, dim=options.dim, timeout=options.timeout)
+    except TargetUnavailable as exc:
+        raise UsageError(str(exc)) from None
+    try:
+        family, why = detect(target, options.dim)
+    except TargetUnavailable:
+        return "line", target
+    except BaseException:
+        target.close()  # a stop signal while probing leaves no process behind
+        raise
+    if options.progress:
+        with contextlib.suppress(BrokenPipeError, OSError, ValueError):
+            print(f"voxline check: --family auto: {family} ({why})", file=sys.stderr,
+                  flush=True)
+    if family == "line":
+        return family, target
+    target.close()
+    return family, None
 
 
 #: the project's traversal implementations: name -> (module, function) of ``f(p, q, corners=)``
@@ -90,7 +133,7 @@ def run_own_family(args: argparse.Namespace, options: Any, show: Callable[[str],
 
     own = OWN_WALKS if args.family == "walk" else OWN_SUPERCOVERS
     policies = policies_for(options.dim) if args.family == "walk" else ("supercover",)
-    sizes = corner_search.Sizes(16, 4, 4)
+    sizes = corner_search.Sizes(16, 4, 4, max_planar=4)
     lines = [f"Conformance of the project's {args.family} implementations (dimension "
              f"{options.dim}, {' + '.join(options.modes)})",
              f"  {'implementation':<15}{'verdict':<15}{'conforming policies'}"]

@@ -101,12 +101,14 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "policy and per property")
     parser.add_argument("--quiet", action="store_true",
                         help="no progress lines on stderr")
-    parser.add_argument("--family", default="line",
+    parser.add_argument("--family", default=None,
                         choices=("line", "walk", "supercover", "auto"),
-                        help="the line family the target draws: line (default: the "
-                        "nearest-voxel line), walk (the 6-connected traversal), supercover "
-                        "(every voxel the segment meets), or auto (told by the length of a "
-                        "few answers); see docs/traversal.md")
+                        help="the line family the target draws: auto (default: told by the "
+                        "lengths of its first answers, then checked on the same process if "
+                        "a line; --ties POLICY means line, --corners POLICY walk, and --own "
+                        "checks lines), line (the nearest-voxel line), walk (the "
+                        "6-connected traversal) or supercover (every voxel the segment "
+                        "meets); see docs/traversal.md")
     parser.add_argument("--corners", default="auto", metavar="POLICY|auto",
                         help="with --family walk: the corner policy to check (symmetric, "
                         "xyz, ... as voxline.spec.CORNERS), or auto (default): find every "
@@ -233,7 +235,8 @@ def _print(text: str) -> None:
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
-def run_one(args: argparse.Namespace) -> int:
+def run_one(args: argparse.Namespace, target: Any = None) -> int:
+    """Check ``args.target`` (``target``: that target, already started by ``--family auto``)."""
     if args.family != "line":
         from voxline.commands._check_family import run_family
 
@@ -245,9 +248,12 @@ def run_one(args: argparse.Namespace) -> int:
     options = options_from(args)
     outputs = _outputs(args)
     try:
-        target = parse_target(args.target, dim=options.dim, timeout=options.timeout)
+        if target is None:
+            target = parse_target(args.target, dim=options.dim, timeout=options.timeout)
         check = Check(target, options)
     except (TargetUnavailable, ValueError) as exc:
+        if target is not None:
+            target.close()
         raise UsageError(str(exc)) from None
     result = check.run()
     _write(outputs, report.as_json(result), lambda: junit.document([result]))
@@ -261,7 +267,7 @@ TRAVERSAL_HINT = ("\nhint: if the target draws every voxel the segment passes th
 
 
 def run_own(args: argparse.Namespace) -> int:
-    if args.family != "line":
+    if args.family not in (None, "line"):
         from voxline.commands._check_family import run_own_family
 
         return run_own_family(args, options_from(args), _print)

@@ -325,7 +325,85 @@ def _without_redundant(names: list[str]) -> list[str]:
     return [n for n in names if n in plain or policies.VARIANTS[n][0] not in plain]
 
 
-class Check:
+class Asking:
+    """Asking a target under the failure budget: what :class:`Check` and the family
+    checker (:class:`~.family.FamilyCheck`) share.
+
+    A subclass sets ``target``, ``options``, ``result`` (with ``failed``,
+    ``answered``, ``unavailable``, ``stopped``), ``_mode``, ``_lost``,
+    ``_stopped`` and ``_ended``, and judges each answer in ``_judge`` (a
+    failure through ``_fail``); :attr:`UNASKED` is what a request left unasked
+    becomes.
+    """
+
+    UNASKED: Any = ERROR
+    target: Target
+    options: Options
+    result: Any
+    _mode: str
+    _lost: float
+    _stopped: bool
+    _ended: bool
+
+    def _fail(self, p: Point, q: Point, message: str) -> None:
+        raise NotImplementedError
+
+    def _judge(self, p: Point, q: Point, answer: Any) -> Any:
+        raise NotImplementedError
+
+    def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
+               arrays: bool = False) -> list[Any]:
+        """The target's answers to ``requests`` under ``ties``, failures judged
+        (``arrays``: see :meth:`.Target.line`).
+
+        After a failure the time lost is counted against the budget before
+        the next request; past it, the rest are not asked (and not counted:
+        :attr:`UNASKED`).
+        """
+        judged: list[Any] = []
+        while len(judged) < len(requests):
+            if stop_requested():
+                raise Stopped(stop_requested())
+            if self._stopped:
+                return judged + [self.UNASKED] * (len(requests) - len(judged))
+            rest = requests[len(judged):]
+            start, failed = time.monotonic(), self.result.failed
+            try:
+                raw = self.target.lines(rest, ties, arrays=arrays)
+            except TargetUnavailable as exc:
+                if not self.result.answered:
+                    self.result.unavailable = str(exc)
+                p, q = rest[0]
+                self._fail(p, q, f"the target cannot be run: {exc}")
+                self._stop("the target could not be (re)started", everything=True)
+                continue
+            judged.extend(self._judge(p, q, a) for (p, q), a in zip(rest, raw, strict=False))
+            if self.result.failed > failed:
+                self._lost += time.monotonic() - start
+                allowed = self._mode_budget()
+                if self._lost > allowed:
+                    self._stop(f"{self._mode or 'check'}: {self._lost:.0f} s lost to failing "
+                               f"requests (hangs, restarts) passed its share of the budget, "
+                               f"{allowed:.1f} of {self.options.budget:g} s (--budget)")
+        return judged
+
+    def _mode_budget(self) -> float:
+        """This mode's share of the failure budget (BUDGET_SHARE, over the modes in
+        scope); the recheck, not a mode, has the whole budget."""
+        shares = {m: BUDGET_SHARE[m] for m in MODES if m in self.options.modes}
+        if self._mode not in shares:
+            return self.options.budget
+        return self.options.budget * shares[self._mode] / sum(shares.values())
+
+    def _stop(self, why: str, *, everything: bool = False) -> None:
+        """Stop asking in this mode (or, ``everything``, in the whole check), saying why."""
+        if not self._stopped:
+            self._stopped = True
+            self.result.stopped = "; ".join(filter(None, (self.result.stopped, why)))
+        self._ended = self._ended or everything
+
+
+class Check(Asking):
     """One run of the checker on one target; :meth:`run` returns the :class:`Result`."""
 
     def __init__(self, target: Target, options: Options) -> None:
@@ -363,7 +441,6 @@ class Check:
         #: the current mode stopped asking (its budget is spent) / the whole check did
         self._stopped = False
         self._ended = False
-        self._stops: list[str] = []
         self._last_progress = time.monotonic()
 
     # -- asking the target -------------------------------------------------------------
@@ -394,56 +471,6 @@ class Check:
             return ERROR
         self.result.largest_answered = max(self.result.largest_answered, magnitude(p, q))
         return answer
-
-    def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
-               arrays: bool = False) -> list[Answer | np.ndarray | str]:
-        """The target's answers to ``requests`` under ``ties``, failures judged
-        (``arrays``: see :meth:`.Target.line`).
-
-        After a failure the time lost is counted against the budget before
-        the next request; past it, the rest are not asked (and not counted).
-        """
-        judged: list[Answer | np.ndarray | str] = []
-        while len(judged) < len(requests):
-            if stop_requested():
-                raise Stopped(stop_requested())
-            if self._stopped:
-                return judged + [ERROR] * (len(requests) - len(judged))
-            rest = requests[len(judged):]
-            start, failed = time.monotonic(), self.result.failed
-            try:
-                raw = self.target.lines(rest, ties, arrays=arrays)
-            except TargetUnavailable as exc:
-                if not self.result.answered:
-                    self.result.unavailable = str(exc)
-                p, q = rest[0]
-                self._fail(p, q, f"the target cannot be run: {exc}")
-                self._stop("the target could not be (re)started", everything=True)
-                continue
-            judged.extend(self._judge(p, q, a) for (p, q), a in zip(rest, raw, strict=False))
-            if self.result.failed > failed:
-                self._lost += time.monotonic() - start
-                allowed = self._mode_budget()
-                if self._lost > allowed:
-                    self._stop(f"{self._mode or 'check'}: {self._lost:.0f} s lost to failing "
-                               f"requests (hangs, restarts) passed its share of the budget, "
-                               f"{allowed:.1f} of {self.options.budget:g} s (--budget)")
-        return judged
-
-    def _mode_budget(self) -> float:
-        """This mode's share of the failure budget (BUDGET_SHARE, over the modes in scope)."""
-        shares = {m: BUDGET_SHARE[m] for m in MODES if m in self.options.modes}
-        if self._mode not in shares:
-            return self.options.budget
-        return self.options.budget * shares[self._mode] / sum(shares.values())
-
-    def _stop(self, why: str, *, everything: bool = False) -> None:
-        """Stop asking in this mode (or, ``everything``, in the whole check), saying why."""
-        if not self._stopped:
-            self._stopped = True
-            self._stops.append(why)
-            self.result.stopped = "; ".join(self._stops)
-        self._ended = self._ended or everything
 
     def answer(self, p: Point, q: Point, ties: str, expected: dict[str, Line]) -> Answer | str:
         """The target's (cached) answer; what it shows is recorded on first sight."""

@@ -5,19 +5,23 @@ through an edge or a vertex of the grid (a *corner*), and float traversal code
 goes wrong there: two crossing times that are equal in exact arithmetic
 compare either way after rounding. Two axes cross together iff their
 ``|d_k|`` have the same power of two (:mod:`.traversal_oracle`), so the search
-asks, in increasing ``max |d_k|``:
+asks, in increasing ``max |d_k|``, every shape ``d`` (``d_k >= 0``) with a
+corner, per shape class:
 
-- 2D: every ``(a, b)``, ``0 <= a, b <= max_2d``, with a corner, in all 4 sign
-  quadrants (both axis orders are in the list: ``(a, b)`` and ``(b, a)``);
-- 3D: every ``(a, b, c)`` up to ``max_3d`` with a corner (an edge or a vertex),
-  in all 8 sign octants, the axis orders again in the list; shapes with one
-  axis still (planar) among them;
+- 2D: every ``(a, b)`` up to ``max_2d``;
+- 3D with all three axes moving (edges with the third axis moving, and
+  vertices): every ``(a, b, c)`` up to ``max_3d``;
+- 3D planar (one axis still, in each of the three planes): every shape up to
+  ``max_planar`` (by default ``max_2d``, the 2D bound);
 
-from the origin, and up to ``max_offset`` also from an odd, a mixed and a
-large offset (integer translation does not move the corners, but float code
-computes with absolute coordinates). :func:`band_requests` builds corner
-passages at every magnitude band of the domain, for the band mode.
-Deterministic: the same requests on every run.
+each in every orientation: every sign octant (the axis orders are in the list,
+as ``(a, b, c)`` and its permutations are all shapes), from the origin, and up
+to ``max_offset`` also from an odd, a mixed and a large offset (integer
+translation does not move the corners, but float code computes with absolute
+coordinates). :func:`band_requests` builds corner passages at every magnitude
+band of the domain, for the band mode. Deterministic: the same requests on
+every run.
+
 """
 
 from __future__ import annotations
@@ -37,11 +41,23 @@ SEED = 20261218
 
 @dataclass(frozen=True)
 class Sizes:
-    """How far the corner search goes (see the module's docstring)."""
+    """How far the corner search goes (see the module's docstring): the largest
+    ``max |d_k|`` of a 2D shape, of a 3D shape with all three axes moving, of a shape
+    asked from the offsets too, and of a 3D planar shape (``None``: ``max_2d``)."""
 
     max_2d: int = 48
-    max_3d: int = 12
+    max_3d: int = 16
     max_offset: int = 8
+    max_planar: int | None = None
+
+    @property
+    def planar(self) -> int:
+        """The bound of the 3D shapes with one axis still."""
+        return self.max_2d if self.max_planar is None else self.max_planar
+
+    def top(self, dim: int) -> int:
+        """The largest ``max |d_k|`` asked in dimension ``dim``."""
+        return self.max_2d if dim == 2 else max(self.max_3d, self.planar)
 
 
 DEFAULT_SIZES = Sizes()
@@ -49,25 +65,46 @@ DEFAULT_SIZES = Sizes()
 OFFSETS = ((0, 0, 0), (3, -5, 7), (-6, 4, 2), (2**21 + 1, -(2**20) - 2, 3 * 2**19 + 4))
 
 
-def shapes(dim: int, top: int) -> Iterator[tuple[int, ...]]:
-    """Every nonnegative ``d`` with ``max d == m`` for ``m = 1..top``, with a corner."""
-    for m in range(1, top + 1):
-        for d in itertools.product(range(m + 1), repeat=dim):
-            if max(d) == m and corner_kinds((0,) * dim, d):
-                yield d
+def _moving(m: int, count: int) -> Iterator[tuple[int, ...]]:
+    """Every ``count``-tuple of ``1..m`` with ``max == m`` and a corner."""
+    for d in itertools.product(range(1, m + 1), repeat=count):
+        if max(d) == m and corner_kinds((0,) * count, d):
+            yield d
+
+
+def shapes(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[int, ...]]:
+    """Every nonnegative ``d`` with a corner in the search (module docstring), in
+    increasing ``max d`` (a shape with two axes still has no corner)."""
+    for m in range(1, sizes.top(dim) + 1):
+        if dim == 2:
+            yield from _moving(m, 2) if m <= sizes.max_2d else ()
+            continue
+        if m <= sizes.max_3d:
+            yield from _moving(m, 3)
+        if m <= sizes.planar:
+            for a, b in _moving(m, 2):
+                yield from ((0, a, b), (a, 0, b), (a, b, 0))
 
 
 def requests(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[Point, Point]]:
     """The corner search's requests, in increasing ``max |d_k|``."""
-    top = sizes.max_2d if dim == 2 else sizes.max_3d
     signs = list(itertools.product((1, -1), repeat=dim))
-    for d in shapes(dim, top):
+    for d in shapes(dim, sizes):
         starts = OFFSETS if max(d) <= sizes.max_offset else OFFSETS[:1]
         for origin, s in itertools.product(starts, signs):
             if any(sk < 0 and dk == 0 for sk, dk in zip(s, d, strict=True)):
                 continue  # the same request as the one with that sign +
             p = origin[:dim]
             yield p, tuple(a + sk * dk for a, sk, dk in zip(p, s, d, strict=True))
+
+
+def describe(dim: int, sizes: Sizes = DEFAULT_SIZES) -> str:
+    """The search's bound in words, for the report."""
+    bound = (f"max |d_k| <= {sizes.max_2d}" if dim == 2 else
+             f"max |d_k| <= {sizes.max_3d} with all three axes moving, <= {sizes.planar} "
+             "planar (one axis still)")
+    return (f"every corner shape with {bound}, in every sign octant and axis order, from "
+            f"the origin (and 3 offsets up to {sizes.max_offset})")
 
 
 def _direction(rng: random.Random, cls: str, dim: int, limit: int) -> list[int]:

@@ -30,7 +30,7 @@ import itertools
 import sys
 import time
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,7 +39,7 @@ from voxline.conformance import corner_search as corners_
 from voxline.conformance.checker import Options, Stopped, stop_requested
 from voxline.conformance.domain import Domain
 from voxline.conformance.protocol import DECLINED
-from voxline.conformance.targets import Answer, Target, TargetError, TargetUnavailable
+from voxline.conformance.targets import Answer, Target, TargetError
 from voxline.conformance.traversal_defects import (
     first_difference,
     supercover_defect,
@@ -63,6 +63,8 @@ BATCH = 256
 RECHECKED = 256
 #: a request left unasked once a mode's failure budget is spent
 NOT_ASKED = "not asked"
+#: the tie policy sent with every request (only policy-aware line targets read it)
+ASKED_TIES = "symmetric"
 #: the exhaustive cube's half-width by dimension
 DEFAULT_CUBE = {2: 4, 3: 2}
 PROPERTIES = ("endpoints included", "face-connected", "1 + sum |d_k| voxels",
@@ -135,6 +137,8 @@ class FamilyResult:
     answered: int = 0
     cases: Counter[str] = field(default_factory=Counter)
     corner_requests: Counter[str] = field(default_factory=Counter)
+    #: the corner search's bound in words ("" when the ties mode did not run)
+    corner_search: str = ""
     coverage: coverage.Coverage | None = None
     rechecked: int = 0
     nondeterministic: checker.Nondeterminism | None = None
@@ -215,8 +219,11 @@ def traversal_target(text: str, *, dim: int, timeout: float) -> Target:
     return target
 
 
-class FamilyCheck:
-    """One run of the family checker on one target; :meth:`run` returns the result."""
+class FamilyCheck(checker.Asking):
+    """One run of the family checker on one target; :meth:`run` returns the result
+    (asking through :class:`~.checker.Asking`, the line checker's budgeted loop)."""
+
+    UNASKED = NOT_ASKED
 
     def __init__(self, target: Target, options: Options, family: str,
                  corners: str = "auto", sizes: corners_.Sizes = corners_.DEFAULT_SIZES) -> None:
@@ -267,48 +274,6 @@ class FamilyCheck:
             return checker.ERROR
         return answer
 
-    def _fetch(self, requests: Sequence[Segment]) -> list[Answer | str]:
-        judged: list[Answer | str] = []
-        ties = "symmetric"  # only policy-aware line targets read it
-        while len(judged) < len(requests):
-            if stop_requested():
-                raise Stopped(stop_requested())
-            if self._stopped:  # the rest are not asked, and not counted
-                return judged + [NOT_ASKED] * (len(requests) - len(judged))
-            rest = requests[len(judged):]
-            start, failed = time.monotonic(), self.result.failed
-            try:
-                raw = self.target.lines(rest, ties)
-            except TargetUnavailable as exc:
-                if not self.result.answered:
-                    self.result.unavailable = str(exc)
-                self._fail(*rest[0], f"the target cannot be run: {exc}")
-                self._stop("the target could not be (re)started", everything=True)
-                continue
-            judged.extend(self._judge(p, q, a) for (p, q), a in zip(rest, raw, strict=False))
-            if self.result.failed > failed:
-                self._lost += time.monotonic() - start
-                share = self._mode_budget()
-                if self._lost > share:
-                    self._stop(f"{self._mode}: {self._lost:.0f} s lost to failing requests "
-                               f"passed its share of the budget, {share:.1f} of "
-                               f"{self.options.budget:g} s (--budget)")
-        return judged
-
-    def _mode_budget(self) -> float:
-        """This mode's share of the failure budget, over the modes in scope (the line
-        checker's :data:`~.checker.BUDGET_SHARE`); the recheck has the whole budget."""
-        shares = {m: checker.BUDGET_SHARE[m] for m in checker.MODES if m in self.options.modes}
-        if self._mode not in shares:
-            return self.options.budget
-        return self.options.budget * shares[self._mode] / sum(shares.values())
-
-    def _stop(self, why: str, *, everything: bool = False) -> None:
-        if not self._stopped:
-            self._stopped = True
-            self.result.stopped = "; ".join(filter(None, (self.result.stopped, why)))
-        self._ended = self._ended or everything
-
     # -- judging -------------------------------------------------------------------
     def evaluate_many(self, segments: Iterable[Segment], mode: str,
                       given: dict[Segment, dict[str, Line]] | None = None) -> None:
@@ -332,7 +297,7 @@ class FamilyCheck:
 
     def _batch(self, batch: list[Segment], mode: str,
                given: dict[Segment, dict[str, Line]] | None) -> None:
-        for s, got in zip(batch, self._fetch(batch), strict=True):
+        for s, got in zip(batch, self._fetch(batch, ASKED_TIES), strict=True):
             if got is NOT_ASKED:
                 continue
             self._answers[s] = got
@@ -374,8 +339,11 @@ class FamilyCheck:
     def _mismatch(self, c: str, p: Point, q: Point, want: Line, got: Line) -> None:
         r = self.result
         r.differing[c] += 1
+        best = self._best.get(c)
+        if best is not None and magnitude(p, q) > best[0]:
+            return  # larger first key: not smaller, whatever the rest (the common case)
         s = size(p, q)
-        if c in self._best and s >= self._best[c]:
+        if best is not None and s >= best:
             return
         self._best[c] = s
         describe = supercover_defect if self.family == "supercover" else walk_defect
@@ -444,8 +412,10 @@ class FamilyCheck:
     def run_ties(self) -> None:
         """The corner search (:mod:`.corner_search`)."""
         z = self.sizes
-        top = z.max_2d if self.options.dim == 2 else z.max_3d
-        self._say(f"corners: every corner shape up to {top}, every orientation")
+        bound = f"{z.max_2d}" if self.options.dim == 2 else (
+            f"{z.max_3d} with every axis moving, {z.planar} planar")
+        self._say(f"corners: every corner shape up to max |d_k| = {bound}, every orientation")
+        self.result.corner_search = corners_.describe(self.options.dim, z)
         self.evaluate_many(corners_.requests(self.options.dim, z), "ties")
 
     def run_fuzz(self) -> None:
@@ -494,7 +464,7 @@ class FamilyCheck:
         chosen.update(dict.fromkeys((m.p, m.q) for m in r.mismatches.values() if m))
         keys = [k for k in chosen if k in self._answers][::-1]
         self._mode = "recheck"
-        for s, got in zip(keys, self._fetch(keys), strict=True):
+        for s, got in zip(keys, self._fetch(keys, ASKED_TIES), strict=True):
             if got is NOT_ASKED:
                 continue
             r.rechecked += 1

@@ -5,9 +5,12 @@ nearest-voxel line from ``p`` to ``q`` has ``n + 1`` voxels (``n = max |d_k|``),
 the walk ``1 + sum |d_k|``, the supercover ``len(spec.supercover(p, q))``.
 :func:`detect` asks the target every segment of a small cube with a corner
 passage (where the three lengths all differ) and names the family whose length
-most answers have; ties and failures fall back to ``line``, the checker's
-default, so a broken target is judged as a line and its report says what its
-answers are.
+most answers have; ties and failures fall back to ``line``, so a broken
+target is judged as a line and its report says what its answers are.
+
+:func:`detect` leaves the target running: ``voxline check`` (the default
+``--family auto``) goes on checking a line target on the same process, so a
+line check starts its target once (:mod:`voxline.commands._check_family`).
 """
 
 from __future__ import annotations
@@ -39,13 +42,16 @@ def lengths(p: Point, q: Point) -> dict[str, int]:
 
 
 def detect(target: Target, dim: int) -> tuple[str, str]:
-    """``(family, why)``: the family most answers' lengths name (``line`` when none does)."""
+    """``(family, why)``: the family most answers' lengths name (``line`` when none does).
+
+    The target is not closed (the caller checks it next, or closes it);
+    :class:`~.targets.TargetUnavailable` from a target that cannot start is
+    the caller's to report."""
     asked = probes(dim)
     votes: Counter[str] = Counter()
     for (p, q), answer in zip(asked, target.lines(asked, "symmetric"), strict=False):
         if isinstance(answer, list):
             votes.update(name for name, n in lengths(p, q).items() if n == len(answer))
-    target.close()
     if not votes:
         return "line", f"no answer to {len(asked)} probes: judged as a line"
     (best, count), *rest = votes.most_common()

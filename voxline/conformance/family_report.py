@@ -74,6 +74,7 @@ def text(r: FamilyResult) -> str:
            f"corners {r.corners})",
            f"domain      {o.domain.describe()}",
            f"cases       {_cases_text(r)}",
+           *([f"corners     {r.corner_search}"] if r.corner_search else []),
            f"verdict     {verdict_text(r)}"]
     out.extend(report._failure_lines(r))  # type: ignore[arg-type]  # noqa: SLF001
     out.extend(report._nondeterminism_lines(r))  # type: ignore[arg-type]  # noqa: SLF001
@@ -140,6 +141,7 @@ def as_json(r: FamilyResult) -> dict[str, Any]:
         "cases": {"total": sum(r.cases.values()), **{m: r.cases[m] for m in MODES},
                   "failed": r.failed, "outside_domain": r.outside,
                   "corner_passages": dict(r.corner_requests)},
+        "corner_search": r.corner_search or None,
         "errors": [{"p": list(f.p), "q": list(f.q), "message": f.message} for f in r.errors],
         "deterministic": {"rechecked": r.rechecked,
                           "holds": None if not r.rechecked else r.nondeterministic is None},

@@ -34,8 +34,9 @@ def assert_traversal(func: Callable[[Any, Any], Any], *, family: str, corners: s
 
 
 def corner_search_sizes(top: int) -> corner_search.Sizes:
-    """The corner search up to ``top`` in 2D and ``top // 8`` (at least 2) in 3D, never
-    beyond ``voxline check --family``'s own (:data:`~.corner_search.DEFAULT_SIZES`)."""
+    """The corner search up to ``top`` in 2D and for 3D planar shapes, and ``top // 8``
+    (at least 2) for 3D shapes with every axis moving, never beyond ``voxline check
+    --family``'s own (:data:`~.corner_search.DEFAULT_SIZES`)."""
     full = corner_search.DEFAULT_SIZES
     return corner_search.Sizes(min(top, full.max_2d), min(max(2, top // 8), full.max_3d),
-                               min(top, full.max_offset))
+                               min(top, full.max_offset), min(top, full.planar))

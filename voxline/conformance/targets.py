@@ -18,7 +18,7 @@ import shlex
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -182,19 +182,25 @@ class ChildTarget(Target):
         self.max_digits = INT64_DIGITS
         #: how many times the program was started
         self.starts = 0
+        #: why the first start failed: a program that never started is not started again
+        self._never_started: str | None = None
 
     def _started(self) -> Child:
         if self._child is None:
+            if self._never_started is not None:
+                raise TargetUnavailable(self._never_started)
             try:
                 child = Child(self._argv)
-                hello = child.exchange(b"", max(self._timeout, 30.0), 1 << 16) if (
+                # receive, not exchange: "ready" may already be waiting (a stale answer
+                # to exchange), when this process was slow to get here
+                hello = child.receive(max(self._timeout, 30.0), 1 << 16) if (
                     self._handshake) else b"ready"
             except ChildError as exc:
-                raise TargetUnavailable(str(exc)) from None
+                self._start_failed(str(exc))
             if hello != b"ready":
                 child.close(grace=0.0)
-                raise TargetUnavailable(hello.decode("ascii", "replace").removeprefix(
-                    "error ") or "the worker did not start")
+                self._start_failed(hello.decode("ascii", "replace").removeprefix("error ")
+                                   or "the worker did not start")
             self._child = child
             self.starts += 1
         return self._child
@@ -203,6 +209,12 @@ class ChildTarget(Target):
         n = max(abs(b - a) for a, b in zip(p, q, strict=True))
         width = max(len(str(c)) for c in (*p, *q)) + 2
         return 4 * (n + 1) * self._dim * width + 16384  # room for one overlong token
+
+    def _start_failed(self, why: str) -> NoReturn:
+        """Raise :class:`TargetUnavailable`; remembered if the program never started."""
+        if not self.starts:
+            self._never_started = why
+        raise TargetUnavailable(why) from None
 
     def _parse(self, raw: bytes) -> Answer:
         try:
