@@ -210,16 +210,22 @@ def _is_corner_chain(p: Point, d: list[int], a: Point, b: Point, c: Point) -> bo
 @dataclass(frozen=True)
 class WalkPlant:
     """The ``xyz`` walk with its first corner flipped on one signed delta ``d`` only (one
-    shape in one orientation): the corner search must ask that very request."""
+    shape in one orientation: the corner search must ask that very request), or with
+    ``every_orientation`` on each of the 48 placements of its shape."""
 
     d: tuple[int, ...]
+    every_orientation: bool = False
 
     @property
     def name(self) -> str:
-        return f"first corner flipped on d = {self.d}"
+        where = "every orientation of" if self.every_orientation else "d ="
+        return f"first corner flipped on {where} {self.d}"
 
     def hit(self, p: Point, q: Point) -> bool:
-        return tuple(b - a for a, b in zip(p, q, strict=True)) == self.d
+        d = tuple(b - a for a, b in zip(p, q, strict=True))
+        if self.every_orientation:
+            return sorted(map(abs, d)) == sorted(map(abs, self.d))
+        return d == self.d
 
     def __call__(self, p: Point, q: Point) -> Line:
         p, q = tuple(p), tuple(q)

@@ -92,6 +92,17 @@ def test_band_requests_have_corners_in_every_band_inside_the_domain():
         assert all(domain.contains(p, q) and corner_kinds(p, q) for p, q in got)
 
 
+def test_the_report_states_the_corner_search_bound_per_shape_class():
+    r = _check(spec.walk, modes=("ties",))
+    line = next(x for x in family_report.text(r).splitlines() if x.startswith("corners "))
+    assert "max |d_k| <= 3 with all three axes moving, <= 6 planar" in line
+    assert family_report.as_json(r)["corner_search"] == line.removeprefix("corners").strip()
+    assert r.cases["ties"] == len(set(corner_search.requests(3, SMALL)))
+    two = _check(spec.walk, modes=("ties",), dim=2)
+    assert "max |d_k| <= 6," in two.corner_search
+    assert _check(spec.walk, modes=("exhaustive",)).corner_search == ""
+
+
 # --- verdicts ----------------------------------------------------------------------------
 def _check(func, *, family="walk", corners="auto", dim=3, modes=("ties", "exhaustive"),
            cube=1, sizes=SMALL):

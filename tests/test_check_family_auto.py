@@ -9,6 +9,7 @@ probing leaves no process behind.
 
 from __future__ import annotations
 
+import json
 import signal
 import subprocess
 import sys
@@ -58,8 +59,11 @@ def _check(capsys, *argv: str) -> tuple[int, str, str]:
 
 def test_a_line_target_gets_its_line_verdict_and_is_started_once(tmp_path, capsys):
     target, log = _program(tmp_path, "line")
-    code, out, err = _check(capsys, target, "--mode", "exhaustive", "--cube", "1")
+    report = tmp_path / "r.json"
+    code, out, err = _check(capsys, target, "--mode", "exhaustive", "--cube", "1", "--json",
+                            str(report))
     assert code == 0, out
+    assert json.loads(report.read_text())["family"] == "line"
     assert "--family auto: line (20 of 20 probe answers" in err
     assert "CONFORMS to symmetric" in out and "family walk" not in out
     assert log.read_text().count("started") == 1
@@ -69,8 +73,11 @@ def test_a_line_target_gets_its_line_verdict_and_is_started_once(tmp_path, capsy
     ("walk", "CONFORMS to walk corners=symmetric"), ("supercover", "CONFORMS to supercover")])
 def test_a_traversal_target_gets_its_traversal_verdict(family, verdict, tmp_path, capsys):
     target, log = _program(tmp_path, family)
-    code, out, err = _check(capsys, target, "--mode", "exhaustive", "--cube", "1", "--quiet")
+    report = tmp_path / "r.json"
+    code, out, err = _check(capsys, target, "--mode", "exhaustive", "--cube", "1", "--quiet",
+                            "--json", str(report))
     assert code == 0, out
+    assert json.loads(report.read_text())["family"] == family
     assert verdict in out and f"(family {family}," in out
     assert "--family auto" not in err  # --quiet: no progress, no note
     assert log.read_text().count("started") == 2  # probed as a line, then in its own worker

@@ -189,6 +189,8 @@ WALK_PLANTS = [
     (planted.WalkPlant((-16, 9, 3)), "every axis moving, n = 16"),
     (planted.WalkPlant((0, -21, 11)), "planar yz, n = 21"),
     (planted.WalkPlant((40, 0, -24)), "planar xz, n = 40"),
+    (planted.WalkPlant((9, 15, 27), every_orientation=True),
+     "every axis moving, n = 27, any orientation"),
 ]
 OLD_CORNER_SIZES = corner_search.Sizes(48, 12, 8, max_planar=12)
 
@@ -209,15 +211,29 @@ def test_the_default_corner_search_asks_every_corner_shape_in_every_orientation(
         corner_requests):
     z = corner_search.DEFAULT_SIZES
     sent = {q for p, q in corner_requests if p == (0, 0, 0)}
-    solid = _signed(z.max_3d + 1, 3)  # one past the bound: asked exactly up to it
-    assert {d for d in solid if max(map(abs, d)) <= z.max_3d} <= sent
-    assert not any(d in sent for d in solid if max(map(abs, d)) > z.max_3d)
+    solid = _signed(z.max_3d, 3)
+    assert set(solid) <= sent
     for still in range(3):  # each plane, both axis orders, every sign
         for a, b in _signed(z.planar + 1, 2):
             d = [a, b]
             d.insert(still, 0)
             assert (tuple(d) in sent) == (max(abs(a), abs(b)) <= z.planar), d
     assert z.max_3d >= 16 and z.planar >= 48
+
+
+def test_beyond_it_every_3d_shape_is_asked_in_one_orientation_taken_in_turn(
+        corner_requests):
+    z = corner_search.DEFAULT_SIZES
+    beyond = [q for p, q in corner_requests if p == (0, 0, 0) and 0 not in q
+              and max(map(abs, q)) > z.max_3d]
+    shapes = [tuple(sorted(map(abs, q))) for q in beyond]
+    assert len(shapes) == len(set(shapes))  # one orientation each
+    assert set(shapes) == {(a, b, c) for c in range(z.max_3d + 1, z.max_3d_one + 1)
+                           for a in range(1, c + 1) for b in range(a, c + 1)
+                           if corner_kinds((0, 0, 0), (a, b, c))}
+    orientations = {(tuple(sorted(range(3), key=lambda k: (abs(q[k]), k))),
+                     tuple(c > 0 for c in q)) for q in beyond}
+    assert len(orientations) == 48 and z.max_3d_one >= 32
 
 
 @pytest.mark.parametrize(("plant", "cls"), WALK_PLANTS, ids=[c for _, c in WALK_PLANTS])

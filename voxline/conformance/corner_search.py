@@ -18,8 +18,11 @@ each in every orientation: every sign octant (the axis orders are in the list,
 as ``(a, b, c)`` and its permutations are all shapes), from the origin, and up
 to ``max_offset`` also from an odd, a mixed and a large offset (integer
 translation does not move the corners, but float code computes with absolute
-coordinates). :func:`band_requests` builds corner passages at every magnitude
-band of the domain, for the band mode. Deterministic: the same requests on
+coordinates). Beyond ``max_3d``, up to ``max_3d_one``, every 3D shape with all
+three axes moving (``a <= b <= c``) is asked in one of its 48 orientations
+(axis order x signs), taken in turn, from the origin. :func:`band_requests`
+builds corner passages at every magnitude band of the domain, for the band
+mode. Deterministic: the same requests on
 every run.
 
 """
@@ -43,12 +46,14 @@ SEED = 20261218
 class Sizes:
     """How far the corner search goes (see the module's docstring): the largest
     ``max |d_k|`` of a 2D shape, of a 3D shape with all three axes moving, of a shape
-    asked from the offsets too, and of a 3D planar shape (``None``: ``max_2d``)."""
+    asked from the offsets too, of a 3D planar shape (``None``: ``max_2d``), and of a
+    3D shape with all three axes moving asked in one orientation (0: none)."""
 
     max_2d: int = 48
     max_3d: int = 16
     max_offset: int = 8
     max_planar: int | None = None
+    max_3d_one: int = 0
 
     @property
     def planar(self) -> int:
@@ -57,10 +62,10 @@ class Sizes:
 
     def top(self, dim: int) -> int:
         """The largest ``max |d_k|`` asked in dimension ``dim``."""
-        return self.max_2d if dim == 2 else max(self.max_3d, self.planar)
+        return self.max_2d if dim == 2 else max(self.max_3d, self.planar, self.max_3d_one)
 
 
-DEFAULT_SIZES = Sizes()
+DEFAULT_SIZES = Sizes(max_3d_one=32)
 #: the origins of the requests (the first ``dim`` components)
 OFFSETS = ((0, 0, 0), (3, -5, 7), (-6, 4, 2), (2**21 + 1, -(2**20) - 2, 3 * 2**19 + 4))
 
@@ -87,7 +92,8 @@ def shapes(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[int, ...]]:
 
 
 def requests(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[Point, Point]]:
-    """The corner search's requests, in increasing ``max |d_k|``."""
+    """The corner search's requests, in increasing ``max |d_k|`` (the shapes in one
+    orientation after those of their size in every orientation)."""
     signs = list(itertools.product((1, -1), repeat=dim))
     for d in shapes(dim, sizes):
         starts = OFFSETS if max(d) <= sizes.max_offset else OFFSETS[:1]
@@ -96,6 +102,28 @@ def requests(dim: int, sizes: Sizes = DEFAULT_SIZES) -> Iterator[tuple[Point, Po
                 continue  # the same request as the one with that sign +
             p = origin[:dim]
             yield p, tuple(a + sk * dk for a, sk, dk in zip(p, s, d, strict=True))
+    if dim == 3:
+        yield from _one_orientation(sizes)
+
+
+#: the 48 orientations of a 3D shape: (axis order, signs)
+ORIENTATIONS = list(itertools.product(itertools.permutations(range(3)),
+                                      itertools.product((1, -1), repeat=3)))
+
+
+def _one_orientation(sizes: Sizes) -> Iterator[tuple[Point, Point]]:
+    """Every sorted 3D shape ``a <= b <= c`` with a corner and ``max_3d < c <= max_3d_one``,
+    in one orientation each, the 48 taken in turn, from the origin."""
+    turn = 0
+    for c in range(sizes.max_3d + 1, sizes.max_3d_one + 1):
+        for a in range(1, c + 1):
+            for b in range(a, c + 1):
+                if not corner_kinds((0, 0, 0), (a, b, c)):
+                    continue
+                order, s = ORIENTATIONS[turn % len(ORIENTATIONS)]
+                turn += 1
+                shape = (a, b, c)
+                yield (0, 0, 0), tuple(s[k] * shape[order[k]] for k in range(3))
 
 
 def describe(dim: int, sizes: Sizes = DEFAULT_SIZES) -> str:
@@ -103,8 +131,11 @@ def describe(dim: int, sizes: Sizes = DEFAULT_SIZES) -> str:
     bound = (f"max |d_k| <= {sizes.max_2d}" if dim == 2 else
              f"max |d_k| <= {sizes.max_3d} with all three axes moving, <= {sizes.planar} "
              "planar (one axis still)")
+    beyond = (f"; beyond, up to {sizes.max_3d_one} with all three axes moving, in one "
+              "orientation each (taken in turn)") if (
+        dim == 3 and sizes.max_3d_one > sizes.max_3d) else ""
     return (f"every corner shape with {bound}, in every sign octant and axis order, from "
-            f"the origin (and 3 offsets up to {sizes.max_offset})")
+            f"the origin (and 3 offsets up to {sizes.max_offset}){beyond}")
 
 
 def _direction(rng: random.Random, cls: str, dim: int, limit: int) -> list[int]:

@@ -328,10 +328,12 @@ def _property_json(prop: Property) -> dict[str, Any]:
 
 
 def as_json(r: Result) -> dict[str, Any]:
-    """The JSON report: ``target``, ``verdict``, ``matching_policies``, ``nearest``,
+    """The JSON report: ``target``, ``family`` (``line``; a traversal's report is
+    :func:`.family_report.as_json`), ``verdict``, ``matching_policies``, ``nearest``,
     ``counterexample``, ``cases`` and the details."""
     return {
         "target": r.target,
+        "family": "line",
         "dimension": r.options.dim,
         "ties": r.options.ties,
         "domain": {"name": r.options.domain.name, "bound": r.options.domain.bound},
