@@ -329,16 +329,18 @@ class Asking:
     """Asking a target under the failure budget: what :class:`Check` and the family
     checker (:class:`~.family.FamilyCheck`) share.
 
-    A subclass sets ``target``, ``options``, ``result`` (with ``failed``,
-    ``answered``, ``unavailable``, ``stopped``), ``_mode``, ``_lost``,
-    ``_stopped`` and ``_ended``, and judges each answer in ``_judge`` (a
-    failure through ``_fail``); :attr:`UNASKED` is what a request left unasked
-    becomes.
+    A subclass sets ``target``, ``options``, ``domain``, ``result`` (with
+    ``failed``, ``answered``, ``unavailable``, ``stopped``, ``outside``,
+    ``notes``, ``seconds``), ``_mode``, ``_lost``, ``_stopped`` and ``_ended``,
+    judges each answer in ``_judge`` (a failure through ``_fail``), and has a
+    ``run_MODE`` method per mode and :meth:`recheck`; :attr:`UNASKED` is what a
+    request left unasked becomes.
     """
 
     UNASKED: Any = ERROR
     target: Target
     options: Options
+    domain: Domain
     result: Any
     _mode: str
     _lost: float
@@ -349,6 +351,10 @@ class Asking:
         raise NotImplementedError
 
     def _judge(self, p: Point, q: Point, answer: Any) -> Any:
+        raise NotImplementedError
+
+    def recheck(self) -> None:
+        """Ask a sample of the answers again, in another order (after the modes)."""
         raise NotImplementedError
 
     def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
@@ -401,6 +407,40 @@ class Asking:
             self._stopped = True
             self.result.stopped = "; ".join(filter(None, (self.result.stopped, why)))
         self._ended = self._ended or everything
+
+    def _begin(self, mode: str) -> None:
+        """A mode starts with its own share of the failure budget."""
+        self._mode = mode
+        self._lost = 0.0
+        self._stopped = False
+
+    def _run_all(self) -> None:
+        """Run the modes in scope in order (``run_vectors``, ... ``run_exhaustive``), each
+        with its share of the failure budget, then ``recheck``; release the target.
+
+        Raises :class:`Stopped` when a signal asked the check to stop (after
+        the target's processes are gone)."""
+        start = time.perf_counter()
+        try:
+            for mode in MODES:
+                if mode in self.options.modes and not self._ended:
+                    self._begin(mode)
+                    getattr(self, f"run_{mode}")()
+            if not self._ended:
+                self._begin("recheck")
+                self.recheck()
+        except BaseException:
+            if stop_requested():
+                raise Stopped(stop_requested()) from None
+            raise
+        finally:
+            self.target.close()
+            self.result.seconds = time.perf_counter() - start
+        if stop_requested():
+            raise Stopped(stop_requested())
+        if self.result.outside:
+            self.result.notes.append(f"{self.result.outside} requests outside the domain "
+                                     f"{self.domain.name} were not sent")
 
 
 class Check(Asking):
@@ -811,12 +851,6 @@ class Check(Asking):
         self._say(f"exhaustive: {count} segments in [-{radius}, {radius}]^{self.options.dim}")
         self.evaluate_many(pairs, "exhaustive")
 
-    def _begin(self, mode: str) -> None:
-        """A mode starts with its own share of the failure budget."""
-        self._mode = mode
-        self._lost = 0.0
-        self._stopped = False
-
     def recheck(self) -> None:
         """Ask a sample of the answered requests again, in reverse order, and every
         counterexample: a changed answer makes the target nondeterministic (no verdict
@@ -844,26 +878,6 @@ class Check(Asking):
         Raises :class:`Stopped` when a signal asked the check to stop (after
         the target's processes are gone).
         """
-        start = time.perf_counter()
-        try:
-            for mode in MODES:
-                if mode in self.options.modes and not self._ended:
-                    self._begin(mode)
-                    getattr(self, f"run_{mode}")()
-            if not self._ended:
-                self._begin("recheck")
-                self.recheck()
-        except BaseException:
-            if stop_requested():
-                raise Stopped(stop_requested()) from None
-            raise
-        finally:
-            self.target.close()
-            self.result.seconds = time.perf_counter() - start
-        if stop_requested():
-            raise Stopped(stop_requested())
-        if self.result.outside:
-            self.result.notes.append(f"{self.result.outside} requests outside the domain "
-                                     f"{self.domain.name} were not sent")
+        self._run_all()
         return self.result
 

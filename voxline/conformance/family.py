@@ -36,7 +36,7 @@ from typing import Any
 
 from voxline.conformance import checker, coverage, geometry
 from voxline.conformance import corner_search as corners_
-from voxline.conformance.checker import Options, Stopped, stop_requested
+from voxline.conformance.checker import Options
 from voxline.conformance.domain import Domain
 from voxline.conformance.protocol import DECLINED
 from voxline.conformance.targets import Answer, Target, TargetError
@@ -474,24 +474,6 @@ class FamilyCheck(checker.Asking):
     def run(self) -> FamilyResult:
         """Run the modes in order, each with its share of the failure budget, then
         :meth:`recheck`; the target is released at the end."""
-        start = time.perf_counter()
-        try:
-            for mode in checker.MODES:
-                if mode in self.options.modes and not self._ended:
-                    self._lost, self._stopped = 0.0, False
-                    getattr(self, f"run_{mode}")()
-            if not self._ended:
-                self._lost, self._stopped = 0.0, False
-                self.recheck()
-        except BaseException:
-            if stop_requested():
-                raise Stopped(stop_requested()) from None
-            raise
-        finally:
-            self.target.close()
-            self.result.seconds = time.perf_counter() - start
-        if self.result.outside:
-            self.result.notes.append(f"{self.result.outside} requests outside the domain "
-                                     f"{self.domain.name} were not sent")
+        self._run_all()
         return self.result
 
