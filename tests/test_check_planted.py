@@ -277,3 +277,11 @@ def test_a_default_family_run_catches_a_walk_plant_past_the_old_bound(plant, cls
 def test_a_default_family_run_of_the_exact_walk_conforms():
     r = _walk_run(planted.exact_walk)
     assert r.verdict == "conforms" and r.matching == ["xyz"]
+
+
+def test_a_counterexample_found_on_a_long_line_is_shrunk_along_its_segment():
+    plant = planted.one_band(17)  # the band mode meets it first on a line of n = 967
+    r = _end_to_end(2, plant, 64, modes=("bands",))
+    assert r.cases["shrink"] > 0
+    m = r.mismatches["symmetric"]
+    assert coverage.band(magnitude(m.p, m.q)) == 17 and planted.steps(m.p, m.q) == 2

@@ -325,6 +325,24 @@ def _without_redundant(names: list[str]) -> list[str]:
     return [n for n in names if n in plain or policies.VARIANTS[n][0] not in plain]
 
 
+#: rounds of :meth:`Check.shrink` (each at least halves a counterexample's length)
+SHRINK_ROUNDS = 24
+
+
+def pieces(p: Point, q: Point) -> list[tuple[Point, Point]]:
+    """The pieces of ``(p, q)`` :meth:`Check.shrink` asks: from ``p`` to the lattice point
+    nearest ``p + (q - p) * m / n`` and from ``q`` back toward ``p`` the same way, for
+    ``m = 1, 2, 4, ... < n`` (``n`` the steps), and the pieces one step shorter."""
+    n = geometry.steps(p, q)
+
+    def toward(a: Point, b: Point, m: int) -> Point:
+        return tuple(x + (2 * (y - x) * m + n) // (2 * n) for x, y in zip(a, b, strict=True))
+
+    cuts = [m for m in itertools.takewhile(lambda m: m < n, (2**j for j in range(64)))]
+    cuts += [n - 1] if n > 1 else []
+    return [s for m in cuts for s in ((p, toward(p, q, m)), (toward(q, p, m), q))]
+
+
 class Asking:
     """Asking a target under the failure budget: what :class:`Check` and the family
     checker (:class:`~.family.FamilyCheck`) share.
@@ -356,6 +374,9 @@ class Asking:
     def recheck(self) -> None:
         """Ask a sample of the answers again, in another order (after the modes)."""
         raise NotImplementedError
+
+    def shrink(self) -> None:
+        """Make the counterexamples found smaller, after the modes (none here)."""
 
     def _fetch(self, requests: Sequence[tuple[Point, Point]], ties: str, *,
                arrays: bool = False) -> list[Any]:
@@ -426,6 +447,9 @@ class Asking:
                 if mode in self.options.modes and not self._ended:
                     self._begin(mode)
                     getattr(self, f"run_{mode}")()
+            if not self._ended:
+                self._begin("shrink")
+                self.shrink()
             if not self._ended:
                 self._begin("recheck")
                 self.recheck()
@@ -850,6 +874,22 @@ class Check(Asking):
         count = (2 * radius + 1) ** (2 * self.options.dim)
         self._say(f"exhaustive: {count} segments in [-{radius}, {radius}]^{self.options.dim}")
         self.evaluate_many(pairs, "exhaustive")
+
+    def shrink(self) -> None:
+        """Ask pieces of every policy's counterexample, until none of them fails.
+
+        A piece runs from one end of the counterexample to a lattice point
+        near 1/2, 1/4, ... of the way to the other end, so it lies in the
+        bounding box of the segment: its magnitude is no larger and it has
+        fewer voxels. One that fails is a smaller counterexample (the ranking
+        keeps it); a counterexample the modes found on a long line (the band
+        mode's requests come in every length) is so cut down to a short one.
+        """
+        for _ in range(SHRINK_ROUNDS):
+            found = {(m.p, m.q) for m in self.result.mismatches.values() if m is not None}
+            self.evaluate_many([s for p, q in sorted(found) for s in pieces(p, q)], "shrink")
+            if found == {(m.p, m.q) for m in self.result.mismatches.values() if m is not None}:
+                return
 
     def recheck(self) -> None:
         """Ask a sample of the answered requests again, in reverse order, and every

@@ -83,6 +83,7 @@ def _property_text(prop: Property) -> str:
 
 def _cases_text(r: Result) -> str:
     parts = [f"{mode} {r.cases[mode]}" for mode in MODES if mode in r.options.modes]
+    parts += [f"shrink {r.cases['shrink']}"] if r.cases["shrink"] else []
     return (f"{sum(r.cases.values())} segments ({', '.join(parts)}); "
             f"{r.failed} failed requests; {r.seconds:.1f} s")
 
@@ -352,6 +353,7 @@ def as_json(r: Result) -> dict[str, Any]:
         "properties": {name: _property_json(p) for name, p in r.properties.items()},
         "counterexample": _mismatch_json(r.counterexample),
         "cases": {"total": sum(r.cases.values()), **{m: r.cases[m] for m in MODES},
+                  "shrink": r.cases["shrink"],
                   "failed": r.failed, "outside_domain": r.outside},
         "errors": [{"p": list(f.p), "q": list(f.q), "message": f.message} for f in r.errors],
         "smallest_failure": None if r.smallest_failure is None else {
