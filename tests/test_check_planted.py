@@ -245,7 +245,7 @@ def test_a_default_corner_search_asks_a_walk_plant_past_the_old_bound(
 
 
 def _walk_run(plant, **options):
-    target = FunctionTarget(plant, plant.name)
+    target = FunctionTarget(plant, getattr(plant, "name", "exact walk"))
     return FamilyCheck(target, Options(dim=3, progress=False, **options), "walk", "auto").run()
 
 
