@@ -9,10 +9,13 @@ record, ``distro-verdicts.json``, a row per file with the expected verdict,
 the pinned verdicts and the distribution's.
 
 Budgets, chosen so that a verdict does not depend on the machine's load:
-z3 gets :data:`Z3_CPU_S` seconds of CPU time (``ulimit -t``, i.e. ``RLIMIT_CPU``; a file that
-uses them is ``timeout``), cvc5 the pinned budget ``--rlimit-per``
+z3 gets :data:`Z3_RLIMIT` of its resource units (``z3 rlimit=N FILE``: a count of
+solver operations, the same on every machine for the same binary and file; a file
+that uses them is ``unknown``), cvc5 the pinned budget ``--rlimit-per``
 :data:`voxline.proofs.cvc5_check.RLIMIT` (its resource units; cvc5 1.0.3
-counts them as 1.4.2 does not necessarily) with the same CPU net. The
+counts them as 1.4.2 does not necessarily). Each has a CPU-time net far above
+what its budget takes (``ulimit -t``; a run it stops is ``timeout (N s CPU)``,
+which depends on the machine). The
 wall-clock time of each run is recorded too (it depends on the load, which
 the record states), so the record is not byte-reproducible as the lemma
 records are; the verdicts are.
@@ -24,6 +27,7 @@ binaries' libraries on ``LD_LIBRARY_PATH`` if they were unpacked by hand).
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import subprocess
@@ -38,8 +42,12 @@ from .cvc5_check import RLIMIT
 HERE = Path(__file__).resolve().parent
 ARTIFACTS = HERE / "artifacts"
 RECORD = HERE / "distro-verdicts.json"
-#: CPU seconds z3 gets per file: "decides it in seconds" or not.
-Z3_CPU_S = 10
+#: z3's resource budget per file (``rlimit=``): "decides it in seconds" or not. At
+#: about 3 million units per CPU second (world-symmetry.smt2: 30 million in 9.8 s
+#: under z3 4.8.12 on the project's machine), it is about 15 s of CPU.
+Z3_RLIMIT = 50_000_000
+#: the CPU-time net of a z3 run, above what the resource budget takes.
+Z3_CPU_S = 120
 #: the CPU-time net of a cvc5 run, above what the resource budget takes (2 to 25 s).
 CVC5_CPU_S = 60
 #: the wall-clock net beside the CPU budget (a stopped or starved process).
@@ -87,6 +95,11 @@ def run_solver(command: list[str], cpu_s: int) -> tuple[str, float]:
         return _answer(out.read()), seconds
 
 
+def file_sha256(path: Path) -> str:
+    """The hex SHA-256 of the file's bytes (the lemma records hash the same text)."""
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
 def version(binary: str) -> str:
     """The first line of ``binary --version``."""
     done = subprocess.run([binary, "--version"], capture_output=True, text=True, check=True)
@@ -114,7 +127,7 @@ def pinned(path: Path) -> dict[str, Any]:
 
 def commands(z3: str, cvc5: str) -> dict[str, tuple[list[str], int]]:
     """Each distribution solver's command line (without the file) and CPU budget."""
-    return {"z3_distro": ([z3], Z3_CPU_S),
+    return {"z3_distro": ([z3, f"rlimit={Z3_RLIMIT}"], Z3_CPU_S),
             "cvc5_distro": ([cvc5, f"--rlimit-per={RLIMIT}"], CVC5_CPU_S)}
 
 
@@ -138,13 +151,20 @@ def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
     """Every ``(file, solver)`` verdict, one thread per solver (each runs its files in turn).
 
     ``cache``: a JSON-lines files of verdicts already obtained (read first, appended
-    to as each run ends), so an interrupted run resumes where it stopped; ``run=False``:
-    only the cache, every other pair is :data:`NOT_REACHED`.
+    to as each run ends), so an interrupted run resumes where it stopped; an entry
+    counts only for the same file text (sha256) and the same command (budget), so a
+    re-generated file or a changed budget is run again; ``run=False``: only the
+    cache, every other pair is :data:`NOT_REACHED`.
     """
     done: dict[tuple[str, str], tuple[str, float]] = {}
+    sums = {path.name: file_sha256(path) for path in paths}
     if cache is not None and cache.exists():
         for line in cache.read_text().splitlines():
             item = json.loads(line)
+            how = solvers.get(item["solver"])
+            if how is None or item.get("sha256") != sums.get(item["file"]) \
+                    or item.get("command") != how[0][1:]:
+                continue
             done[(item["file"], item["solver"])] = (item["verdict"], item["seconds"])
     lock = threading.Lock()
 
@@ -164,6 +184,8 @@ def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
                 if cache is not None and run:
                     with cache.open("a") as out:
                         out.write(json.dumps({"file": path.name, "solver": solver,
+                                              "sha256": sums[path.name],
+                                              "command": command[1:],
                                               "verdict": verdict, "seconds": seconds}) + "\n")
 
     threads = [threading.Thread(target=work, args=item) for item in solvers.items()]
@@ -198,6 +220,7 @@ def build(z3: str, cvc5: str, only: list[str] | None = None,
     rows = []
     for path in paths:
         entry = pinned(path)
+        entry["sha256"] = file_sha256(path)
         for solver in ("z3_distro", "cvc5_distro"):
             verdict, seconds = verdicts[(path.name, solver)]
             entry[solver] = verdict
@@ -205,10 +228,11 @@ def build(z3: str, cvc5: str, only: list[str] | None = None,
         rows.append(entry)
     return {
         "schema": "voxline-distro-verdicts/1",
-        "z3": {"version": version(z3), "budget": f"{Z3_CPU_S} s CPU (ulimit -t)",
-               "command": "z3 FILE"},
+        "z3": {"version": version(z3),
+               "budget": f"rlimit={Z3_RLIMIT} (resource units), {Z3_CPU_S} s CPU net",
+               "command": f"z3 rlimit={Z3_RLIMIT} FILE"},
         "cvc5": {"version": version(cvc5),
-                 "budget": f"--rlimit-per={RLIMIT}, {CVC5_CPU_S} s CPU net",
+                 "budget": f"--rlimit-per={RLIMIT} (resource units), {CVC5_CPU_S} s CPU net",
                  "runs_on": "the files the pinned cvc5 decides as expected",
                  "command": f"cvc5 --rlimit-per={RLIMIT} FILE"},
         "load_average": {"before": [round(x, 1) for x in load_before],

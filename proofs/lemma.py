@@ -89,7 +89,8 @@ class Lemma:
     build: Callable[[int | None], Query]
     #: the bound of the committed artifact; None = unbounded (all integers)
     bound: int | None = None
-    timeout_s: float = 120.0
+    #: z3's resource budget (``rlimit``) for this lemma's files (None: ``runner.Z3_RLIMIT``)
+    z3_rlimit: int | None = None
     #: how the claim about world coordinates follows from this one
     world: str = ""
     #: where the query's functions come from: the model, or the code itself

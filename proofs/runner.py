@@ -25,6 +25,14 @@ import z3
 from .lemma import REFORMULATIONS, Lemma, Query
 
 SCHEMA = "voxline-proof-record/3"
+#: z3's budget per query: ``rlimit``, a count of z3's own operations (the same count
+#: for the same z3 build and text on any machine at any load, unlike a clock). The
+#: slowest committed lemma takes about a tenth of it (proofs/README.md, "z3's budget").
+Z3_RLIMIT = 200_000_000
+#: the wall-clock net far above what the budget takes: a verdict it cuts (``unknown``,
+#: reason ``timeout``) depends on the machine, and ``voxline prove`` says so.
+#: (z3 5.4.1's Python API gives the reason ``canceled`` for the resource budget.)
+WALL_NET_S = 3600.0
 #: what ``check`` returns beside the stored record, for the run only (not written)
 RUN_ONLY = ("seconds", "cvc5_text")
 
@@ -129,14 +137,29 @@ def z3_config(tactic: str | None) -> str:
     return f"z3 {z3.get_full_version()} (z3.Solver(), default tactic; binary: z3 FILE)"
 
 
-def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float,
-           tactic: str | None = None) -> tuple[str, dict[str, Any] | None, str]:
+def limited(solver: z3.Solver, rlimit: int, wall_s: float = WALL_NET_S) -> z3.Solver:
+    """``solver`` with z3's resource budget ``rlimit`` and the wall-clock net ``wall_s``."""
+    solver.set("rlimit", int(rlimit))
+    solver.set("timeout", int(wall_s * 1000))
+    return solver
+
+
+def cut_by_net(reason: str | None) -> bool:
+    """Whether an ``unknown`` was cut by the wall-clock net (machine-dependent, reason
+    ``timeout``), not by the resource budget (``canceled``) or by z3's incompleteness."""
+    return bool(reason) and "timeout" in reason
+
+
+def decide(text: str, shown: dict[str, z3.ExprRef], rlimit: int = Z3_RLIMIT,
+           tactic: str | None = None, wall_s: float = WALL_NET_S,
+           ) -> tuple[str, dict[str, Any] | None, str]:
     """``(verdict, counterexample or None, reason if unknown)`` for ``text``.
 
-    The counterexample gives the value of every term in ``shown`` in the model.
+    z3 stops at ``rlimit`` resource units (reason ``canceled``) or, as a net only,
+    at ``wall_s`` seconds of wall clock. The counterexample gives the value of every
+    term in ``shown`` in the model.
     """
-    solver = z3_solver(tactic)
-    solver.set("timeout", int(timeout_s * 1000))
+    solver = limited(z3_solver(tactic), rlimit, wall_s)
     solver.from_string(text)
     verdict = str(solver.check())
     if verdict == "sat":
@@ -145,18 +168,17 @@ def decide(text: str, shown: dict[str, z3.ExprRef], timeout_s: float,
     return verdict, None, solver.reason_unknown() if verdict == "unknown" else ""
 
 
-def witness(text: str, timeout_s: float) -> dict[str, Any] | None:
+def witness(text: str, rlimit: int = Z3_RLIMIT,
+            wall_s: float = WALL_NET_S) -> dict[str, Any] | None:
     """A model of the hypotheses alone (``text`` without its last assertion), or None.
 
     Stored in each ``unsat`` record: the hypotheses are satisfiable, so the
-    ``unsat`` is not vacuous. The tests re-check it.
+    ``unsat`` is not vacuous. The tests re-check it. Same budget as :func:`decide`.
     """
     solver = z3.Solver()
-    solver.set("timeout", int(timeout_s * 1000))
     solver.from_string(text)
     hypotheses = list(solver.assertions())[:-1]
-    solver = z3.Solver()
-    solver.set("timeout", int(timeout_s * 1000))
+    solver = limited(z3.Solver(), rlimit, wall_s)
     solver.add(*hypotheses)
     if solver.check() != z3.sat:
         return None
@@ -165,9 +187,15 @@ def witness(text: str, timeout_s: float) -> dict[str, Any] | None:
             if d.arity() == 0}
 
 
-def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
-          solvers: tuple[str, ...] = ("z3",)) -> tuple[dict[str, Any], str]:
+def check(lemma: Lemma, bound: int | None, rlimit: int | None = None,
+          solvers: tuple[str, ...] = ("z3",), timeout_s: float | None = None,
+          ) -> tuple[dict[str, Any], str]:
     """Run ``lemma`` at ``bound``; return its JSON record and the ``.smt2`` text.
+
+    z3's budget is ``rlimit`` resource units (default: the lemma's own,
+    :attr:`Lemma.z3_rlimit`, else :data:`Z3_RLIMIT`); ``timeout_s`` replaces the
+    wall-clock net :data:`WALL_NET_S`. The record names both (``z3_rlimit``,
+    ``z3_wall_clock_net_s``).
 
     ``solvers`` may add ``"cvc5"``: its verdict is recorded beside z3's
     (:mod:`.cvc5_check`), on ``NAME.smt2`` and on the lemma's cvc5
@@ -176,19 +204,20 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
     check) and ``record["cvc5_text"]`` (the formulation's text, or None) are set on
     the returned dict only.
     """
-    timeout = lemma.timeout_s if timeout_s is None else timeout_s
+    budget = rlimit_of(lemma) if rlimit is None else int(rlimit)
+    net = WALL_NET_S if timeout_s is None else float(timeout_s)
     with fresh_context():
         query = lemma.build(bound)
         text = render(lemma, bound, query)
         goal = goal_text(query)
         start = time.perf_counter()
-        verdict, counterexample, reason = decide(text, query.shown, timeout, lemma.tactic)
+        verdict, counterexample, reason = decide(text, query.shown, budget, lemma.tactic, net)
     vacuity = None
     if verdict == "unsat":
         # in a context of its own: after a long solve in the same context, z3's model of
         # the hypotheses varied from run to run (fast-loop-single-*), so the record did too
         with fresh_context():
-            vacuity = witness(text, timeout)
+            vacuity = witness(text, budget, net)
     record: dict[str, Any] = {
         "schema": SCHEMA,
         "lemma": lemma.name,
@@ -201,7 +230,8 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
         "expected": lemma.expected,
         "verdict": verdict,
         "agrees": verdict == lemma.expected,
-        "timeout_seconds": timeout,
+        "z3_rlimit": budget,
+        "z3_wall_clock_net_s": net,
         "solver": z3_config(lemma.tactic),
         "z3_version": z3.get_full_version(),
         "z3_tactic": lemma.tactic,
@@ -219,7 +249,7 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
         + f"   (or: z3 {lemma.name}.smt2)",
     }
     form_text = cvc5_smt2_text(lemma, bound)
-    record["cvc5"] = cvc5_entry(lemma, text, form_text, timeout, "cvc5" in solvers)
+    record["cvc5"] = cvc5_entry(lemma, text, form_text, budget, "cvc5" in solvers, net)
     record["cvc5_required"] = lemma.cvc5
     record_seconds = dict(record)
     record_seconds["seconds"] = round(time.perf_counter() - start, 3)
@@ -227,8 +257,13 @@ def check(lemma: Lemma, bound: int | None, timeout_s: float | None = None,
     return record_seconds, text
 
 
-def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, timeout_s: float,
-               asked: bool) -> dict[str, Any]:
+def rlimit_of(lemma: Lemma) -> int:
+    """The z3 budget of ``lemma``'s files: its own ``z3_rlimit``, else :data:`Z3_RLIMIT`."""
+    return Z3_RLIMIT if lemma.z3_rlimit is None else lemma.z3_rlimit
+
+
+def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, rlimit: int,
+               asked: bool, wall_s: float = WALL_NET_S) -> dict[str, Any]:
     """The record's ``cvc5`` entry: cvc5 on ``NAME.smt2``, and on its cvc5 formulation.
 
     ``verdict`` is cvc5's answer on the file named by ``smt2``: the formulation
@@ -251,7 +286,7 @@ def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, timeout_s: float,
     }
     if form_text is not None:
         with fresh_context():
-            entry["z3_verdict"] = decide(form_text, {}, timeout_s, lemma.tactic)[0]
+            entry["z3_verdict"] = decide(form_text, {}, rlimit, lemma.tactic, wall_s)[0]
     if entry["version"] is None or not asked:
         entry["reason"] = entry["original_reason"] = (
             "cvc5 is not installed (pip install 'voxline[proofs]')"
@@ -262,6 +297,30 @@ def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, timeout_s: float,
     decided = original if form_text is None else cvc5_check.run(form_text, rlimit)
     entry["verdict"], entry["reason"] = decided["verdict"], decided["reason"]
     return entry
+
+
+#: the cvc5 entry's fields a run carries over from the previous record (``--keep-cvc5``)
+CVC5_CARRIED = ("verdict", "reason", "original_verdict", "original_reason")
+
+
+def carry_cvc5(record: dict[str, Any], old: dict[str, Any] | None) -> bool:
+    """Copy cvc5's verdicts from the previous record ``old`` into ``record`` (a z3-only
+    run), where cvc5 decided the very same texts under the same budget and version.
+
+    cvc5 stops at a resource budget, so its verdict on the same bytes is the same
+    (``tests/test_proofs_cvc5.py`` re-runs it): only z3 is re-decided. True if copied;
+    otherwise the entry stays "not run".
+    """
+    if not old or "cvc5" not in old:
+        return False
+    new_entry, old_entry = record["cvc5"], old["cvc5"]
+    same = (old.get("smt2_sha256") == record["smt2_sha256"]
+            and all(old_entry.get(k) == new_entry.get(k)
+                    for k in ("version", "rlimit_per", "smt2", "smt2_sha256", "formulation"))
+            and old_entry.get("verdict") not in (None, "not run"))
+    if same:
+        new_entry.update({k: old_entry.get(k) for k in CVC5_CARRIED})
+    return same
 
 
 def stored(record: dict[str, Any]) -> dict[str, Any]:

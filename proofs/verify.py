@@ -107,8 +107,7 @@ def problems(lemma: Lemma, directory: Path, use_cvc5: bool = True,
     if record.get("verdict") != lemma.expected:
         found.append(f"recorded z3 verdict {record.get('verdict')}, expected {lemma.expected}")
     with runner.fresh_context():
-        verdict, _, _ = runner.decide(text, {}, record.get("timeout_seconds", 120),
-                                      lemma.tactic)
+        verdict, _, _ = runner.decide(text, {}, record_rlimit(lemma, record), lemma.tactic)
     if verdict != record.get("verdict"):
         found.append(f"z3 now answers {verdict}, the record says {record.get('verdict')}")
     if lemma.expected == "unsat":
@@ -148,7 +147,7 @@ def _formulation_problems(lemma: Lemma, record: dict[str, Any], directory: Path)
     with runner.fresh_context():
         same = reformulate.problem(lemma.cvc5_form.kind, lemma.build(bound),
                                    lemma.cvc5_form.build(bound))
-        verdict, _, _ = runner.decide(text, {}, record.get("timeout_seconds", 120), lemma.tactic)
+        verdict, _, _ = runner.decide(text, {}, record_rlimit(lemma, record), lemma.tactic)
     if same:
         found.append(f"{path.name}: {same}")
     if not verdict == cvc5.get("z3_verdict") == lemma.expected:
@@ -198,11 +197,19 @@ def _text_change(problem: str) -> bool:
     return any(problem.endswith(known) for known in TEXT_CHANGED)
 
 
-def redecide(lemma: Lemma, bound: int | None, timeout: float | None = None) -> str:
-    """z3's verdict on the query the code builds now (not the committed file)."""
+def record_rlimit(lemma: Lemma, record: dict[str, Any]) -> int:
+    """The z3 budget a record was decided under (an older record, which names a wall
+    clock ``timeout_seconds`` instead, is re-checked under the lemma's budget)."""
+    return record.get("z3_rlimit") or runner.rlimit_of(lemma)
+
+
+def redecide(lemma: Lemma, bound: int | None, rlimit: int | None = None) -> str:
+    """z3's verdict on the query the code builds now (not the committed file), under
+    ``rlimit`` resource units (default: the lemma's budget)."""
     text = runner.smt2_text(lemma, bound)
     with runner.fresh_context():
-        verdict, _, _ = runner.decide(text, {}, timeout or lemma.timeout_s, lemma.tactic)
+        verdict, _, _ = runner.decide(text, {}, rlimit or runner.rlimit_of(lemma),
+                                      lemma.tactic)
     return str(verdict)
 
 
@@ -224,7 +231,7 @@ def classify(lemma: Lemma, directory: Path, use_cvc5: bool = True,
     if not all(_text_change(problem) for problem in found):
         return "failed", found
     record = json.loads((directory / f"{lemma.name}.json").read_text(encoding="utf-8"))
-    verdict = redecide(lemma, record.get("bound"), record.get("timeout_seconds"))
+    verdict = redecide(lemma, record.get("bound"), record_rlimit(lemma, record))
     if verdict == lemma.expected:
         return "re-decided", [f"the code's query text changed; z3 re-decides it: {verdict}, "
                               f"as expected (the claim holds; the record is stale)"]

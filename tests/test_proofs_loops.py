@@ -80,7 +80,7 @@ def test_a_planted_loop_bug_turns_its_recorded_lemma_sat(mutant, monkeypatch):
         if not name.startswith("__") and hasattr(module, name):
             monkeypatch.setattr(module, name, value)
     assert recorded(lemma) == "unsat"
-    record, _ = runner.check(registry.BY_NAME[lemma], None, 60)
+    record, _ = runner.check(registry.BY_NAME[lemma], None)
     assert record["verdict"] == "sat", f"{mutant}: {lemma} is {record['verdict']}"
 
 

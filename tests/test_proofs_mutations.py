@@ -63,7 +63,7 @@ def mutated(name: str) -> types.ModuleType:
 
 
 def verdict(name: str) -> str:
-    return runner.check(registry.BY_NAME[name], None, 60)[0]["verdict"]
+    return runner.check(registry.BY_NAME[name], None)[0]["verdict"]
 
 
 def recorded(name: str) -> str:

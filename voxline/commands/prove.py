@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import io
+import json
 import math
 import sys
 from pathlib import Path
@@ -43,8 +44,12 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "`make prove` writes proofs/artifacts)")
     parser.add_argument("--quick", "--fast", action="store_true", dest="quick",
                         help="only the quick subset (one or two lemmas per group, seconds)")
+    parser.add_argument("--rlimit", type=int, metavar="UNITS",
+                        help="z3's budget per query in its resource units (rlimit: the same "
+                        "on every machine; default: each lemma's own)")
     parser.add_argument("--timeout", type=float, metavar="SECONDS",
-                        help="per-lemma solver timeout (default: each lemma's own)")
+                        help="z3's wall-clock safety net per query, beside the budget "
+                        "(default: 3600; a verdict it cuts depends on the machine)")
     parser.add_argument("--list", action="store_true",
                         help="list the lemmas with their claims and exit")
     parser.add_argument("--verify", metavar="DIR", nargs="?", const="proofs/artifacts",
@@ -55,6 +60,10 @@ def register(parser: argparse.ArgumentParser) -> None:
                         "proofs/verify-transcript.txt is the committed one to diff against)")
     parser.add_argument("--no-cvc5", action="store_true",
                         help="decide with z3 only (cvc5 is used when installed)")
+    parser.add_argument("--keep-cvc5", action="store_true",
+                        help="decide with z3 only and keep cvc5's verdicts from the records "
+                        "in --out where the files hash the same (cvc5's budget is a resource "
+                        "count, so they would be the same again)")
     parser.add_argument("--cvc5-unknown", action="store_true",
                         help="with --verify: re-run cvc5 on the files it recorded as unknown "
                         "too (each costs its whole resource budget, seconds)")
@@ -91,10 +100,15 @@ def select_lemmas(registry: Any, names: list[str], quick: bool) -> list[Any]:
 def _check_options(args: argparse.Namespace) -> None:
     if args.bound is not None and args.bound < 1:
         raise UsageError(f"--bound must be a positive integer, got {args.bound}")
+    if args.keep_cvc5 and (args.no_cvc5 or args.verify is not None):
+        raise UsageError("--keep-cvc5 goes without --no-cvc5 and --verify")
     if args.cvc5_unknown and args.verify is None:
         raise UsageError("--cvc5-unknown goes with --verify")
     if args.transcript is not None and args.verify is None:
         raise UsageError("--transcript goes with --verify")
+    if args.rlimit is not None and args.rlimit < 1:
+        raise UsageError(f"--rlimit must be a positive integer (z3 resource units), "
+                         f"got {args.rlimit}")
     if args.timeout is not None and not (math.isfinite(args.timeout) and args.timeout > 0):
         raise UsageError("--timeout must be a positive, finite number of seconds, "
                          f"got {args.timeout}")
@@ -119,7 +133,7 @@ def run(args: argparse.Namespace) -> int:
         write_atomic(target, transcript.getvalue())
         return status
     out = writable_directory(args.out, option="--out")  # before any solving
-    solvers = ("z3",) if args.no_cvc5 else ("z3", "cvc5")
+    solvers = ("z3",) if args.no_cvc5 or args.keep_cvc5 else ("z3", "cvc5")
     print(f"{'lemma':<30}{'bound':<12}{'z3':<9}{'cvc5':<9}{'expected':<10}{'seconds':>8}")
     differ, unknown = 0, 0
     progress = progress_wanted(sys.stderr)
@@ -128,12 +142,18 @@ def run(args: argparse.Namespace) -> int:
         if progress:
             print(f"[{n}/{len(lemmas)}] {lemma.name} ({runner.bound_text(bound)})",
                   file=sys.stderr, flush=True)
-        record, text = runner.check(lemma, bound, args.timeout, solvers)
+        record, text = runner.check(lemma, bound, args.rlimit, solvers, timeout_s=args.timeout)
+        kept = args.keep_cvc5 and runner.carry_cvc5(record, _previous(out, lemma.name))
+        if args.keep_cvc5 and not kept:
+            print(f"{lemma.name}: cvc5's verdict not kept (no record with the same texts)",
+                  file=sys.stderr)
         runner.write(record, text, out)
-        bad = _differs(record, lemma, "cvc5" in solvers)
+        bad = _differs(record, lemma, "cvc5" in solvers or kept)
         differ += bad
         unknown += record["cvc5"]["verdict"] == "unknown"
         mark = "  DIFFERS" if bad else ""
+        if runner.cut_by_net(record["reason_unknown"]):
+            mark += "  (z3 cut by the wall-clock net, not its rlimit: not reproducible)"
         if not _reproducible(record):
             mark += "  (cvc5 cut by a safety net, not its budget: not reproducible)"
         print(f"{lemma.name:<30}{record['bounds']:<12}{record['verdict']:<9}"
@@ -147,6 +167,12 @@ def run(args: argparse.Namespace) -> int:
               "verdicts are reproducible, and these lemmas need more; the z3 column is the "
               f"verdict, and each record in {out}/ names cvc5's reason")
     return 1 if differ else 0
+
+
+def _previous(out: Path, name: str) -> dict[str, Any] | None:
+    """The record of ``name`` in ``out`` before this run, if there is one."""
+    path = out / f"{name}.json"
+    return json.loads(path.read_text(encoding="utf-8")) if path.is_file() else None
 
 
 def _differs(record: dict[str, Any], lemma: Any, cvc5_asked: bool) -> bool:
