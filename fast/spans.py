@@ -213,10 +213,52 @@ def place_middle(axis: SpanAxis, q: Any, rem: Any, write: Write) -> None:
     write(axis.half, change_point(q, rem, up(axis, axis.half, rem == 0)))
 
 
-#: ``change_points``' loops in the order it runs them, each ``(guard, body)``: the
-#: double-step loop (skipped with ``double=False``), then the single-step loop. The
-#: lemmas ``fast-loop-*`` read the loops from here, so they are about this order.
-LOOPS = ((doubles_left, double_pass), (singles_left, single_pass))
+def middle_pass(axis: SpanAxis, y: Any, q: Any, rem: Any, write: Write) -> tuple[Any, Any, Any]:
+    """The odd middle as a turn: write ``c_half`` from state ``half``; the state stays."""
+    place_middle(axis, q, rem, write)
+    return y, q, rem
+
+
+#: the pieces of ``change_points``' control flow, by number: what runs next (an *action*)
+#: and, once it ran, the *stage* the next decision starts from. ``DONE`` ends it.
+DOUBLE, SINGLE, MIDDLE, DONE = 0, 1, 2, 3
+
+#: the body of each action, ``ACTIONS[action](axis, y, q, rem, write) -> (y, q, rem)``:
+#: the one dispatch ``fill`` makes per turn (the lemmas ``fast-loop-*`` read it from here)
+ACTIONS = (double_pass, single_pass, middle_pass)
+
+
+def first_stage(double: Any) -> Any:
+    """The stage ``change_points`` starts from: the double-step loop, or (``double=False``)
+    the single-step loop."""
+    return select(double, DOUBLE, SINGLE)
+
+
+def next_action(axis: SpanAxis, stage: Any, y: Any) -> Any:
+    """The action after ``stage`` with ``y`` increments placed: the whole control flow.
+
+    In the double-step stage: another double pass while ``doubles_left``; then (and
+    in the single-step stage) single passes while ``singles_left``; then the middle
+    if ``has_middle``; after the middle: ``DONE``. Integers, comparisons and
+    :func:`select` only, so the lemma ``fast-loop-control`` evaluates it on z3 terms.
+    """
+    after_loops = select(has_middle(axis), MIDDLE, DONE)
+    singles = select(singles_left(axis, y), SINGLE, after_loops)
+    return select(stage == DOUBLE, select(doubles_left(axis, y), DOUBLE, singles),
+                  select(stage == SINGLE, singles, DONE))
+
+
+def fill(axis: SpanAxis, double: bool, write: Write) -> None:
+    """Write every change point of ``axis`` through ``write``: ``change_points``' loop.
+
+    The only statements the lemmas do not evaluate are these: start from
+    ``first_state``, ask :func:`next_action`, run ``ACTIONS[action]``, until ``DONE``.
+    """
+    y, (q, rem) = 0, first_state(axis.n, axis.e)
+    action = next_action(axis, first_stage(double), y)
+    while action != DONE:
+        y, q, rem = ACTIONS[action](axis, y, q, rem, write)
+        action = next_action(axis, action, y)
 
 
 def change_points(
@@ -228,17 +270,13 @@ def change_points(
     every policy in the spec. Work: ``e // 2`` spans computed (``e // 4``
     decisions with ``double``), the rest mirrored. Both loops keep one
     invariant at their head (state S(y), and exactly the indices below ``y``
-    and from ``e - y`` on written, with the spec's change points): the
-    lemmas ``spans-loop-*`` of ``voxline.proofs`` run these functions on it.
+    and from ``e - y`` on written, with the spec's change points), and the
+    control flow (:func:`next_action`) only runs a piece under its guard and
+    stops: the lemmas ``fast-loop-*`` of ``voxline.proofs`` run these functions.
     """
     axis = span_axis(n, e, ties, reflected, start_parity)
     c = [0] * e
-    y, (q, rem) = 0, first_state(n, e)
-    for guard, body in LOOPS if double else LOOPS[1:]:
-        while guard(axis, y):
-            y, q, rem = body(axis, y, q, rem, c.__setitem__)
-    if has_middle(axis):
-        place_middle(axis, q, rem, c.__setitem__)
+    fill(axis, double, c.__setitem__)
     return c
 
 

@@ -262,7 +262,7 @@ def rlimit_of(lemma: Lemma) -> int:
     return Z3_RLIMIT if lemma.z3_rlimit is None else lemma.z3_rlimit
 
 
-def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, rlimit: int,
+def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, z3_rlimit: int,
                asked: bool, wall_s: float = WALL_NET_S) -> dict[str, Any]:
     """The record's ``cvc5`` entry: cvc5 on ``NAME.smt2``, and on its cvc5 formulation.
 
@@ -286,7 +286,7 @@ def cvc5_entry(lemma: Lemma, text: str, form_text: str | None, rlimit: int,
     }
     if form_text is not None:
         with fresh_context():
-            entry["z3_verdict"] = decide(form_text, {}, rlimit, lemma.tactic, wall_s)[0]
+            entry["z3_verdict"] = decide(form_text, {}, z3_rlimit, lemma.tactic, wall_s)[0]
     if entry["version"] is None or not asked:
         entry["reason"] = entry["original_reason"] = (
             "cvc5 is not installed (pip install 'voxline[proofs]')"

@@ -39,13 +39,20 @@ every index, because the cell at ``k`` depends only on the writes to ``k``.
   when ``y < Y(j)``, so ``#{y : c_y <= j} = Y(j)``: the value ``pure.axis_row``
   repeats over the runs.
 
-The loops are read from ``spans.LOOPS``, the table ``change_points`` runs
-(``(guard, body)`` of the double-step loop, then of the single-step loop), so
-the lemmas are about the code's pairing and order. What is left to the reader
-is the induction principle itself (a property kept by each turn of a loop
-holds at its exit) and the statements that run the table (``for``, ``while``,
-the ``if`` around ``place_middle``), covered by ``tests/test_fast_spans.py``
-and the differential tests.
+- ``fast-loop-control``: the control flow, ``spans.next_action``, evaluated on
+  z3 terms: which piece runs after which, under which guard, and that a variant
+  falls at every turn (so ``fill``'s loop stops). With it the four lemmas above
+  cover every turn ``fill`` can take: a double pass (``fast-loop-double``, then
+  ``fast-loop-single`` twice), a single pass, the middle or the stop
+  (``fast-loop-exit``'s two branches).
+
+The bodies are read from ``spans.ACTIONS``, the table ``fill`` dispatches on,
+and the guards and the order from ``spans.next_action``, so the lemmas are about
+the code's pairing and order. What is left to the reader is the induction
+principle itself (a property kept by each turn of a loop holds at its exit) and
+``fill``'s four statements (start from ``first_state``, ``while action !=
+DONE``, the dispatch ``ACTIONS[action](...)``, the next ``next_action``),
+covered by ``tests/test_fast_spans.py`` and the differential tests.
 """
 
 from __future__ import annotations
@@ -147,8 +154,7 @@ def loop_start(policy: str, bound: int | None) -> Query:
     start = Cell(k, z3.IntVal(0), z3.IntVal(0))  # c = [0] * e: nothing written yet
     (q0, rem0), def_start = fast.first_state(ax)
     initial, def_initial = head("initial", policy, sa, ax, z3.IntVal(0), q0, rem0, start)
-    first_guard = spans.LOOPS[0][0]
-    hand_over = z3.Implies(z3.Not(first_guard(sa, y)), y >= sa.half - 1)
+    hand_over = z3.Implies(z3.Not(spans.doubles_left(sa, y)), y >= sa.half - 1)
     return Query([*hypotheses, *def_start, *def_initial], z3.And(initial, hand_over), shown)
 
 
@@ -164,8 +170,9 @@ def double_loop(policy: str, bound: int | None) -> Query:
     k, y, q, rem = z3.Int("k"), z3.Int("y"), z3.Int("q"), z3.Int("rem")
     value, count = z3.Int("value"), z3.Int("count")
     double, single = Cell(k, value, count, "d"), Cell(k, value, count, "s")
-    (double_guard, double_body), (single_guard, single_body) = spans.LOOPS
-    guard = double_guard(sa, y)
+    double_body, single_body = spans.ACTIONS[spans.DOUBLE], spans.ACTIONS[spans.SINGLE]
+    single_guard = spans.singles_left
+    guard = spans.doubles_left(sa, y)
     after_double = double_body(sa, y, q, rem, double.write)
     y1, q1, rem1 = single_body(sa, y, q, rem, single.write)
     after_two = single_body(sa, y1, q1, rem1, single.write)
@@ -182,8 +189,8 @@ def double_loop(policy: str, bound: int | None) -> Query:
 def single_loop(policy: str, bound: int | None) -> Query:
     """Counterexamples to "H(y) and ``singles_left`` => H(y + 1) after ``single_pass``"."""
     ax, sa, (_, y, q, rem), cell, hypotheses, shown = _setting(policy, bound)
-    single_guard, single_body = spans.LOOPS[-1]
-    guard = single_guard(sa, y)
+    guard = spans.singles_left(sa, y)
+    single_body = spans.ACTIONS[spans.SINGLE]
     y1, q1, rem1 = single_body(sa, y, q, rem, cell.write)
     after, def_after = head("new", policy, sa, ax, y1, q1, rem1, cell)
     return Query([*hypotheses, guard, *cell.names, *def_after], after,
@@ -193,11 +200,65 @@ def single_loop(policy: str, bound: int | None) -> Query:
 def loop_exit(policy: str, bound: int | None) -> Query:
     """Counterexamples to "at the exit ``y == half``; after the middle every index once, c_k"."""
     ax, sa, (k, y, q, rem), cell, hypotheses, shown = _setting(policy, bound)
-    guard = spans.LOOPS[-1][0](sa, y)  # the last loop's guard: its exit
-    cell.when(spans.has_middle(sa), lambda c: spans.place_middle(sa, q, rem, c.write))
+    guard = spans.singles_left(sa, y)  # the single-step loop's guard: its exit
+    middle = spans.ACTIONS[spans.MIDDLE]
+    cell.when(spans.has_middle(sa), lambda c: middle(sa, y, q, rem, c.write))
     done, def_done = spec_cell("final", policy, cell, ax, z3.And(0 <= k, k < ax.v))
     return Query([*hypotheses, z3.Not(guard), *cell.names, *def_done], z3.And(y == sa.half, done),
                  {**shown, "c[k] at the end": cell.value, "writes to k": cell.count})
+
+
+def measure(sa: spans.SpanAxis, stage: z3.ArithRef, y: z3.ArithRef) -> z3.ArithRef:
+    """The variant of ``fill``'s loop: ``2 (half - y) + 1`` in a loop stage, 0 after the middle."""
+    return z3.If(stage == spans.MIDDLE, z3.IntVal(0), 2 * (sa.half - y) + 1)
+
+
+def control(bound: int | None) -> Query:
+    """Counterexamples to "``next_action`` runs each piece under its guard, and stops".
+
+    ``fill``'s control flow evaluated on z3 terms: from any stage it can be in (a
+    loop stage with ``0 <= y <= half``, or the middle with ``y = half``) the action
+    is one of the four; a double pass only under ``doubles_left``, a single pass only
+    under ``singles_left`` (the hypotheses of ``fast-loop-double``/``-single``); the
+    middle and ``DONE`` only from the exit of the loops, the middle exactly when
+    ``has_middle`` (``fast-loop-exit``'s two branches), or ``DONE`` after the middle;
+    the body ``ACTIONS[action]`` re-establishes the stage's range of ``y`` and lowers
+    :func:`measure`, which stays >= 0, so the loop stops. Both starts
+    (``first_stage(True)``, ``first_stage(False)`` at ``y = 0``) are loop stages.
+    The tie policy is not read (``next_action`` and the guards do not depend on it).
+    """
+    ax = axis()
+    sa, facts = span_axis("symmetric", ax)
+    stage, y, q, rem = z3.Int("stage"), z3.Int("y"), z3.Int("q"), z3.Int("rem")
+    action = spans.next_action(sa, stage, y)
+    loop_stage = z3.Or(stage == spans.DOUBLE, stage == spans.SINGLE)
+    in_range = z3.If(loop_stage, z3.And(0 <= y, y <= sa.half),
+                     z3.And(stage == spans.MIDDLE, y == sa.half))
+
+    def after(number: int) -> z3.ArithRef:  # y after ACTIONS[number] (the writes are not read)
+        return spans.ACTIONS[number](sa, y, q, rem, lambda index, value: None)[0]
+
+    y_next = z3.If(action == spans.DOUBLE, after(spans.DOUBLE),
+                   z3.If(action == spans.SINGLE, after(spans.SINGLE), after(spans.MIDDLE)))
+    singles, middle = spans.singles_left(sa, y), spans.has_middle(sa)
+    starts = [spans.first_stage(double) for double in (True, False)]
+    claim = z3.And(
+        *(z3.Or(start == spans.DOUBLE, start == spans.SINGLE) for start in starts),
+        z3.Or(*(action == a for a in (spans.DOUBLE, spans.SINGLE, spans.MIDDLE, spans.DONE))),
+        z3.Implies(action == spans.DOUBLE, spans.doubles_left(sa, y)),
+        z3.Implies(action == spans.SINGLE, singles),
+        z3.Implies(action == spans.MIDDLE, z3.And(loop_stage, z3.Not(singles), middle)),
+        z3.Implies(action == spans.DONE, z3.Or(stage == spans.MIDDLE,
+                                               z3.And(z3.Not(singles), z3.Not(middle)))),
+        z3.Implies(action != spans.DONE, z3.And(
+            z3.If(action == spans.MIDDLE, y_next == sa.half,
+                  z3.And(0 <= y_next, y_next <= sa.half)),
+            measure(sa, action, y_next) < measure(sa, stage, y),
+            measure(sa, action, y_next) >= 0)),
+    )
+    hypotheses = [*frame(ax, bound), ax.v >= 1, ax.v <= ax.u - 1, *facts, in_range]
+    return Query(hypotheses, claim, {"u": ax.u, "v": ax.v, "half": sa.half, "stage": stage,
+                                     "y": y, "action": action, "y after": y_next})
 
 
 def count(policy: str, bound: int | None) -> Query:
@@ -225,7 +286,23 @@ def _lemma(name: str, policy: str, build, statement: str, formula: str,
                  build=lambda bound: build(policy, bound), world=WORLD, ties_to=ties_to)
 
 
+CONTROL = ("code: voxline.fast.spans next_action (the control flow of fill, which "
+           "change_points runs), first_stage, the guards doubles_left, singles_left, "
+           "has_middle and the y of each ACTIONS body, evaluated on z3 terms")
+
 LEMMAS = (
+    Lemma(name="fast-loop-control", group=GROUP,
+          statement="change_points' control flow (fill's next_action) runs a double pass only "
+          "under doubles_left, a single pass only under singles_left, the middle only at the "
+          "loops' exit with has_middle, stops (DONE) only after the middle or at the exit "
+          "without one, keeps 0 <= y <= half (y = half after the middle) and lowers a variant "
+          ">= 0 at every turn; both starts are loop stages",
+          formula="stage in {DOUBLE, SINGLE} with 0 <= y <= half, or MIDDLE with y = half; "
+          "a = next_action(stage, y) => a = DOUBLE -> y + 1 < half; a = SINGLE -> y < half; "
+          "a = MIDDLE -> stage != MIDDLE, y >= half, v odd; a = DONE -> stage = MIDDLE or "
+          "(y >= half, v even); a != DONE -> y' in range, 0 <= m(a, y') < m(stage, y), "
+          "m = 2(half - y) + 1 (0 after the middle)",
+          policy="any", expected="unsat", build=control, world=fast.WORLD, ties_to=CONTROL),
     *(_lemma("fast-loop-start", p, loop_start,
              "change_points' loops start from their head invariant H: first_state with "
              "nothing written gives H(0); when doubles_left fails, y >= half - 1 (the "

@@ -46,6 +46,28 @@ def test_lemma_reproduces_its_committed_verdict(name):
         assert verify.counterexample_holds(lemma, old["bound"], text, old["counterexample"])
 
 
+def test_every_record_names_the_z3_budget_it_was_decided_under():
+    """A resource count (``z3_rlimit``), the lemma's own, beside the wall-clock net."""
+    older = [name for name in NAMES if "z3_rlimit" not in committed(name)]
+    # the real-endpoint records (proofs/real.py) are re-made on their own branch this session
+    assert all(name.startswith("real-") for name in older), older
+    for name in set(NAMES) - set(older):
+        record = committed(name)
+        assert record["z3_rlimit"] == runner.rlimit_of(registry.BY_NAME[name]), name
+        assert record["z3_wall_clock_net_s"] == runner.WALL_NET_S, name
+        assert "timeout_seconds" not in record, name
+
+
+def test_a_spent_budget_is_unknown_and_not_the_wall_clock():
+    text = (ARTIFACTS / "world-symmetry.smt2").read_text(encoding="utf-8")
+    with runner.fresh_context():
+        verdict, _, reason = runner.decide(text, {}, 1000)
+    assert verdict == "unknown" and not runner.cut_by_net(reason)
+    with runner.fresh_context():
+        verdict, _, reason = runner.decide(text, {}, runner.Z3_RLIMIT, wall_s=0.001)
+    assert verdict == "unknown" and runner.cut_by_net(reason)
+
+
 def test_a_wrong_counterexample_is_caught():
     lemma = registry.BY_NAME["world-symmetry-start"]
     old = committed(lemma.name)

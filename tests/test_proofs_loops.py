@@ -76,7 +76,7 @@ def recorded(name: str) -> str:
 def test_a_planted_loop_bug_turns_its_recorded_lemma_sat(mutant, monkeypatch):
     module, _, _, lemma = MUTANTS[mutant]
     copy = mutated(mutant)
-    for name, value in vars(copy).items():  # functions, and tables such as spans.LOOPS
+    for name, value in vars(copy).items():  # functions, and tables such as spans.ACTIONS
         if not name.startswith("__") and hasattr(module, name):
             monkeypatch.setattr(module, name, value)
     assert recorded(lemma) == "unsat"
@@ -145,15 +145,8 @@ def test_the_proofs_cell_counts_a_second_write_and_keeps_the_last_value():
 
 
 def _run_change_points(n: int, e: int, ties: str, write) -> None:
-    """change_points' own control flow, with ``write`` for ``c.__setitem__``."""
-    axis = spans.span_axis(n, e, ties, False, 0)
-    y, (q, rem) = 0, spans.first_state(n, e)
-    while spans.doubles_left(axis, y):
-        y, q, rem = spans.double_pass(axis, y, q, rem, write)
-    while spans.singles_left(axis, y):
-        y, q, rem = spans.single_pass(axis, y, q, rem, write)
-    if spans.has_middle(axis):
-        spans.place_middle(axis, q, rem, write)
+    """change_points' own control flow (``spans.fill``), with ``write`` for ``c.__setitem__``."""
+    spans.fill(spans.span_axis(n, e, ties, False, 0), True, write)
 
 
 def test_the_proofs_span_axis_is_the_codes():

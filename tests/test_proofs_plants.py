@@ -5,9 +5,10 @@ A bug planted in a function the proofs evaluate must make its named lemma
 line (so the lemma is right to fail); an edit that keeps the meaning must
 leave every lemma whose query text it changes with its expected verdict.
 
-``make test`` runs the four plants of issue 18 and one meaning-preserving
-edit; ``VOXLINE_PLANTS=all`` (``make test-plants``) runs the whole table, and
-the meaning-preserving edits against every lemma.
+``make test`` runs the four plants of issue 18, two walk plants, one in
+``change_points``' control flow and one meaning-preserving edit;
+``VOXLINE_PLANTS=all`` (``make test-plants``) runs the whole table, and the
+meaning-preserving edits against every lemma.
 """
 
 from __future__ import annotations
@@ -34,13 +35,15 @@ ISSUE = ("coordinate divides numerator + 1",
 #: two walk plants (issue 19), one in the spec's corner rule, one in the reference's loop
 WALK = ("corners increasing: the midpoint moves low axes first",
         "amanatides_woo advance: tMax steps by 2 tDelta")
-BUGS = [p.name for p in plants.BUGS] if ALL else [*ISSUE, *WALK]
+#: one plant in change_points' control flow (issue 18: evaluated since session 6)
+CONTROL = ("change_points' control flow: a double pass under the single-step guard",)
+BUGS = [p.name for p in plants.BUGS] if ALL else [*ISSUE, *WALK, *CONTROL]
 NEUTRAL = ([p.name for p in plants.NEUTRAL] if ALL
            else ["kaufman direction: b > a written b >= a (only moving axes read it)"])
 
 
 def test_the_table_has_the_issues_plants_ten_more_and_a_neutral_edit():
-    assert set(ISSUE) <= set(plants.BY_NAME) and set(WALK) <= set(plants.BY_NAME)
+    assert set(ISSUE) | set(WALK) | set(CONTROL) <= set(plants.BY_NAME)
     walk_modules = {"voxline.spec.crossings", "voxline.spec.corners",
                     "voxline.reference.amanatides_woo"}
     assert {p.module for p in plants.BUGS} >= walk_modules
