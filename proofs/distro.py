@@ -50,8 +50,9 @@ Z3_RLIMIT = 50_000_000
 Z3_CPU_S = 120
 #: the CPU-time net of a cvc5 run, above what the resource budget takes (2 to 25 s).
 CVC5_CPU_S = 60
-#: the wall-clock net beside the CPU budget (a stopped or starved process).
-WALL_S = 900
+#: the wall-clock net beside the CPU budget (a stopped or starved process); a run it
+#: stops is machine-dependent: it is not cached, so a resumed run tries it again.
+WALL_S = 3600
 
 
 def smt2_files() -> list[Path]:
@@ -163,7 +164,8 @@ def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
             item = json.loads(line)
             how = solvers.get(item["solver"])
             if how is None or item.get("sha256") != sums.get(item["file"]) \
-                    or item.get("command") != how[0][1:]:
+                    or item.get("command") != how[0][1:] \
+                    or item["verdict"] == "timeout (wall clock)":
                 continue
             done[(item["file"], item["solver"])] = (item["verdict"], item["seconds"])
     lock = threading.Lock()
@@ -181,7 +183,7 @@ def decide_all(paths: list[Path], solvers: dict[str, tuple[list[str], int]],
                 verdict, seconds = run_solver([*command, str(path)], cpu_s)
             with lock:
                 done[(path.name, solver)] = (verdict, seconds)
-                if cache is not None and run:
+                if cache is not None and run and verdict != "timeout (wall clock)":
                     with cache.open("a") as out:
                         out.write(json.dumps({"file": path.name, "solver": solver,
                                               "sha256": sums[path.name],
@@ -211,28 +213,67 @@ def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+def budgets() -> dict[str, str]:
+    """How a row names the budget its verdict was obtained under, per solver."""
+    return {"z3_distro": f"rlimit={Z3_RLIMIT} (resource units), {Z3_CPU_S} s CPU net",
+            "cvc5_distro": f"--rlimit-per={RLIMIT} (resource units), {CVC5_CPU_S} s CPU net"}
+
+
+def earlier(previous: dict[str, Any] | None) -> dict[tuple[str, str], tuple[str, float, str]]:
+    """``(file, solver) -> (verdict, seconds, budget)`` of an earlier record's runs.
+
+    Its rows name their budget (``z3_budget``, ``cvc5_budget``), or the record does
+    (session 5's, before the rlimit: z3 under 10 s of CPU); only runs, not
+    :data:`NOT_REACHED`, and only rows whose ``sha256`` is the file's now (a row
+    without one is from session 5's record, written when every file of it had its
+    present text: git shows no change to them since).
+    """
+    found: dict[tuple[str, str], tuple[str, float, str]] = {}
+    if not previous:
+        return found
+    for row in previous["files"]:
+        path = ARTIFACTS / row["file"]
+        if not path.is_file() or row.get("sha256", file_sha256(path)) != file_sha256(path):
+            continue
+        for solver, key in (("z3_distro", "z3"), ("cvc5_distro", "cvc5")):
+            if row[solver] != NOT_REACHED:
+                budget = row.get(f"{key}_budget") or previous[key]["budget"]
+                seconds = row[solver.replace("_distro", "_cpu_seconds")]
+                found[(row["file"], solver)] = (row[solver], seconds, budget)
+    return found
+
+
 def build(z3: str, cvc5: str, only: list[str] | None = None,
-          cache: Path | None = None, run: bool = True) -> dict[str, Any]:
-    """The whole record: versions, budgets, the load before and after, a row per file."""
+          cache: Path | None = None, run: bool = True,
+          previous: dict[str, Any] | None = None) -> dict[str, Any]:
+    """The whole record: versions, budgets, the load before and after, a row per file.
+
+    ``previous``: an earlier record whose runs fill the pairs this one did not reach
+    (each row says under which budget its verdicts were obtained).
+    """
     load_before = os.getloadavg()
     paths = [p for p in smt2_files() if not only or p.name in only]
     verdicts = decide_all(paths, commands(z3, cvc5), cache, run)
+    before = earlier(previous)
     rows = []
     for path in paths:
         entry = pinned(path)
         entry["sha256"] = file_sha256(path)
         for solver in ("z3_distro", "cvc5_distro"):
             verdict, seconds = verdicts[(path.name, solver)]
+            budget = budgets()[solver]
+            if verdict == NOT_REACHED and (path.name, solver) in before:
+                verdict, seconds, budget = before[(path.name, solver)]
             entry[solver] = verdict
             entry[solver.replace("_distro", "_cpu_seconds")] = seconds
+            entry[solver.replace("_distro", "_budget")] = budget
         rows.append(entry)
     return {
         "schema": "voxline-distro-verdicts/1",
-        "z3": {"version": version(z3),
-               "budget": f"rlimit={Z3_RLIMIT} (resource units), {Z3_CPU_S} s CPU net",
+        "z3": {"version": version(z3), "budget": budgets()["z3_distro"],
                "command": f"z3 rlimit={Z3_RLIMIT} FILE"},
         "cvc5": {"version": version(cvc5),
-                 "budget": f"--rlimit-per={RLIMIT} (resource units), {CVC5_CPU_S} s CPU net",
+                 "budget": budgets()["cvc5_distro"],
                  "runs_on": "the files the pinned cvc5 decides as expected",
                  "command": f"cvc5 --rlimit-per={RLIMIT} FILE"},
         "load_average": {"before": [round(x, 1) for x in load_before],
@@ -243,6 +284,35 @@ def build(z3: str, cvc5: str, only: list[str] | None = None,
     }
 
 
+def readme_lines(record: dict[str, Any]) -> list[str]:
+    """The bullets proofs/README.md quotes: per solver and kind of file, how many are
+    decided as expected, how many were not run, and every other verdict by file."""
+    lines = []
+    versions = {"z3_distro": "z3 " + record["z3"]["version"].split()[2],
+                "cvc5_distro": "cvc5 " + record["cvc5"]["version"].split()[-1]}
+    for kind, label in (("original", "original"), ("cvc5", "formulation")):
+        mine = [r for r in record["files"] if r["formulation"] == kind]
+        for solver in ("z3_distro", "cvc5_distro"):
+            missing = [r for r in mine if r[solver] == NOT_REACHED]
+            asked = mine if solver == "z3_distro" else [
+                r for r in mine if not r[solver].startswith("not run")]
+            ok = [r for r in asked if r[solver] == r["expected"]]
+            other = [r for r in asked if r not in ok and r not in missing]
+            what = "files" if solver == "z3_distro" else "files it was asked about"
+            line = f"- {versions[solver]} decides {len(ok)} of the {len(asked)} {label} {what}"
+            line += " as expected"
+            if missing:
+                line += (f"; it was not run on {len(missing)}"
+                         + (" more" if solver == "cvc5_distro" else "")
+                         + " (the run was stopped)")
+            if other:
+                line += "; not: " + ", ".join(
+                    f"`{r['file']}` ({r[solver]}, {r[solver.replace('_distro', '_budget')]})"
+                    for r in other)
+            lines.append(line + ".")
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     """Write :data:`RECORD` from the two binaries named on the command line."""
     parser = argparse.ArgumentParser(prog="python -m voxline.proofs.distro")
@@ -250,12 +320,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cvc5", required=True, help="the distribution's cvc5 binary")
     parser.add_argument("--out", type=Path, default=RECORD)
     parser.add_argument("--cache", type=Path, help="JSON-lines verdicts to resume from")
+    parser.add_argument("--previous", type=Path,
+                        help="an earlier record whose runs fill the files this run did not "
+                        "reach (each row names its budget)")
     parser.add_argument("--cached-only", action="store_true",
                         help="run nothing: the record of the cached verdicts")
     parser.add_argument("files", nargs="*", help="only these .smt2 names")
     args = parser.parse_args(argv)
+    previous = json.loads(args.previous.read_text()) if args.previous else None
     record = build(args.z3, args.cvc5, args.files or None, args.cache,
-                   not args.cached_only)
+                   not args.cached_only, previous)
     args.out.write_text(json.dumps(record, indent=2) + "\n")
     print(json.dumps(record["summary"], indent=2))
     return 0
