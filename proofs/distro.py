@@ -306,10 +306,16 @@ def readme_lines(record: dict[str, Any]) -> list[str]:
                          + (" more" if solver == "cvc5_distro" else "")
                          + " (the run was stopped)")
             if other:
-                line += "; not: " + ", ".join(
-                    f"`{r['file']}` ({r[solver]}, {r[solver.replace('_distro', '_budget')]})"
-                    for r in other)
+                line += "; not: " + ", ".join(f"`{r['file']}` ({r[solver]})" for r in other)
             lines.append(line + ".")
+    for solver in ("z3_distro", "cvc5_distro"):
+        run = [r for r in record["files"] if not r[solver].startswith("not run")]
+        by_budget: dict[str, int] = {}
+        for r in run:
+            budget = r[solver.replace("_distro", "_budget")]
+            by_budget[budget] = by_budget.get(budget, 0) + 1
+        lines.append(f"- {versions[solver]}'s {len(run)} runs, by budget: " + "; ".join(
+            f"{count} under {budget}" for budget, count in sorted(by_budget.items())) + ".")
     return lines
 
 

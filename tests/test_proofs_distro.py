@@ -71,3 +71,28 @@ def test_a_run_the_cpu_budget_stops_is_a_timeout(tmp_path):
 
 def test_a_solver_that_says_nothing_is_an_error(tmp_path):
     assert distro.run_solver(_stand_in(tmp_path, ""), 5)[0].startswith("error")
+
+
+def test_each_row_names_the_budget_of_its_verdicts():
+    budgets = {RECORD["z3"]["budget"], RECORD["cvc5"]["budget"], SESSION_5_Z3_BUDGET}
+    for row in RECORD["files"]:
+        assert row["z3_budget"] in budgets and row["cvc5_budget"] in budgets, row["file"]
+
+
+#: the z3 budget of session 5's run, before z3 ran under its rlimit (kept for its rows)
+SESSION_5_Z3_BUDGET = "10 s CPU (ulimit -t)"
+
+
+def test_an_earlier_record_fills_only_runs_on_the_same_text():
+    path = distro.smt2_files()[0]
+    row = {"file": path.name, "z3_distro": "unsat", "z3_cpu_seconds": 1.0,
+           "cvc5_distro": distro.NOT_REACHED, "cvc5_cpu_seconds": 0.0}
+    previous = {"z3": {"budget": "old z3 budget"}, "cvc5": {"budget": "old cvc5 budget"},
+                "files": [row]}
+    assert distro.earlier(previous) == {(path.name, "z3_distro"): (
+        "unsat", 1.0, "old z3 budget")}  # a run not reached is not a verdict
+    row["sha256"] = distro.file_sha256(path)
+    row["z3_budget"] = "its own budget"
+    assert distro.earlier(previous)[(path.name, "z3_distro")][2] == "its own budget"
+    row["sha256"] = "0" * 64  # another text: its verdict is not this file's
+    assert distro.earlier(previous) == {}
