@@ -68,6 +68,18 @@ def test_a_spent_budget_is_unknown_and_not_the_wall_clock():
     assert verdict == "unknown" and runner.cut_by_net(reason)
 
 
+def test_keep_cvc5_copies_cvc5s_verdicts_only_for_the_same_texts():
+    old = committed("world-symmetry")
+    record, _ = runner.check(registry.BY_NAME["world-symmetry"], None)  # z3 only
+    assert record["cvc5"]["verdict"] == "not run"
+    assert runner.carry_cvc5(record, old)
+    assert {k: record["cvc5"][k] for k in runner.CVC5_CARRIED} == {
+        k: old["cvc5"][k] for k in runner.CVC5_CARRIED}
+    fresh, _ = runner.check(registry.BY_NAME["world-symmetry"], None)
+    assert not runner.carry_cvc5(fresh, dict(old, smt2_sha256="0" * 64))
+    assert fresh["cvc5"]["verdict"] == "not run"
+
+
 def test_a_wrong_counterexample_is_caught():
     lemma = registry.BY_NAME["world-symmetry-start"]
     old = committed(lemma.name)

@@ -73,6 +73,7 @@ def test_a_verdict_that_differs_from_its_expectation_exits_1(tmp_path, capsys, m
         (["--timeout", "inf"], "--timeout must be a positive, finite number of seconds, got inf"),
         (["--timeout", "nan"], "--timeout must be a positive, finite number of seconds, got nan"),
         (["--rlimit", "0"], "--rlimit must be a positive integer (z3 resource units), got 0"),
+        (["--keep-cvc5", "--no-cvc5"], "--keep-cvc5 goes without --no-cvc5 and --verify"),
         (["--verify", "/nonexistent-dir"], "--verify: /nonexistent-dir is not a directory"),
         (["--quick", "symmetry"], "give lemma names or --quick, not both"),
     ],
