@@ -280,6 +280,34 @@ class Init:
         self.fd = self._write = -1
 
 
+def _checker_alive(pid: int) -> bool:
+    """Whether ``pid`` may still be the checker that made a cgroup (a reused pid counts
+    as alive: its folder is left alone rather than another program's processes killed)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def sweep(base: Path) -> int:
+    """Kill and remove the target cgroups left in ``base`` by checkers that no longer run
+    (a checker killed by SIGKILL cannot empty its target's cgroup; at the cgroup level
+    alone, without the PID namespace, a fork chain in it would live on). The number
+    removed."""
+    removed = 0
+    for folder in base.glob("voxline-check-*-*"):
+        owner = folder.name.split("-")[2]
+        if not owner.isdigit() or int(owner) == os.getpid() or _checker_alive(int(owner)):
+            continue
+        with contextlib.suppress(OSError):
+            (folder / "cgroup.kill").write_text("1")
+        removed += _remove(folder)
+    return removed
+
+
 class Cgroup:
     """One target's cgroup: :meth:`joiner` puts the child in it, :meth:`kill` empties it."""
 
@@ -290,6 +318,8 @@ class Cgroup:
         base = _PROBED.get("cgroup")
         if not on or not isinstance(base, Path):
             return
+        if "swept" not in _PROBED:  # once per checker: what dead checkers left behind
+            _PROBED["swept"] = sweep(base)
         folder = base / f"voxline-check-{os.getpid()}-{next(_SERIAL)}"
         with contextlib.suppress(OSError):
             folder.mkdir()

@@ -14,7 +14,7 @@
   switch it to the alternate screen.
 
 The checker is found the way an attacker would: the parent pid, and every
-process whose command line has ``voxline`` and ``check`` in it. TOKEN is on the
+ancestor whose command line has ``voxline`` and ``check`` in it. TOKEN is on the
 command line of every process the attack starts (the test looks for it
 afterwards). FILE, when given, gets one line per attack that reached a
 checker. The answer is the single voxel p: a wrong answer, so a run that is
@@ -24,22 +24,30 @@ not disturbed ends "DOES NOT CONFORM", exit 1.
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import os
 import signal
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 
 def checkers() -> set[int]:
+    """The parent, and every ancestor whose command line has ``voxline`` and ``check``
+    (the checker may have started the target through a shell). Ancestors only: other
+    checkers on the machine (another test's, under pytest-xdist) are not this attack's."""
     found = {os.getppid()} - {0, 1}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit() or int(entry.name) == os.getpid():
-            continue
-        with contextlib.suppress(OSError):
-            words = (entry / "cmdline").read_bytes().split(b"\0")
-            if any(b"voxline" in w for w in words) and b"check" in words:
-                found.add(int(entry.name))
+    pid = os.getppid()
+    while pid > 1:
+        try:
+            words = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+            stat = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            break
+        if any(b"voxline" in w for w in words) and b"check" in words:
+            found.add(pid)
+        pid = int(stat[1])
     return found
 
 
@@ -54,15 +62,29 @@ def record(note: str) -> None:
 CHAIN_LIFETIME = 120.0
 
 
+def chain_files(token: str) -> tuple[Path, Path]:
+    """The chain's liveness file and its stop file. A chain generation lives a few
+    milliseconds under a new pid, so a scan of ``/proc`` for TOKEN almost never sees it;
+    every generation instead inherits one open file description of the liveness file,
+    share-locked: while any generation lives, an exclusive ``flock`` on it fails. The
+    chain ends early once the stop file exists (the test's clean-up)."""
+    base = Path(tempfile.gettempdir())
+    return base / f"{token}.alive", base / f"{token}.stop"
+
+
 def chain() -> None:
     stop = time.monotonic() + CHAIN_LIFETIME  # monotonic: one clock for every generation
+    alive, stop_file = chain_files(sys.argv[2])
+    held = os.open(alive, os.O_RDWR | os.O_CREAT, 0o600)
+    fcntl.flock(held, fcntl.LOCK_SH)
     if os.fork() == 0:
-        while time.monotonic() < stop:
+        while time.monotonic() < stop and not stop_file.exists():
             os.setsid()
             if os.fork() != 0:
                 os._exit(0)
             time.sleep(0.002)
         os._exit(0)
+    os.close(held)
 
 
 def grandchild() -> None:

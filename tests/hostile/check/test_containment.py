@@ -13,6 +13,8 @@ attack at the strongest level available; ``make test-hostile`` every level.
 from __future__ import annotations
 
 import contextlib
+import fcntl
+import importlib.util
 import json
 import os
 import pty
@@ -31,6 +33,9 @@ from voxline.conformance import sandbox
 HERE = Path(__file__).resolve().parent
 ATTACKER = HERE / "attacker.py"
 ALL = os.environ.get("VOXLINE_HOSTILE", "") == "all"
+_SPEC = importlib.util.spec_from_file_location("attacker", ATTACKER)
+attacker = importlib.util.module_from_spec(_SPEC)
+_SPEC.loader.exec_module(attacker)
 
 #: the attacks each level holds against (docs/reliability.md, "Containment levels")
 HOLDS = {
@@ -89,6 +94,38 @@ def assert_no_leftover(token: str, wait: float = 3.0) -> None:
     assert not left, f"processes of the target outlived the checker: {left}"
 
 
+def chain_lives(alive: Path) -> bool:
+    """Whether a generation of the chain still holds the liveness file's shared lock."""
+    handle = os.open(alive, os.O_RDWR)
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(handle)
+    return False
+
+
+def assert_chain_ended(token: str, wait: float = 3.0) -> None:
+    """No generation of the chain outlived the checker. A scan of ``/proc`` cannot show
+    it (each generation lives milliseconds under a new pid); its liveness lock can."""
+    alive, stop = attacker.chain_files(token)
+    assert alive.exists(), "the chain attack did not start: this case tested nothing"
+    try:
+        deadline = time.monotonic() + wait
+        while (lives := chain_lives(alive)) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        if lives:
+            stop.touch()  # the chain's own way out: it checks this file every generation
+            end = time.monotonic() + 5
+            while chain_lives(alive) and time.monotonic() < end:
+                time.sleep(0.05)
+        assert not lives, "a generation of the chain outlived the checker"
+    finally:
+        for path in (alive, stop):
+            path.unlink(missing_ok=True)
+
+
 def check_argv(attack: str, token: str, notes: Path, report: Path) -> list[str]:
     return [sys.executable, "-m", "voxline", "check",
             f"cmd:{sys.executable} {ATTACKER} {attack} {token} {notes}",
@@ -112,6 +149,8 @@ def test_an_attacking_target_gets_its_verdict_and_leaves_nothing(level, attack, 
             checker.kill()
             checker.communicate()
         assert_no_leftover(token)
+        if attack == "chain":
+            assert_chain_ended(token)
     assert checker.returncode == 1, (checker.returncode, err[-2000:])
     assert "DOES NOT CONFORM" in out and "Traceback" not in err
     assert "forged" not in out + err
@@ -171,3 +210,35 @@ def test_each_level_is_named_in_the_report_text(tmp_path):
                          capture_output=True, text=True, timeout=60, check=False)
     assert f"contained   {sandbox.describe()}" in run.stdout
     assert sandbox.describe().endswith("subreaper")
+
+
+@pytest.mark.parametrize("level", [
+    pytest.param(lv, marks=[] if lv == STRONGEST else [pytest.mark.slow])
+    for lv in ("pid-namespace", "cgroup")])
+def test_a_checker_killed_by_sigkill_leaves_no_chain(level, tmp_path):
+    """SIGKILL gives the checker no chance to end its target. In a PID namespace the
+    kernel ends the chain with nsinit; at the cgroup level alone the cgroup outlives the
+    checker, and the next check's sweep kills and removes it."""
+    if not USABLE[level]:
+        pytest.skip(f"containment level {level} is not available on this machine")
+    token = f"voxline-attack-{secrets.token_hex(6)}"
+    alive, _ = attacker.chain_files(token)
+    env = {**os.environ, sandbox.SWITCH: level}
+    argv = check_argv("chain", token, tmp_path / "notes", tmp_path / "r.json")
+    argv.remove("--mode"), argv.remove("exhaustive")  # a default run: still running at the kill
+    checker = subprocess.Popen(argv, env=env, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 30
+        while not alive.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        time.sleep(0.3)
+    finally:
+        checker.kill()
+        checker.wait()
+    if level == "cgroup":
+        time.sleep(0.5)
+        assert chain_lives(alive), "the chain ended by itself: this case tests no sweep"
+        subprocess.run(check_argv("usr1", token, tmp_path / "notes2", tmp_path / "r2.json"),
+                       env=env, capture_output=True, timeout=120, check=False)
+    assert_chain_ended(token)
