@@ -288,7 +288,9 @@ def _lemma(name: str, policy: str, build, statement: str, formula: str,
 
 CONTROL = ("code: voxline.fast.spans next_action (the control flow of fill, which "
            "change_points runs), first_stage, the guards doubles_left, singles_left, "
-           "has_middle and the y of each ACTIONS body, evaluated on z3 terms")
+           "has_middle and the y of each ACTIONS body, evaluated on z3 terms; the spec's "
+           "change points enter through the lemmas whose hypotheses it supplies "
+           "(fast-loop-double, -single, -exit)")
 
 LEMMAS = (
     Lemma(name="fast-loop-control", group=GROUP,
