@@ -120,6 +120,7 @@ setup(
         Extension(  # clipped lines and rays into grids (fast/clip.py, fast/raster.py)
             "voxline.fast._raster",
             sources=["fast/_raster.c"],
+            depends=["fast/_clip.h"],  # the clip's first step, shared with _native.c
             extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
             extra_link_args=THREAD_FLAGS,
         ),
@@ -130,7 +131,7 @@ setup(
             extra_link_args=THREAD_FLAGS,
         ),
         Extension("voxline.fast._volume", sources=["fast/_volume.c"],  # fast/volume.py
-                  depends=["fast/_raster.c", "fast/_walk.c"],  # it includes their cores
+                  depends=["fast/_raster.c", "fast/_clip.h", "fast/_walk.c"],  # their cores
                   extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS, extra_link_args=THREAD_FLAGS),
         Extension("voxline.fast._real", sources=["fast/_real.c"],  # real endpoints, fast/real.py
                   extra_compile_args=KERNEL_FLAGS),

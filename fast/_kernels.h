@@ -129,7 +129,7 @@ static int ISA(tie_up_step)(int policy, int64_t j, int64_t n, int reflected, int
     case END: return 1;
     case FLOOR: return reflected;
     case CEIL: return !reflected;
-    default: return (int)(v & 1); /* even: leave an odd value */
+    default: return v % 2 != 0; /* even: leave an odd value */
     }
 }
 
@@ -206,6 +206,15 @@ static void ISA(kernel_kaufman)(const int64_t *p, const int64_t *q, int dim, int
                                minor[0] != minor[1]; */
     /*@ assert \forall integer t; 0 <= t < dim ==>
           t == drive || t == minor[0] || (nminor == 2 && t == minor[1]); */
+    /* the row offsets as linear terms (rows 0, 1, 2), one case each */
+    /*@ assert drive == 1 ==> drive * stride == stride; */
+    /*@ assert drive == 2 ==> drive * stride == 2 * stride; */
+    /*@ assert minor[0] == 1 ==> minor[0] * stride == stride; */
+    /*@ assert minor[0] == 2 ==> minor[0] * stride == 2 * stride; */
+    /*@ assert nminor == 2 && minor[1] == 1 ==> minor[1] * stride == stride; */
+    /*@ assert nminor == 2 && minor[1] == 2 ==> minor[1] * stride == 2 * stride; */
+    /*@ assert dim == 2 ==> (dim - 1) * stride == stride; */
+    /*@ assert dim == 3 ==> (dim - 1) * stride == 2 * stride; */
     int32_t *xrow = out + drive * stride;
     int64_t x = p[drive], sx = q[drive] >= p[drive] ? 1 : -1;
     dda_t a = ISA(dda_init)(out + minor[0] * stride, p[minor[0]], q[minor[0]], n);
@@ -455,22 +464,37 @@ static void ISA(kernel_spans2)(const int64_t *p, const int64_t *q, int dim, int6
 
 /* -------------------------------------------------------------- floor */
 
-/* Not a line (the cost of the output alone): its contract is the writes only. Its
- * iota on axis 0 runs n steps from p[0]: in int32 only when p[0] +- n is (not checked
- * by the entries: see proofs/c/README.md). */
+/*
+ * Not a line (the cost of the output alone): row 0 an iota of n + 1 values, step toward
+ * q[0], the other rows p[k]. Its contract is the writes only. The iota starts at p[0],
+ * moved back just enough to keep its last value p[0] +- n inside int32: when axis 0 is
+ * not the driving axis p[0] +- n can leave int32 (e.g. (2**31 - 1, 0) -> (2**31 - 1, 5)),
+ * and n <= 2**32 - 1 always leaves room for n + 1 values.
+ */
 /*@ requires line_args(p, q, dim, n, policy, out, stride);
-    requires INT32_MIN <= p[0] + (q[0] >= p[0] ? n : -n) <= INT32_MAX;
     assigns out[0 .. (dim - 1) * stride + n]; */
 static void ISA(kernel_floor)(const int64_t *p, const int64_t *q, int dim, int64_t n,
                          int policy, int32_t *out, int64_t stride)
 {
     (void)policy;
-    ISA(fill_iota)(out, n, p[0], q[0] >= p[0] ? 1 : -1);
+    int64_t s = q[0] >= p[0] ? 1 : -1, a = p[0];
+    if (s > 0 && a > INT32_MAX - n)
+        a = INT32_MAX - n;
+    if (s < 0 && a < INT32_MIN + n)
+        a = INT32_MIN + n;
+    ISA(fill_iota)(out, n, a, s);
     /*@ loop invariant 1 <= k <= dim;
-        loop assigns k, out[stride .. (dim - 1) * stride + n];
+        loop assigns k, out[0 .. (dim - 1) * stride + n];
         loop variant dim - k; */
-    for (int k = 1; k < dim; k++)
+    for (int k = 1; k < dim; k++) {
+        /* the row offsets as linear terms (dim <= 3), one case each */
+        /*@ assert 1 <= k <= 2 && 2 <= dim <= 3; */
+        /*@ assert k == 1 ==> k * stride == stride; */
+        /*@ assert k == 2 ==> k * stride == 2 * stride; */
+        /*@ assert dim == 2 ==> (dim - 1) * stride == stride; */
+        /*@ assert dim == 3 ==> (dim - 1) * stride == 2 * stride; */
         ISA(fill_run)(out + k * stride, 0, n + 1, p[k]);
+    }
 }
 
 

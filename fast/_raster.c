@@ -49,32 +49,18 @@ typedef struct {
     int64_t s;     /* +1 or -1: the direction from p_k to q_k */
 } Axis;
 
-/* Whether a tie (r == 0) goes to the upper candidate w, per policy (spec/line.py's table).
- * h = 2i - n tells where the step lies for "symmetric"; the frame's "up" is the world's
- * "lower" exactly when the axis runs downward (s < 0). */
-static inline int tie_up(int policy, int64_t w, int64_t s, int64_t h)
-{
-    switch (policy) {
-    case SYMMETRIC:
-        return h > 0 ? 1 : (h < 0 ? 0 : s < 0);
-    case START:
-        return 0;
-    case END:
-        return 1;
-    case FLOOR:
-        return s < 0;
-    case CEIL:
-        return s > 0;
-    default: /* EVEN: the candidate whose world value is even */
-        return w % 2 == 0;
-    }
-}
+/* clip_tie_up (whether a tie goes to the upper candidate, per policy) and
+ * clip_first_reaching (the first step whose frame value reaches u): one copy, shared with
+ * _native.c's clipped line. */
+#define VOXLINE_CLIP_STEPS_ONLY
+#include "_clip.h"
+#undef VOXLINE_CLIP_STEPS_ONLY
 
 /* The axis's world value at the current step (h = 2i - n), then advance one step. */
 static inline int64_t axis_next(Axis *a, int policy, int64_t h)
 {
     int64_t v = a->w;
-    if (a->r == 0 && !tie_up(policy, a->w, a->s, h))
+    if (a->r == 0 && !clip_tie_up(policy, a->w, a->s, h))
         v -= a->s;
     a->r += a->two_e;
     int64_t carry = a->r >= a->two_n; /* branch-free: a minor axis carries at random */
@@ -99,21 +85,6 @@ static void axis_at(Axis *a, int64_t p, int64_t q, int64_t n, int64_t i0)
     a->two_n = (int64_t)two_n;
 }
 
-/* The first step in 0..n + 1 whose frame value is >= u, on an axis of e moves: the change
- * point c_{u-1} of fast/spans.py, from the crossing x = (2u - 1) n / 2e of u - 1/2. */
-static int64_t first_reaching(int64_t u, int64_t e, int64_t n, int64_t p, int64_t s, int policy)
-{
-    if (u <= 0)
-        return 0;
-    if (u > e)
-        return n + 1;
-    uint64_t num = (uint64_t)(2 * u - 1) * (uint64_t)n, two_e = 2 * (uint64_t)e;
-    int64_t b = (int64_t)(num / two_e);
-    if (num % two_e != 0)
-        return b + 1;
-    return tie_up(policy, p + s * u, s, 2 * b - n) ? b : b + 1; /* a tie at step b */
-}
-
 static inline int64_t clamp(int64_t v, int64_t lo, int64_t hi)
 {
     return v < lo ? lo : (v > hi ? hi : v);
@@ -136,8 +107,8 @@ static int64_t clip_line(const int64_t *p, const int64_t *q, int dim, const int6
         int64_t a = clamp(lo[k], -BOX_LIMIT, BOX_LIMIT), b = clamp(hi[k], -BOX_LIMIT, BOX_LIMIT);
         int64_t ylo = s > 0 ? a - p[k] : p[k] - b + 1; /* the frame's [ylo, yhi) */
         int64_t yhi = s > 0 ? b - p[k] : p[k] - a + 1;
-        int64_t f = first_reaching(ylo, e, n, p[k], s, policy);
-        int64_t l = first_reaching(yhi, e, n, p[k], s, policy) - 1;
+        int64_t f = clip_first_reaching(ylo, e, n, p[k], s, policy);
+        int64_t l = clip_first_reaching(yhi, e, n, p[k], s, policy) - 1;
         i0 = f > i0 ? f : i0;
         i1 = l < i1 ? l : i1;
     }

@@ -158,6 +158,23 @@ def test_the_floor_kernel_writes_an_iota_and_constants(native):
             assert out.tolist() == [list(range(5, 4 - n, -1)), [6] * (n + 1), [7] * (n + 1)]
 
 
+
+@pytest.mark.parametrize(("p", "q"), [((INT32_MAX, 0), (INT32_MAX, 5)),
+                                      ((INT32_MAX - 2, 0, 0), (INT32_MAX, -7, 3)),
+                                      ((INT32_MIN + 2, 9), (INT32_MIN + 1, 0))])
+def test_the_floor_kernel_keeps_its_iota_inside_int32(native, p, q):
+    # Axis 0 is not the driving axis: p[0] +- n leaves int32 (the int32 iota overflowed,
+    # undefined behaviour: `make test-sanitize` stopped on it). The iota now ends at the
+    # int32 bound, step toward q[0]; the other rows are p[k].
+    n = max(abs(b - a) for a, b in zip(p, q, strict=True))
+    step = 1 if q[0] >= p[0] else -1
+    last = max(INT32_MIN, min(INT32_MAX, p[0] + step * n))
+    out = np.zeros((len(p), n + 1), dtype=np.int32)
+    for isa in every_isa(native):
+        native.fill("floor", p, q, "symmetric", out)
+        assert out[0].tolist() == [last - step * (n - t) for t in range(n + 1)], isa
+        assert all(out[k].tolist() == [p[k]] * (n + 1) for k in range(1, len(p))), isa
+
 def reference_checksum(voxels: np.ndarray, offsets: np.ndarray) -> int:
     """The checksum formula of ``_native.pyi``, in NumPy over ``lines`` output."""
     total = 0

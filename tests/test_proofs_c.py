@@ -52,7 +52,7 @@ def test_every_goal_of_every_record_is_proved():
         assert rec["rte_goals"] == sum("_rte_" in v["goal"] for v in rec["verdicts"]), name
         if name != "lemmas":
             assert rec["rte_goals"] > 0, name
-            assert all(v["goal"].startswith(f"typed_{name}_baseline_")
+            assert all(v["goal"].startswith(f"typed_{prove.wp_name(name)}_")
                        for v in rec["verdicts"]), name
 
 
@@ -75,6 +75,8 @@ def test_goal_owner_splits_the_wp_names():
     assert prove.owner("typed_kernel_kaufman_baseline_ensures") == "kernel_kaufman"
     assert prove.owner("typed_fill_run_baseline_assigns") == "fill_run"
     assert prove.owner("typed_fill_iota_baseline_loop_invariant_preserved") == "fill_iota"
+    assert prove.owner("typed_clip_first_reaching_ensures_2") == "clip_first_reaching"
+    assert prove.owner("typed_clip_tie_up_ensures_part1") == "clip_tie_up"
 
 
 def test_an_unproved_goal_is_read_as_unproved():

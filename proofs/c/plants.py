@@ -2,9 +2,8 @@
 
 Each plant is a textual edit of one kernel source, made in a copy of ``fast/``;
 ``proofs/c/prove.py --fast-dir COPY --only FUNCTION`` must then leave a goal
-unproved (exit status 1). (A meaning-preserving edit, which must leave every goal
-proved, is not in the list yet: the one tried was on tie_up_step, whose proof is not
-complete.) The committed sources are never touched.
+unproved (exit status 1); a meaning-preserving edit (``breaks=False``) must leave
+every goal proved. The committed sources are never touched.
 """
 
 from __future__ import annotations
@@ -44,6 +43,21 @@ PLANTS = (
           "(m->err == 0 && ISA(tie_up_step)(policy, j, n, m->reflected, m->v))",
           "(m->err == 0 || ISA(tie_up_step)(policy, j, n, m->reflected, m->v))",
           "dda_step", True),
+    Plant("floor: the iota's int32 clamp dropped", "_kernels.h",
+          "    if (s > 0 && a > INT32_MAX - n)\n        a = INT32_MAX - n;\n", "",
+          "kernel_floor", True),
+    Plant("kaufman tie rule: ceil's branch inverted", "_kernels.h",
+          "    case CEIL: return !reflected;\n    default: return v % 2 != 0;",
+          "    case CEIL: return reflected;\n    default: return v % 2 != 0;",
+          "tie_up_step", True),
+    Plant("kaufman tie rule: even's odd test as two remainders (same meaning)", "_kernels.h",
+          "    default: return v % 2 != 0; /* even: leave an odd value */",
+          "    default: return v % 2 == 1 || v % 2 == -1; /* even: leave an odd value */",
+          "tie_up_step", False),
+    Plant("clip: a tie's first step off by one", "_clip.h",
+          "s, 2 * b - n) ? b : b + 1; /* a tie at step b */",
+          "s, 2 * b - n) ? b + 1 : b; /* a tie at step b */",
+          "clip_first_reaching", True),
 )
 
 

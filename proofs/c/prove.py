@@ -28,7 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 HERE = ROOT / "proofs" / "c"
 RECORDS = HERE / "records"
-SOURCES = ("fast/_kernels.h", "fast/_kernel_defs.h", "proofs/c/kernels.c")
+SOURCES = ("fast/_kernels.h", "fast/_kernel_defs.h", "fast/_clip.h", "proofs/c/kernels.c")
 
 #: The functions proved (baseline variant), each with what its contract states.
 FUNCTIONS = {
@@ -36,15 +36,19 @@ FUNCTIONS = {
     "fill_iota": "runtime errors; row[t] = a + s*t for t in 0..n",
     "dda_init": "runtime errors; the state of invariant (I) at step 0",
     "dda_step": "runtime errors; one step of the state, row[j] written",
-}
-#: Annotated but not yet proved (no record): `--only NAME` runs WP on them.
-PENDING = {
     "tie_up_step": "runtime errors; Kaufman's tie rule as a logic function",
     "kernel_floor": "runtime errors; writes the (D, n + 1) block only (not a line)",
+    "clip_tie_up": "runtime errors; the clip's tie rule as a logic function",
+    "clip_first_reaching": "runtime errors; the exact first step whose frame value is >= u",
+}
+#: The functions of fast/_clip.h: one copy, no instruction-set variants (no _baseline).
+PLAIN = ("clip_tie_up", "clip_first_reaching")
+#: Annotated but not yet proved (no record): `--only NAME` runs WP on them.
+PENDING = {
     "kernel_kaufman": "runtime errors; every coordinate is the spec's (every policy)",
 }
 LEMMAS = ("frame_up", "frame_down", "frame_is_spec_up", "frame_is_spec_down",
-          "tie_moves_is_spec")
+          "tie_moves_is_spec", "clip_beyond")
 PROVERS = "z3,cvc5"
 #: cvc5 for Why3 1.5 (Debian's), which detects z3 but not cvc5 1.0: cvc5 reads the
 #: SMT-LIB of Why3's cvc4 1.6 driver. Added to a Why3 configuration of our own.
@@ -113,12 +117,17 @@ def goals_of(log: str) -> list[dict[str, str]]:
     return sorted(goals, key=lambda g: g["goal"])
 
 
+def wp_name(name: str) -> str:
+    """The C name WP proves: the baseline variant of a kernel, a clip function as it is."""
+    return name if name in PLAIN else f"{name}_baseline"
+
+
 def owner(goal: str) -> str:
     """The function (or "lemmas") a WP goal name belongs to."""
     if goal.startswith("typed_lemma_"):
         return "lemmas"
     for name in sorted({**FUNCTIONS, **PENDING}, key=len, reverse=True):
-        if goal.startswith(f"typed_{name}_baseline_"):
+        if goal.startswith(f"typed_{wp_name(name)}_"):
             return name
     return "other"
 
@@ -156,7 +165,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.only is None or "lemmas" in args.only:
         runs.append(("lemmas", ["-wp-prop", ",".join(LEMMAS)]))
     if names:
-        runs.append(("functions", ["-wp-fct", ",".join(f"{n}_baseline" for n in names),
+        runs.append(("functions", ["-wp-fct", ",".join(wp_name(n) for n in names),
                                    "-wp-prop=-@lemma"]))
     failed = 0
     for label, selection in runs:
