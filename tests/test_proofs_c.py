@@ -51,7 +51,9 @@ def test_every_goal_of_every_record_is_proved():
         assert all(v["verdict"] == "Valid" for v in rec["verdicts"]), name
         assert rec["rte_goals"] == sum("_rte_" in v["goal"] for v in rec["verdicts"]), name
         if name != "lemmas":
-            assert rec["rte_goals"] > 0, name
+            # clip_tie_up's only arithmetic is `w % 2`: the RTE plug-in has nothing to check
+            assert rec["rte_goals"] > 0 or name == "clip_tie_up", name
+            assert "-wp-rte" in rec["options"], name
             assert all(v["goal"].startswith(f"typed_{prove.wp_name(name)}_")
                        for v in rec["verdicts"]), name
 
