@@ -111,6 +111,13 @@ def register(parser: argparse.ArgumentParser) -> None:
                         help="with --family walk: the corner policy to check (symmetric, "
                         "xyz, ... as voxline.spec.CORNERS), or auto (default): find every "
                         "policy the target follows")
+    parser.add_argument("--endpoints", default="int", choices=("int", "float64"),
+                        help="what the target receives: int (default: integer endpoints) "
+                        "or float64 (float endpoints, judged by the exact spec for real "
+                        "endpoints; docs/conformance.md, 'Float endpoints')")
+    parser.add_argument("--float-format", default="repr", choices=("repr", "hex"),
+                        help="with --endpoints float64, how cmd: requests write a float: "
+                        "repr (default: the shortest round-trip decimal) or hex (C99 %%a)")
 
 
 def _integer(text: str, option: str, low: int, high: int | None = None) -> int:
@@ -234,6 +241,10 @@ def _print(text: str) -> None:
 
 
 def run_one(args: argparse.Namespace) -> int:
+    if args.endpoints == "float64":
+        from voxline.commands._check_real import run_real
+
+        return run_real(args, options_from(args), _outputs(args), _print)
     if args.family != "line":
         from voxline.commands._check_family import run_family
 
@@ -261,6 +272,8 @@ TRAVERSAL_HINT = ("\nhint: if the target draws every voxel the segment passes th
 
 
 def run_own(args: argparse.Namespace) -> int:
+    if args.endpoints == "float64":
+        raise UsageError("--endpoints float64 checks one TARGET, not --own")
     if args.family != "line":
         from voxline.commands._check_family import run_own_family
 

@@ -219,9 +219,13 @@ class ChildTarget(Target):
             return None
         return values.reshape(-1, self._dim)
 
+    def _request(self, p: Point, q: Point) -> bytes:
+        """The request line for ``(p, q)`` (float endpoints: :mod:`.real_protocol`)."""
+        return request_line(p, q)
+
     def line(self, p: Point, q: Point, ties: str, *, arrays: bool = False) -> Answer | Array:
         try:
-            raw = self._started().exchange(request_line(p, q), self._timeout, self._limit(p, q))
+            raw = self._started().exchange(self._request(p, q), self._timeout, self._limit(p, q))
         except ChildError as exc:
             self._child = None
             raise TargetError(str(exc)) from None
@@ -233,7 +237,7 @@ class ChildTarget(Target):
         out: list[bytes] = []
         size = 0
         for p, q in requests[: self.WINDOW]:
-            line = request_line(p, q)
+            line = self._request(p, q)
             size += len(line)
             if out and size > self.WINDOW_BYTES:
                 break
