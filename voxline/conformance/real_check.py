@@ -52,11 +52,14 @@ def magnitude(p: Point, q: Point) -> Fraction:
 
 
 def size(p: Point, q: Point, voxels: int = 0) -> tuple[Any, ...]:
-    """Smaller is simpler: |coordinates|, then voxels, then the sum of |coordinates|,
-    then the bits after the binary point."""
+    """Smaller is simpler: |coordinates| (by the power of two above the largest, every
+    one below 1 counted as 1: 0.25 is as small as 1e-309), then voxels, then the
+    binary digits after the point, then the sum of |coordinates|."""
     coords = [abs(Fraction(c)) for c in (*p, *q)]
+    top = max(coords)
+    scale = 0 if top <= 1 else (math.ceil(top) - 1).bit_length()
     bits = sum(c.denominator.bit_length() for c in coords)
-    return max(coords), voxels, sum(coords), bits, p, q
+    return scale, voxels, bits, sum(coords), p, q
 
 
 def has_half(p: Point, q: Point) -> bool:
@@ -491,6 +494,14 @@ def simpler(p: Point, q: Point) -> list[Segment]:
                                     [c - shift if i == k else c for i, c in enumerate(fq)]))
         out.append(_segment(fp, [fp[k] if i == k else c for i, c in enumerate(fq)]))
         out.append(_segment([fq[k] if i == k else c for i, c in enumerate(fp)], fq))
+    for k in range(dim):  # a coordinate below 1 made a simple fraction
+        for which, other in ((fp, fq), (fq, fp)):
+            if 0 < abs(which[k]) < 1:
+                for j in range(1, 5):
+                    c = Fraction(1 if which[k] > 0 else -1, 2**j)
+                    changed = [c if i == k else x for i, x in enumerate(which)]
+                    out.append(_segment(changed, other) if which is fp else
+                               _segment(other, changed))
     for bits in range(0, 9):
         grid = Fraction(1, 2**bits)
         out.append(_segment([round(c / grid) * grid for c in fp],
