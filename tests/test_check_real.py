@@ -14,13 +14,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from voxline.spec import TIES, real
 
 from voxline import spec
 from voxline.cli import main
 from voxline.conformance import real_oracle, real_protocol, real_requests
 from voxline.conformance.checker import Options
 from voxline.conformance.real_check import RealCheck, real_target, simpler, size
-from voxline.spec import TIES, real
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
@@ -244,3 +244,19 @@ def test_a_lib_target_gets_doubles():
     assert r.verdict == "nonconforming"
     m = r.counterexample
     assert m is not None and m.expected == real.line(m.p, m.q, ties=m.policy)
+
+
+def test_assert_conforms_takes_float_endpoints():
+    import voxline
+    from voxline.testing import assert_conforms
+
+    assert_conforms(voxline.line, endpoints="float64", dim=2, examples=10)
+    sys.path.insert(0, str(PLANTED.parent))
+    try:
+        import real_planted
+    finally:
+        sys.path.remove(str(PLANTED.parent))
+    with pytest.raises(AssertionError, match="smallest counterexample found for symmetric"):
+        assert_conforms(real_planted.integer_only, endpoints="float64", dim=2, examples=10)
+    with pytest.raises(ValueError, match="endpoints must be 'int' or 'float64'"):
+        assert_conforms(real_planted.exact, endpoints="float32")

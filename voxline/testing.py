@@ -33,7 +33,8 @@ __all__ = ["assert_conforms", "minimal_failure", "points", "segments"]
 def assert_conforms(func: Callable[[Any, Any], Any], *, ties: str = "symmetric", dim: int = 3,
                     examples: int = 200, max_coord: int = 2**64,
                     domain: str = "int64", tie_search: int = tie_sizes.MAX_2D,
-                    family: str = "line", corners: str = "symmetric") -> None:
+                    family: str = "line", corners: str = "symmetric",
+                    endpoints: str = "int") -> None:
     """Assert that ``func(p, q)`` is the line of policy ``ties`` on every case tried.
 
     ``ties``: a spec policy (``voxline.spec.TIES``), a variant ``POLICY@smaller``
@@ -56,9 +57,24 @@ def assert_conforms(func: Callable[[Any, Any], Any], *, ties: str = "symmetric",
     is not used, and ``tie_search`` bounds the corner search (every corner
     shape up to that size in 2D, an eighth of it in 3D, at most the search of
     ``voxline check --family``: 48 and 12).
+
+    ``endpoints="float64"`` calls ``func`` with tuples of ``float`` instead
+    (:mod:`voxline.conformance.real_testing`): the float vectors, dyadic grids
+    with near-ties, and ``examples`` fuzzed requests of each kind, judged by
+    the exact spec for real endpoints (``voxline.spec.real*``) under ``ties``
+    (a line) or ``corners`` (a walk); ``max_coord``, ``domain`` and
+    ``tie_search`` do not apply.
     """
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, got {dim!r}")
+    if endpoints not in ("int", "float64"):
+        raise ValueError(f"endpoints must be 'int' or 'float64', got {endpoints!r}")
+    if endpoints == "float64":
+        from voxline.conformance.real_testing import assert_real
+
+        assert_real(func, family=family, policy=ties if family == "line" else corners,
+                    dim=dim, examples=examples)
+        return
     if family != "line":
         from voxline.conformance.family_testing import assert_traversal
 
