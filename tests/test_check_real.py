@@ -231,7 +231,7 @@ def test_usage_errors_are_one_line_exit_2(extra, capsys, tmp_path, monkeypatch):
 
 
 def test_a_lib_target_gets_doubles():
-    """The double ABI: a C nearest-voxel line in floats for a 2D request set."""
+    """The double ABI: a C nearest-voxel line in floats (``examples/libfloatline.c``)."""
     cc = shutil.which("cc") or shutil.which("gcc")
     if cc is None:
         pytest.skip("no C compiler")
@@ -239,8 +239,10 @@ def test_a_lib_target_gets_doubles():
     build = Path(pytest.importorskip("tempfile").mkdtemp()) / "libfloatline.so"
     subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(build), str(source), "-lm"],
                    check=True)
-    r = _run(f"lib:{build}:float_line_2d", dim=2, modes=("vectors", "exhaustive"), cube=1)
+    r = _run(f"lib:{build}:float_line_3d", dim=3, modes=("vectors", "bands"))
     assert r.failed == 0 and r.answered
+    assert not r.uncovered() and r.int64_voxels  # the groups past int64 are not sent
+    assert any("were not sent" in note for note in r.notes)
     assert r.verdict == "nonconforming"
     m = r.counterexample
     assert m is not None and m.expected == real.line(m.p, m.q, ties=m.policy)

@@ -124,6 +124,8 @@ class RealResult:
     stopped: str = ""
     unavailable: str = ""
     seconds: float = 0.0
+    #: a lib: target: no request with a |coordinate| of 2**63 or more is sent
+    int64_voxels: bool = False
 
     @property
     def matching(self) -> list[str]:
@@ -164,10 +166,11 @@ class RealResult:
         from voxline.conformance.coverage import CLASSES
 
         length = min(self.options.max_length, 2**13)
-        return [(g, c) for g, _lo, _hi in real_requests.GROUPS[1:]
+        return [(g, c) for g, low, _hi in real_requests.GROUPS[1:]
                 for c in CLASSES[self.options.dim]
                 if not self.cells.get((g, c), Cell()).answered
-                and real_requests.buildable(g, c, self.options.dim, length)]
+                and real_requests.buildable(g, c, self.options.dim, length)
+                and not (self.int64_voxels and low >= 63)]
 
 
 class RealTarget(ChildTarget):
@@ -222,7 +225,7 @@ class RealCheck:
         self.exact_oracle = exact_oracle
         self.result = RealResult(target.label, family, policy,
                                  getattr(target, "float_format", "repr"), options, scope,
-                                 dict.fromkeys(scope))
+                                 dict.fromkeys(scope), int64_voxels=target.int64_only)
         self._answers: dict[Segment, Voxels | str] = {}
         self._best: dict[str, tuple[Any, ...]] = {}
         self._lost = 0.0

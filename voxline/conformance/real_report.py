@@ -72,12 +72,15 @@ def coverage_lines(r: RealResult) -> list[str]:
     out = ["coverage    magnitude groups of the largest |coordinate| x shape class",
            f"  {'group':<18} {'class':<10} {'requests':>8} {'ties':>6} {'failures':>8}"]
     missing = set(r.uncovered())
-    for label, _lo, _hi in real_requests.GROUPS:
+    for label, low, _hi in real_requests.GROUPS:
         for cls in CLASSES[r.options.dim]:
             cell = r.cells.get((label, cls))
             if cell is None:
                 if (label, cls) in missing:
                     out.append(f"  {label:<18} {cls:<10} {0:>8} {'-':>6} {'-':>8}  uncovered")
+                elif label != "0" and r.int64_voxels and low >= 63:
+                    out.append(f"  {label:<18} {cls:<10} {'-':>8} {'-':>6} {'-':>8}  not "
+                               "sent (lib: writes int64 voxels)")
                 elif label != "0":
                     out.append(f"  {label:<18} {cls:<10} {'-':>8} {'-':>6} {'-':>8}  none "
                                "exist (every axis moves by an ulp above --max-length)")
