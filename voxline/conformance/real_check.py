@@ -186,7 +186,8 @@ class RealTarget(ChildTarget):
         return request_line(p, q, self.float_format)
 
     def _limit(self, p: Any, q: Any) -> int:
-        return 24 * room(p, q) * self._dim + 16384  # 20 digits and a space per integer
+        digits = len(str(math.ceil(magnitude(p, q))))  # of the largest voxel coordinate
+        return 2 * (digits + 2) * room(p, q) * self._dim + 16384
 
 
 def real_target(text: str, *, dim: int, timeout: float, float_format: str = "repr") -> Target:
