@@ -8,49 +8,25 @@ int64_t capacity)``, the integer ABI of :mod:`.worker` with ``double``
 endpoints: it writes at most ``capacity`` voxels into ``out`` and returns how
 many the answer has (negative: it declines). The capacity is
 :func:`~.real_protocol.room`, for every family; the memory after it is
-guarded as in :mod:`.worker`. Otherwise the same process rules: ``ready``
-first, one answer line per request, the target's own prints to stderr.
+guarded as in :mod:`.worker`. It is :mod:`.worker` itself (the same process
+rules: ``ready`` first, one answer line per request, the target's own prints to
+stderr) with the float request, that room and the double ABI put in, as
+:mod:`.traversal_worker` puts in its own room.
 """
 
 from __future__ import annotations
 
 import ctypes
-import os
 import sys
 from collections.abc import Callable
-from typing import Any, BinaryIO
+from typing import Any
 
-from voxline.conformance.protocol import answer_line
+from voxline.conformance import worker
 from voxline.conformance.real_protocol import parse_request, room
-from voxline.conformance.targets import TargetError, as_voxels
-from voxline.conformance.worker import SLACK, TargetFault, _load_function
+from voxline.conformance.worker import SLACK, TargetFault
 
 Point = tuple[float, ...]
 Answer = Callable[[Point, Point], bytes]
-
-
-def python_answerer(spec: str) -> Answer:
-    """Answers from ``f(p, q)`` (tuples of ``float``) -> voxels."""
-    func = _load_function(spec)
-
-    def answer(p: Point, q: Point) -> bytes:
-        try:
-            voxels = as_voxels(func(p, q), room(p, q) + SLACK)
-        except OverflowError:
-            return b"overflow\n"
-        except TargetError as exc:
-            raise TargetFault(str(exc)) from None
-        except Exception as exc:  # the target's own failure, reported, not ours
-            raise TargetFault(f"raised {type(exc).__name__}: {exc}") from None
-        for i, voxel in enumerate(voxels):
-            if len(voxel) != len(p):
-                raise TargetFault(f"voxel {i} has {len(voxel)} coordinates, expected {len(p)}")
-        try:
-            return answer_line(voxels)
-        except ValueError:  # an integer beyond Python's str() digit limit
-            raise TargetFault("returned an integer of more than 4300 digits") from None
-
-    return answer
 
 
 def lib_answerer(path: str, symbol: str, dim: int = 3) -> Answer:
@@ -89,42 +65,25 @@ def lib_answerer(path: str, symbol: str, dim: int = 3) -> Answer:
     return answer
 
 
-def serve(answer: Answer, requests: BinaryIO, answers: BinaryIO) -> None:
-    """Answer every request line from ``requests`` on ``answers``, flushing each."""
-    for line in requests:
-        try:
-            try:
-                p, q = parse_request(line)
-            except (ValueError, UnicodeDecodeError) as exc:
-                raise TargetFault(f"bad request: {exc}") from None
-            reply = answer(p, q)
-        except TargetFault as exc:
-            reply = ("error " + " ".join(str(exc).split()) + "\n").encode("ascii", "replace")
-        answers.write(reply)
-        answers.flush()
+def _steps(p: Point, q: Point) -> int:
+    """The room of an answer, less one (the worker adds the first voxel)."""
+    return room(p, q) - 1
+
+
+def _parse_request(line: bytes) -> tuple[Point, Point]:
+    try:
+        return parse_request(line)
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise TargetFault(f"bad request: {exc}") from None
 
 
 def main(argv: list[str]) -> int:
-    """Run the worker; the first argument is ``python`` or ``lib``."""
-    answers = os.fdopen(os.dup(1), "wb", buffering=0)
-    os.dup2(2, 1)  # what the target prints goes to stderr, not into the answers
-    try:
-        if argv[:1] == ["python"] and len(argv) == 2:
-            answer = python_answerer(argv[1])
-        elif argv[:1] == ["lib"] and len(argv) == 4 and argv[3] in ("2", "3"):
-            answer = lib_answerer(argv[1], argv[2], int(argv[3]))
-        else:
-            raise TargetFault("usage: real_worker python MODULE:FUNCTION | lib PATH SYMBOL 2|3")
-    except TargetFault as exc:
-        answers.write(f"error {exc}\n".encode("ascii", "replace"))
-        return 2
-    except Exception as exc:  # import errors and the like, inside the target's module
-        answers.write(f"error cannot load the target: {type(exc).__name__}: {exc}\n"
-                      .encode("ascii", "replace"))
-        return 2
-    answers.write(b"ready\n")
-    serve(answer, sys.stdin.buffer, answers)
-    return 0
+    """Run :func:`voxline.conformance.worker.main` with float requests, the float room
+    and the double ABI."""
+    worker._steps = _steps  # type: ignore[assignment]  # noqa: SLF001 - its length rule
+    worker._parse_request = _parse_request  # type: ignore[assignment]  # noqa: SLF001
+    worker.lib_answerer = lib_answerer  # type: ignore[assignment]
+    return worker.main(argv)
 
 
 if __name__ == "__main__":
