@@ -42,6 +42,8 @@ RECHECKED = 256
 #: requests the shrinker may ask, per policy it shrinks for
 SHRINK_ASKS = 400
 NOT_ASKED = "not asked"
+#: the longest supercover asked for (the checker's oracle is the spec, in Python)
+SUPERCOVER_LENGTH = 2**10
 #: a lib: target writes int64 voxels: requests with a larger |coordinate| are not sent
 INT64_VOXELS = 2**63 - 1
 MODES = checker.MODES
@@ -165,7 +167,8 @@ class RealResult:
         """The cells with no answered request (the origin's group has one class only)."""
         from voxline.conformance.coverage import CLASSES
 
-        length = min(self.options.max_length, 2**13)
+        length = min(self.options.max_length, SUPERCOVER_LENGTH if self.family == "supercover"
+                     else 2**13)
         return [(g, c) for g, low, _hi in real_requests.GROUPS[1:]
                 for c in CLASSES[self.options.dim]
                 if not self.cells.get((g, c), Cell()).answered
@@ -400,7 +403,10 @@ class RealCheck:
                            "exhaustive")
 
     def _length(self) -> int:
-        return min(self.options.max_length, 2**13)
+        """The longest line asked for: ``--max-length``, at most 2**13, and 2**10 for the
+        supercover (its spec, the oracle, takes seconds per line of thousands of steps)."""
+        return min(self.options.max_length, SUPERCOVER_LENGTH if self.family == "supercover"
+                   else 2**13)
 
     # -- shrinking -----------------------------------------------------------------
     def shrink(self) -> None:
