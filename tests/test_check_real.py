@@ -230,13 +230,13 @@ def test_usage_errors_are_one_line_exit_2(extra, capsys, tmp_path, monkeypatch):
     assert len(err) == 1, err
 
 
-def test_a_lib_target_gets_doubles():
+def test_a_lib_target_gets_doubles(tmp_path):
     """The double ABI: a C nearest-voxel line in floats (``examples/libfloatline.c``)."""
     cc = shutil.which("cc") or shutil.which("gcc")
     if cc is None:
         pytest.skip("no C compiler")
     source = EXAMPLES / "libfloatline.c"
-    build = Path(pytest.importorskip("tempfile").mkdtemp()) / "libfloatline.so"
+    build = tmp_path / "libfloatline.so"
     subprocess.run([cc, "-O1", "-shared", "-fPIC", "-o", str(build), str(source), "-lm"],
                    check=True)
     r = _run(f"lib:{build}:float_line_3d", dim=3, modes=("vectors", "bands"))
