@@ -83,7 +83,7 @@ def coverage_lines(r: RealResult) -> list[str]:
                                "sent (lib: writes int64 voxels)")
                 elif label != "0":
                     out.append(f"  {label:<18} {cls:<10} {'-':>8} {'-':>6} {'-':>8}  none "
-                               "exist (every axis moves by an ulp above --max-length)")
+                               "exist (every axis moves by an ulp above the longest line asked)")
                 continue
             out.append(f"  {label:<18} {cls:<10} {cell.sent:>8} {cell.ties:>6} "
                        f"{cell.failures:>8}")
