@@ -77,3 +77,10 @@ class Flaky:
 
 
 flaky = Flaky()
+
+
+def raises_left(p: Point, q: Point) -> list[tuple[int, ...]]:
+    """Exact, but raises ``ValueError`` when ``p`` has a negative first coordinate."""
+    if p[0] < 0:
+        raise ValueError("no negative x, please")
+    return exact(p, q)

@@ -129,7 +129,7 @@ def test_the_shrinker_only_proposes_exact_simpler_floats():
 
 # -- verdicts ----------------------------------------------------------------------
 def test_the_exact_example_conforms_to_symmetric_only():
-    r = _run(f"python:{EXAMPLES / 'real_exact.py'}:line", modes=("vectors", "bands",
+    r = _run(f"python:{EXAMPLES / 'real_exact.py'}:line", modes=("vectors", "bands", "ties",
                                                                     "exhaustive"))
     assert r.verdict == "conforms" and r.matching == ["symmetric"], r.counterexample
     assert r.failed == 0 and r.cases["bands"] > 300 and r.rechecked
@@ -262,3 +262,12 @@ def test_assert_conforms_takes_float_endpoints():
         assert_conforms(real_planted.integer_only, endpoints="float64", dim=2, examples=10)
     with pytest.raises(ValueError, match="endpoints must be 'int' or 'float64'"):
         assert_conforms(real_planted.exact, endpoints="float32")
+
+
+def test_a_target_that_raises_fails_those_requests_and_the_check_goes_on():
+    r = _run(f"python:{PLANTED}:raises_left", dim=2, modes=("exhaustive",), cube=1)
+    assert r.failed and r.verdict == "nonconforming"
+    assert all(f.p[0] < 0 for f in r.errors)
+    assert "raised ValueError: no negative x, please" in r.errors[0].message
+    assert r.answered == sum(r.cases.values()) + r.rechecked  # every request was answered
+    assert r.smallest_failure is not None and r.smallest_failure.p[0] < 0
