@@ -20,7 +20,7 @@ from voxline import spec
 from voxline.cli import main
 from voxline.conformance import real_oracle, real_protocol, real_requests
 from voxline.conformance.checker import Options
-from voxline.conformance.real_check import RealCheck, real_target, simpler, size
+from voxline.conformance.real_check import RealCheck, has_half, real_target, simpler, size
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
@@ -166,6 +166,9 @@ def test_a_float_amanatides_woo_does_not_conform_with_a_small_counterexample(cap
     m = r.counterexample
     assert m is not None and max(abs(c) for c in (*m.p, *m.q)) <= 1
     assert m.expected == spec.real_walk.walk(m.p, m.q, corners=m.policy) != m.received
+    off = r.off_face["xyz"]  # its own corner order: the float tMax breaks at a near-tie
+    assert off is not None and not has_half(off.p, off.q)
+    assert off.expected == spec.real_walk.walk(off.p, off.q, corners="xyz") != off.received
 
 
 def test_skimage_line_nd_on_floats_does_not_conform():

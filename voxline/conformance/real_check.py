@@ -110,6 +110,9 @@ class RealResult:
     options: Options
     scope: tuple[str, ...]
     mismatches: dict[str, Counterexample | None]
+    #: per policy, the smallest counterexample with no endpoint on a face (where a
+    #: float code's failure is its arithmetic, not its end-voxel rule); not shrunk
+    off_face: dict[str, Counterexample | None] = field(default_factory=dict)
     compared: Counter[str] = field(default_factory=Counter)
     differing: Counter[str] = field(default_factory=Counter)
     integer_compared: int = 0
@@ -231,7 +234,7 @@ class RealCheck:
                                  getattr(target, "float_format", "repr"), options, scope,
                                  dict.fromkeys(scope), int64_voxels=target.int64_only)
         self._answers: dict[Segment, Voxels | str] = {}
-        self._best: dict[str, tuple[Any, ...]] = {}
+        self._best: dict[tuple[str, bool], tuple[Any, ...]] = {}
         self._lost = 0.0
         self._beyond_int64 = 0
         self._stopped = False
@@ -360,14 +363,19 @@ class RealCheck:
             cell.failures += 1
 
     def _mismatch(self, c: str, p: Point, q: Point, got: Voxels, batch: Voxels) -> None:
-        if c in self._best and size(p, q, len(batch)) >= self._best[c]:
+        keys = [(c, False)] + ([(c, True)] if not has_half(p, q) else [])
+        estimate = size(p, q, len(batch))
+        keys = [k for k in keys if k not in self._best or estimate < self._best[k]]
+        if not keys:
             return
         want = real_oracle.exact_one(self.family, c, p, q)  # every kept one, exactly
         if got == want or want != batch:
             raise RuntimeError(f"the batch oracle and the spec disagree on p {p} q {q} "
                                f"({self.family} {c}): a bug in voxline, please report it")
-        self._best[c] = size(p, q, len(want))
-        self.result.mismatches[c] = Counterexample(c, p, q, want, got)
+        found = Counterexample(c, p, q, want, got)
+        for key in keys:
+            self._best[key] = size(p, q, len(want))
+            (self.result.off_face if key[1] else self.result.mismatches)[c] = found
 
     def _say_progress(self, mode: str) -> None:
         now = time.monotonic()

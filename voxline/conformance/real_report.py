@@ -117,6 +117,10 @@ def text(r: RealResult) -> str:
         out.append(f"{_policy(r, c):<18} {status} ({r.compared[c]} answers{differ})")
         if m is not None:
             out.extend(counterexample_lines(m, r.float_format, indent="    "))
+            off = r.off_face.get(c)
+            if off is not None and off is not m:
+                out.append("    smallest found with no endpoint on a face:")
+                out.extend(counterexample_lines(off, r.float_format, indent="    "))
     out.append("")
     if r.nondeterministic is not None:
         n = r.nondeterministic
@@ -152,7 +156,9 @@ def as_json(r: RealResult) -> dict[str, Any]:
                            "matching_policies": r.integer_matching},
         "policies": {c: {"conforms": (r.mismatches[c] is None) if r.compared[c] else None,
                          "compared": r.compared[c], "differing": r.differing[c],
-                         "counterexample": _json_of(r.mismatches[c])} for c in r.scope},
+                         "counterexample": _json_of(r.mismatches[c]),
+                         "off_face_counterexample": _json_of(r.off_face.get(c))}
+                     for c in r.scope},
         "counterexample": _json_of(r.counterexample),
         "cases": {"total": sum(r.cases.values()),
                   **{m: r.cases[m] for m in (*MODES, "shrink")}, "failed": r.failed},
