@@ -206,10 +206,17 @@ def test_a_nondeterministic_target_gets_no_verdict_of_conformance():
     assert r.nondeterministic is not None and r.verdict == "nonconforming"
 
 
-def test_the_json_report_carries_the_verdict_and_the_coverage(tmp_path, capsys):
-    out = tmp_path / "real.json"
+def test_the_json_and_junit_reports_carry_the_verdict_and_the_coverage(tmp_path, capsys):
+    from xml.etree import ElementTree
+
+    out, xml = tmp_path / "real.json", tmp_path / "real.xml"
     status = main(["check", f"python:{PLANTED}:float_line", "--endpoints", "float64",
-                   "--dim", "2", "--mode", "vectors", "--json", str(out), "--quiet"])
+                   "--dim", "2", "--mode", "vectors", "--json", str(out), "--junit", str(xml),
+                   "--quiet"])
+    suite = ElementTree.parse(xml).getroot().find("testsuite")
+    assert suite is not None and suite.get("failures") == "1"  # the verdict only (auto)
+    assert suite.find("testcase[@name='verdict']/failure") is not None
+    assert suite.find("testcase[@name='symmetric']/skipped") is not None
     data = json.loads(out.read_text())
     assert status == 1 and data["verdict"] == "nonconforming"
     assert data["endpoints"] == "float64" and data["family"] == "line"
@@ -220,7 +227,7 @@ def test_the_json_report_carries_the_verdict_and_the_coverage(tmp_path, capsys):
     capsys.readouterr()
 
 
-@pytest.mark.parametrize("extra", [["--own"], ["--junit", "x.xml"], ["--domain", "int32"],
+@pytest.mark.parametrize("extra", [["--own"], ["--domain", "int32"],
                                    ["--ties", "start@smaller"], ["--family", "walk", "--ties",
                                                                  "even"]])
 def test_usage_errors_are_one_line_exit_2(extra, capsys, tmp_path, monkeypatch):

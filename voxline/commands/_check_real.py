@@ -45,8 +45,6 @@ def run_real(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
 
     if args.own:
         raise UsageError("--endpoints float64 checks one TARGET, not --own")
-    if "--junit" in outputs:
-        raise UsageError("--junit is not written for --endpoints float64 yet; use --json")
     if args.domain != "int64" or args.max_coord != "2**64":
         raise UsageError("--domain and --max-coord bound integer requests; with --endpoints "
                          "float64 every request is float64 (the report lists the magnitudes)")
@@ -70,5 +68,9 @@ def run_real(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
     result = check.run()
     if "--json" in outputs:
         write_atomic(outputs["--json"], json.dumps(real_report.as_json(result), indent=1) + "\n")
+    if "--junit" in outputs:
+        from voxline.conformance import real_junit
+
+        write_atomic(outputs["--junit"], real_junit.document(result))
     show(real_report.text(result))
     return EXIT[result.verdict]
