@@ -281,3 +281,11 @@ def test_a_target_that_raises_fails_those_requests_and_the_check_goes_on():
     assert "raised ValueError: no negative x, please" in r.errors[0].message
     assert r.answered == sum(r.cases.values()) + r.rechecked  # every request was answered
     assert r.smallest_failure is not None and r.smallest_failure.p[0] < 0
+
+
+def test_family_auto_tells_a_walk_from_float_answers(capsys):
+    status = main(["check", f"python:{EXAMPLES / 'real_exact.py'}:walk", "--endpoints",
+                   "float64", "--family", "auto", "--dim", "2", "--mode", "vectors", "--quiet"])
+    captured = capsys.readouterr()
+    assert "--family auto: walk" in captured.err
+    assert status == 0 and "CONFORMS to corners=symmetric" in captured.out
