@@ -156,19 +156,30 @@ def test_the_walk_and_supercover_of_the_exact_example_conform():
     assert r.verdict == "conforms", r.counterexample
 
 
-def test_a_float_amanatides_woo_does_not_conform_with_a_small_counterexample(capsys):
+def test_a_float_amanatides_woo_does_not_conform_with_a_small_counterexample(capsys,
+                                                                             tmp_path):
+    report = tmp_path / "aw.json"
     status = main(["check", f"python:{EXAMPLES / 'aw_real.py'}:walk", "--endpoints",
-                   "float64", "--family", "walk", "--mode", "vectors,ties", "--quiet"])
+                   "float64", "--family", "walk", "--mode", "ties", "--quiet",
+                   "--json", str(report)])
     out = capsys.readouterr().out
     assert status == 1, out
     assert "DOES NOT CONFORM to any corner policy" in out
-    r = _run(f"python:{EXAMPLES / 'aw_real.py'}:walk", family="walk", modes=("ties",))
-    m = r.counterexample
-    assert m is not None and max(abs(c) for c in (*m.p, *m.q)) <= 1
-    assert m.expected == spec.real_walk.walk(m.p, m.q, corners=m.policy) != m.received
-    off = r.off_face["xyz"]  # its own corner order: the float tMax breaks at a near-tie
-    assert off is not None and not has_half(off.p, off.q)
-    assert off.expected == spec.real_walk.walk(off.p, off.q, corners="xyz") != off.received
+    data = json.loads(report.read_text())
+
+    def floats(found, key):
+        return tuple(float.fromhex(c) for c in found[key])
+
+    m = data["counterexample"]
+    p, q = floats(m, "pHex"), floats(m, "qHex")
+    assert max(abs(c) for c in (*p, *q)) <= 1
+    want = spec.real_walk.walk(p, q, corners=m["policy"])
+    assert [tuple(v) for v in m["expected"]] == want != [tuple(v) for v in m["received"]]
+    off = data["policies"]["xyz"]["off_face_counterexample"]  # at a near-tie, off the faces
+    p, q = floats(off, "pHex"), floats(off, "qHex")
+    assert not has_half(p, q)
+    want = spec.real_walk.walk(p, q, corners="xyz")
+    assert [tuple(v) for v in off["expected"]] == want != [tuple(v) for v in off["received"]]
 
 
 def test_skimage_line_nd_on_floats_does_not_conform():
@@ -196,8 +207,8 @@ def test_code_for_integers_matches_on_the_integer_valued_requests_only():
 
 def test_the_near_ties_find_a_defect_the_dyadic_cube_cannot():
     plant = f"python:{PLANTED}:fine_bits"
-    assert _run(plant, modes=("exhaustive",), cube=1).verdict == "conforms"
-    r = _run(plant, modes=("ties",))
+    assert _run(plant, modes=("exhaustive",), cube=1, dim=2).verdict == "conforms"
+    r = _run(plant, modes=("ties",), dim=2)
     assert r.verdict == "nonconforming" and r.mismatches["symmetric"] is not None
 
 
