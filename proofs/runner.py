@@ -26,8 +26,8 @@ from .lemma import REFORMULATIONS, Lemma, Query
 
 SCHEMA = "voxline-proof-record/3"
 #: z3's budget per query: ``rlimit``, a count of z3's own operations (the same count
-#: for the same z3 build and text on any machine at any load, unlike a clock). The
-#: slowest committed lemma takes about a tenth of it (proofs/README.md, "z3's budget").
+#: for the same z3 build and text on any machine at any load, unlike a clock). Every
+#: committed lemma is decided within it (proofs/README.md, "z3's budget").
 Z3_RLIMIT = 200_000_000
 #: the wall-clock net far above what the budget takes: a verdict it cuts (``unknown``,
 #: reason ``timeout``) depends on the machine, and ``voxline prove`` says so.
