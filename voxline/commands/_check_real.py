@@ -56,6 +56,10 @@ def run_real(args: argparse.Namespace, options: Any, outputs: dict[str, Any],
         except (TargetUnavailable, ValueError) as exc:
             raise UsageError(str(exc)) from None
 
+    if args.family in (None, "auto") and args.ties != "auto":
+        args.family = "line"  # as for integer endpoints: --ties names a line, no probe
+    elif args.family in (None, "auto") and args.corners != "auto":
+        args.family = "walk"
     if args.family in (None, "auto"):  # None: --family not given, auto by default
         from voxline.conformance.family_detect import detect
 
