@@ -126,6 +126,7 @@ setup(
         Extension(  # the 6-connected walk and the supercover (fast/walks.py)
             "voxline.fast._walk",
             sources=["fast/_walk.c"],
+            depends=["fast/_pyjobs.h"],
             extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS,
             extra_link_args=THREAD_FLAGS,
         ),
@@ -133,7 +134,8 @@ setup(
                   depends=["fast/_raster.c", "fast/_walk.c"],  # it includes their cores
                   extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS, extra_link_args=THREAD_FLAGS),
         Extension("voxline.fast._real", sources=["fast/_real.c"],  # real endpoints, fast/real.py
-                  extra_compile_args=KERNEL_FLAGS),
+                  depends=["fast/_pyjobs.h"],
+                  extra_compile_args=KERNEL_FLAGS + THREAD_FLAGS, extra_link_args=THREAD_FLAGS),
     ],
     cmdclass={"build_ext": OptionalBuildExt},
 )

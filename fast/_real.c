@@ -1,11 +1,13 @@
 /*
- * voxline.fast._real: the nearest-voxel line and the 6-connected walk of a segment with
- * real (dyadic) endpoints, exact, in plain C99 plus the compiler's 128-bit integers.
+ * voxline.fast._real: the nearest-voxel line, the 6-connected walk and the supercover of a
+ * segment with real (dyadic) endpoints, exact, in plain C99 plus the compiler's 128-bit
+ * integers.
  *
  * One idea: a float64 is an integer times a power of two, so a segment whose 2D
  * coordinates are multiples of 2**-F is the integer segment P -> Q in units of
  * S = 2**F (fast/real.py makes P, Q, F from the arrays). The definitions are
- * spec/real.py (line) and spec/real_walk.py (walk), docs/real-endpoints.md: this file
+ * spec/real.py (line), spec/real_walk.py (walk) and spec/real_supercover.py,
+ * docs/real-endpoints.md: this file
  * computes exactly them, and tests/test_real_fast.py holds it to them.
  *
  * End voxels (spec.real.end_coordinate): (X + S/2) >> F, except on a face (X + S/2 a
@@ -23,10 +25,18 @@
  * orders two axes (t_k < t_l <=> E < 0), a move on k adds S*A_l; equal times are a
  * corner, ordered by the policy (spec/corners.py). Counted moves: no bound is crossed.
  *
+ * Supercover. The walk's events with equal times taken together (no policy); at p, at
+ * each event and at q the voxels first touched there are listed from the point's cubes
+ * (event_voxels), as spec/real_supercover.py lists them.
+ *
+ * Batches: the rows are split over up to `threads` threads by voxel count (fast/_pyjobs.h),
+ * each row written by one thread, so the result does not depend on the count.
+ *
  * Range (the domain, checked here and in fast/real.py, which sends every other segment
  * to the spec's exact path): D = 2 or 3, 1 <= F <= 61, every |P_k|, |Q_k| < 2**62.
  * Then |D_k| < 2**63, u < A, |P_k*A + u*D_k| < 2**126, S*A < 2**124, the Minor state
- * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127.
+ * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127;
+ * the supercover's |v_k*S - Q_k| < 2**64.
  * Output: int64 rows (voxel coordinates lie within one of p/S and q/S).
  *
  * The float baselines at the end (float_line, float_walk) are for the benchmark only.
@@ -35,8 +45,11 @@
 #include <Python.h>
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <string.h>
+
+#include "_pyjobs.h" /* Buf, get_buffer, release, run_jobs: shared with fast/_walk.c */
 
 #ifndef __SIZEOF_INT128__
 #error "voxline.fast._real needs a compiler with __int128 (gcc, clang)"
@@ -52,7 +65,7 @@ typedef __int128 i128;
 
 #define COORD_LIMIT ((int64_t)1 << 62)
 #define MAX_SHIFT 61
-enum { LINE, WALK };
+enum { LINE, WALK, SUPER };
 enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NTIES };
 #define NCORNERS 7 /* symmetric, then the axis orders of spec/corners.py */
 static const int RANKS[NCORNERS][3] = { /* the rank of axis k in each order */
@@ -373,29 +386,178 @@ static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
-typedef struct {
-    Py_buffer view;
-    int held;
-} Buf;
+/* ---- the supercover ---- */
 
-static int get_buffer(PyObject *obj, Buf *b, int writable, Py_ssize_t items, const char *name)
+/* Where the supercover's voxels go: rows (NULL: count only), the next column `at`, the
+ * column no voxel may reach (`limit`: a wrong offset sets `over`, nothing is written past
+ * it), and with drop_q the voxels whose cube holds q left out (endpoint=False). */
+typedef struct {
+    int64_t *const *rows;
+    int64_t at, limit;
+    int dim, drop_q, over;
+    const RSeg *g;
+} Sink;
+
+/* Whether voxel v's closed cube holds q: |2*v_k*S - 2*Q_k| <= S on every axis. */
+static int holds_q(const RSeg *g, const int64_t *v)
 {
-    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
-    if (PyObject_GetBuffer(obj, &b->view, flags) < 0)
-        return -1;
-    b->held = 1;
-    if (b->view.itemsize != 8 || b->view.len != items * 8) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of 8 bytes", name, items);
-        return -1;
+    i128 S = (i128)1 << g->F;
+    for (int k = 0; k < g->dim; k++) {
+        i128 gap = 2 * ((i128)v[k] * S - g->Q[k]);
+        if (gap < -S || gap > S)
+            return 0;
     }
-    return 0;
+    return 1;
 }
 
-static void release(Buf *b)
+static void sink_put(Sink *o, const int64_t *v)
 {
-    if (b->held)
-        PyBuffer_Release(&b->view);
-    b->held = 0;
+    if (o->drop_q && holds_q(o->g, v))
+        return;
+    if (o->rows && o->at >= o->limit) {
+        o->over = 1;
+        return;
+    }
+    if (o->rows)
+        put(o->rows, o->dim, v, o->at);
+    o->at++;
+}
+
+/* One axis at an event: the voxel coordinates whose cubes hold the point there (one, or
+ * two when the coordinate is half way) and which of them is marked (below). `event`: the
+ * axis is half way because it moves through a half-integer plane now. */
+typedef struct {
+    int64_t val[2];
+    int mark[2], n, event;
+} Cubes;
+
+enum { AT_P, INSIDE, AT_Q };
+
+/* The voxels first touched at one event (spec.real_supercover: the cubes holding S(t_e),
+ * less those holding S just before), in the spec's order: by t_last, then lexicographic,
+ * ascending when forward. The point's cubes are the product of the axes' values.
+ * At p every voxel is new; those with a marked value (the cube behind p on an axis that
+ * leaves it at once) have t_last = 0 and come first. Inside, the axes crossing now hold
+ * {before, after (marked)}: a voxel is new when some value is marked, and t_last = t_e
+ * (first) unless every crossing axis has moved. At q the axes on a face hold {before,
+ * beyond (marked)}: new when marked, all with t_last = 1. Other voxels of one group share
+ * their t_last (the next event), so the two groups are the whole order. */
+static void event_voxels(Sink *o, Cubes *ax, int forward, int when)
+{
+    int dim = o->dim, n = 1;
+    for (int k = 0; k < dim; k++) {
+        Cubes *x = &ax[k];
+        if (x->n == 2 && (x->val[0] > x->val[1]) == forward) {
+            int64_t v = x->val[0];
+            int m = x->mark[0];
+            x->val[0] = x->val[1], x->mark[0] = x->mark[1];
+            x->val[1] = v, x->mark[1] = m;
+        }
+        n *= x->n;
+    }
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < n; i++) {
+            int64_t v[3];
+            int marked = 0, unmoved = 0, rest = i;
+            for (int k = dim - 1; k >= 0; k--) { /* axis 0 varies slowest: lexicographic */
+                int c = rest % ax[k].n;
+                rest /= ax[k].n;
+                v[k] = ax[k].val[c];
+                marked |= ax[k].mark[c];
+                unmoved |= ax[k].event && !ax[k].mark[c];
+            }
+            if (when != AT_P && !marked)
+                continue;
+            int early = when == AT_P ? marked : (when == INSIDE ? unmoved : 0);
+            if (early == (pass == 0))
+                sink_put(o, v);
+        }
+}
+
+/* Whether X/S is half way between two integers. */
+static int half_way(const RSeg *g, int64_t X)
+{
+    return ((X + ((int64_t)1 << (g->F - 1))) & (((int64_t)1 << g->F) - 1)) == 0;
+}
+
+/* Axis k's cubes away from its own events: the walk's coordinate w, and on a still axis
+ * half way (w = c + 1 by the walk's half-open rule) both c and c + 1. */
+static void still_cubes(const RSeg *g, int k, int64_t w, Cubes *x)
+{
+    *x = (Cubes){{w, w}, {0, 0}, 1, 0};
+    if (g->P[k] == g->Q[k] && half_way(g, g->P[k]))
+        x->val[0] = w - 1, x->n = 2;
+}
+
+/* An axis at its own event: here (unmarked) and there (marked). */
+static void moving_cubes(int64_t here, int64_t there, Cubes *x)
+{
+    *x = (Cubes){{here, there}, {0, 1}, 2, 1};
+}
+
+/* The supercover into o (spec.real_supercover): the walk's events (the crossings of the
+ * half-integer planes strictly inside, equal times together) between t = 0 and t = 1. */
+static void super_run(const RSeg *g, Sink *o)
+{
+    i128 S = (i128)1 << g->F, num[3] = {0, 0, 0}, A[3] = {0, 0, 0}, E[3][3];
+    int64_t left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0}, total = 0;
+    int forward = lex_forward(g), dim = g->dim, moving = 0;
+    Cubes ax[3];
+    for (int k = 0; k < dim; k++) {
+        v[k] = axis_start(g->P[k], g->Q[k], g->F, &left[k], &num[k]);
+        s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
+        A[k] = abs64(g->Q[k] - g->P[k]);
+        total += left[k];
+        moving |= A[k] != 0;
+    }
+    for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++)
+            E[k][l] = num[k] * A[l] - num[l] * A[k];
+    for (int k = 0; k < dim; k++) {
+        still_cubes(g, k, v[k], &ax[k]);
+        if (A[k] && half_way(g, g->P[k])) /* the walk starts on the side it moves to */
+            moving_cubes(v[k], v[k] - s[k], &ax[k]);
+    }
+    event_voxels(o, ax, forward, AT_P);
+    while (total > 0) {
+        int best = -1, now[3] = {0, 0, 0};
+        for (int l = 0; l < dim; l++)
+            if (left[l] && (best < 0 || E[best][l] > 0))
+                best = l;
+        for (int l = 0; l < dim; l++)
+            now[l] = left[l] && (l == best || E[best][l] == 0);
+        for (int k = 0; k < dim; k++) {
+            still_cubes(g, k, v[k], &ax[k]);
+            if (now[k])
+                moving_cubes(v[k], v[k] + s[k], &ax[k]);
+        }
+        event_voxels(o, ax, forward, INSIDE);
+        for (int k = 0; k < dim; k++) {
+            if (!now[k])
+                continue;
+            left[k] -= 1, total -= 1;
+            v[k] += s[k];
+            num[k] += S;
+            for (int l = 0; l < 3; l++)
+                if (l != k)
+                    E[k][l] += S * A[l], E[l][k] = -E[k][l];
+        }
+    }
+    if (!moving)
+        return;
+    for (int k = 0; k < dim; k++) {
+        still_cubes(g, k, v[k], &ax[k]);
+        if (A[k] && half_way(g, g->Q[k]))
+            moving_cubes(v[k], v[k] + s[k], &ax[k]);
+    }
+    event_voxels(o, ax, forward, AT_Q);
+}
+
+static int64_t super_length(const RSeg *g, int drop_q)
+{
+    Sink o = {NULL, 0, 0, g->dim, drop_q, 0, g};
+    super_run(g, &o);
+    return o.at;
 }
 
 /* ---- float baselines: timed and compared by `voxline bench --endpoints float64`, never
@@ -494,22 +656,23 @@ static PyObject *py_float_lines(PyObject *self, PyObject *args)
         return NULL;
     }
     Buf s = {.held = 0}, e = {.held = 0}, o = {.held = 0}, r = {.held = 0};
-    if (get_buffer(so, &s, 0, m * dim, "starts") < 0 || get_buffer(eo, &e, 0, m * dim, "ends") < 0)
+    if (get_buffer(so, &s, 0, 8, m * dim, "starts") < 0 ||
+        get_buffer(eo, &e, 0, 8, m * dim, "ends") < 0)
         goto done;
     const double *P = s.view.buf, *Q = e.view.buf;
     if (oo == Py_None) {
-        if (get_buffer(ro, &r, 1, m, "lengths") < 0)
+        if (get_buffer(ro, &r, 1, 8, m, "lengths") < 0)
             goto done;
         int64_t *lengths = r.view.buf;
         for (Py_ssize_t j = 0; j < m; j++)
             lengths[j] = family == 0 ? float_line(P + j * dim, Q + j * dim, dim, NULL)
                                      : float_walk(P + j * dim, Q + j * dim, dim, NULL);
     } else {
-        if (get_buffer(oo, &o, 0, m + 1, "offsets") < 0)
+        if (get_buffer(oo, &o, 0, 8, m + 1, "offsets") < 0)
             goto done;
         const int64_t *offs = o.view.buf;
         int64_t total = offs[m];
-        if (get_buffer(ro, &r, 1, dim * total, "rows") < 0)
+        if (get_buffer(ro, &r, 1, 8, dim * total, "rows") < 0)
             goto done;
         int64_t *base = r.view.buf;
         Py_BEGIN_ALLOW_THREADS
@@ -540,23 +703,34 @@ typedef struct {
     Buf P, Q, F;
 } Batch;
 
-/* (family, P, Q, F, m, dim, policy, ...): P, Q int64 (m, dim), F int64 (m,). */
-static int read_batch(PyObject *args, Batch *b, PyObject **rest)
+/* (family, P, Q, F, m, dim, policy, out[, offsets][, threads]): P, Q int64 (m, dim), F
+ * int64 (m,); policy: the ties (line), the corners (walk), or 1 for endpoint=False
+ * (supercover); threads 1 when left out. */
+static int read_batch(PyObject *args, Batch *b, PyObject **rest, int nrest, int *threads)
 {
-    PyObject *po, *qo, *fo;
-    rest[0] = rest[1] = Py_None;
-    if (!PyArg_ParseTuple(args, "iOOOnii|OO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
-                          &b->policy, &rest[0], &rest[1]))
+    PyObject *po, *qo, *fo, *more[3] = {NULL, NULL, NULL};
+    if (!PyArg_ParseTuple(args, "iOOOnii|OOO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
+                          &b->policy, &more[0], &more[1], &more[2]))
         return -1;
-    int policies = b->family == LINE ? NTIES : NCORNERS;
-    if ((b->dim != 2 && b->dim != 3) || b->m < 0 || (b->family != LINE && b->family != WALK) ||
+    for (int i = 0; i < nrest; i++)
+        if (!more[i]) {
+            PyErr_SetString(PyExc_TypeError, "missing argument");
+            return -1;
+        }
+    memcpy(rest, more, nrest * sizeof *rest);
+    long wanted = more[nrest] ? PyLong_AsLong(more[nrest]) : 1;
+    if (wanted == -1 && PyErr_Occurred())
+        return -1;
+    *threads = wanted < 1 ? 1 : (wanted > MAX_THREADS ? MAX_THREADS : (int)wanted);
+    int policies = b->family == LINE ? NTIES : (b->family == WALK ? NCORNERS : 2);
+    if ((b->dim != 2 && b->dim != 3) || b->m < 0 || b->family < LINE || b->family > SUPER ||
         b->policy < 0 || b->policy >= policies) {
         PyErr_SetString(PyExc_ValueError, "family, dim (2, 3) or policy out of range");
         return -1;
     }
-    if (get_buffer(po, &b->P, 0, b->m * b->dim, "P") < 0 ||
-        get_buffer(qo, &b->Q, 0, b->m * b->dim, "Q") < 0 ||
-        get_buffer(fo, &b->F, 0, b->m, "F") < 0)
+    if (get_buffer(po, &b->P, 0, 8, b->m * b->dim, "P") < 0 ||
+        get_buffer(qo, &b->Q, 0, 8, b->m * b->dim, "Q") < 0 ||
+        get_buffer(fo, &b->F, 0, 8, b->m, "F") < 0)
         return -1;
     return 0;
 }
@@ -574,23 +748,103 @@ static int row(const Batch *b, Py_ssize_t j, RSeg *g)
     return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
 }
 
-/* lengths(family, P, Q, F, m, dim, policy, lengths): voxels per row; -1 for a row
- * outside the domain (the caller computes it another way). */
+static int64_t row_length(const Batch *b, const RSeg *g)
+{
+    if (b->family == LINE)
+        return line_length(g);
+    return b->family == WALK ? walk_length(g) : super_length(g, b->policy);
+}
+
+/* Row j's voxels into columns lo..hi-1 of rows; 0 when they are not hi - lo voxels
+ * (nothing is written past hi: the line's and walk's counts are checked first, the
+ * supercover's sink stops at its limit). */
+static int row_fill(const Batch *b, const RSeg *g, int64_t *const *rows, int64_t lo,
+                    int64_t hi)
+{
+    if (b->family == SUPER) {
+        Sink o = {rows, lo, hi, g->dim, b->policy, 0, g};
+        super_run(g, &o);
+        return !o.over && o.at == hi;
+    }
+    if (row_length(b, g) != hi - lo)
+        return 0;
+    return (b->family == LINE ? line_fill(g, rows, lo) : walk_fill(g, rows, lo)) == hi;
+}
+
+/* One thread's rows first..stop-1: their lengths (lengths != NULL) or their voxels. */
+typedef struct {
+    const Batch *b;
+    int64_t *lengths;
+    const int64_t *offs;
+    int64_t *rows[3];
+    int64_t total;
+    Py_ssize_t first, stop;
+    int bad;
+} Job;
+
+static void *run_job(void *arg)
+{
+    Job *job = arg;
+    const int64_t *offs = job->offs;
+    for (Py_ssize_t j = job->first; j < job->stop && !job->bad; j++) {
+        RSeg g;
+        int inside = row(job->b, j, &g);
+        if (job->lengths) {
+            job->lengths[j] = inside ? row_length(job->b, &g) : -1;
+            continue;
+        }
+        if (!inside)
+            continue;
+        if (offs[j] < 0 || offs[j + 1] < offs[j] || offs[j + 1] > job->total ||
+            !row_fill(job->b, &g, job->rows, offs[j], offs[j + 1]))
+            job->bad = 1;
+    }
+    return NULL;
+}
+
+/* Split rows 0..m-1 into `count` jobs of about equal work (weights: the offsets, or one
+ * per row), run them (the first on this thread) with the GIL released; 0 if a job saw
+ * offsets that do not match its rows. */
+static int run_batch(const Batch *b, int count, int64_t *lengths, const int64_t *offs,
+                     int64_t *base, int64_t total)
+{
+    Job jobs[MAX_THREADS];
+    if (count > b->m)
+        count = b->m > 0 ? (int)b->m : 1;
+    Py_ssize_t next = 0;
+    for (int t = 0; t < count; t++) {
+        Py_ssize_t stop = t == count - 1 ? b->m : next;
+        if (offs) /* job t ends where the voxels pass (t+1)/count of the total */
+            while (stop < b->m && offs[stop] * (i128)count < (i128)total * (t + 1))
+                stop++;
+        else
+            stop = t == count - 1 ? b->m : (Py_ssize_t)((i128)b->m * (t + 1) / count);
+        jobs[t] = (Job){b, lengths, offs, {base, base + total, base + 2 * total}, total,
+                        next, stop, 0};
+        next = stop;
+    }
+    int bad = 0;
+    Py_BEGIN_ALLOW_THREADS
+    run_jobs(run_job, jobs, sizeof jobs[0], count);
+    Py_END_ALLOW_THREADS
+    for (int t = 0; t < count; t++)
+        bad |= jobs[t].bad;
+    return !bad;
+}
+
+/* lengths(family, P, Q, F, m, dim, policy, lengths, threads): voxels per row; -1 for a
+ * row outside the domain (the caller computes it another way). */
 static PyObject *py_lengths(PyObject *self, PyObject *args)
 {
     (void)self;
     Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
     Buf out = {.held = 0};
-    PyObject *rest[2], *result = NULL;
-    if (read_batch(args, &b, rest) < 0 || get_buffer(rest[0], &out, 1, b.m, "lengths") < 0)
+    PyObject *rest[1], *result = NULL;
+    int threads;
+    if (read_batch(args, &b, rest, 1, &threads) < 0 ||
+        get_buffer(rest[0], &out, 1, 8, b.m, "lengths") < 0)
         goto done;
-    int64_t *lengths = out.view.buf;
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < b.m; j++) {
-        RSeg g;
-        lengths[j] = !row(&b, j, &g) ? -1 : b.family == LINE ? line_length(&g) : walk_length(&g);
-    }
-    Py_END_ALLOW_THREADS
+    run_batch(&b, threads, out.view.buf, NULL, NULL, 0);
     result = Py_NewRef(Py_None);
 done:
     release_batch(&b);
@@ -598,42 +852,29 @@ done:
     return result;
 }
 
-/* fill(family, P, Q, F, m, dim, policy, offsets, rows): row j's voxels into columns
- * offsets[j].. of the int64 (dim, total) array rows; rows outside the domain are skipped. */
+/* fill(family, P, Q, F, m, dim, policy, offsets, rows, threads): row j's voxels into
+ * columns offsets[j].. of the int64 (dim, total) array rows, the rows split over up to
+ * `threads` threads by voxel count (each row written by one thread: the same result for
+ * any count); rows outside the domain are skipped. */
 static PyObject *py_fill(PyObject *self, PyObject *args)
 {
     (void)self;
     Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
     Buf offsets = {.held = 0}, out = {.held = 0};
     PyObject *rest[2], *result = NULL;
-    if (read_batch(args, &b, rest) < 0 ||
-        get_buffer(rest[0], &offsets, 0, b.m + 1, "offsets") < 0)
+    int threads;
+    if (read_batch(args, &b, rest, 2, &threads) < 0 ||
+        get_buffer(rest[0], &offsets, 0, 8, b.m + 1, "offsets") < 0)
         goto done;
     const int64_t *offs = offsets.view.buf;
     int64_t total = offs[b.m];
-    if (get_buffer(rest[1], &out, 1, b.dim * total, "rows") < 0)
+    if (total < 0) {
+        PyErr_SetString(PyExc_ValueError, "offsets[m] must be >= 0");
         goto done;
-    int64_t *base = out.view.buf;
-    int64_t *rows[3] = {base, base + total, base + 2 * total};
-    int bad = 0;
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < b.m && !bad; j++) {
-        RSeg g;
-        if (!row(&b, j, &g))
-            continue;
-        int64_t count = b.family == LINE ? line_length(&g) : walk_length(&g);
-        if (offs[j] < 0 || offs[j + 1] - offs[j] != count || offs[j + 1] > total) {
-            bad = 1;
-            break;
-        }
-        int64_t stop = b.family == LINE ? line_fill(&g, rows, offs[j]) : walk_fill(&g, rows, offs[j]);
-        if (stop != offs[j + 1]) { /* cannot happen: the lengths are the same computation */
-            bad = 1;
-            break;
-        }
     }
-    Py_END_ALLOW_THREADS
-    if (bad)
+    if (get_buffer(rest[1], &out, 1, 8, b.dim * total, "rows") < 0)
+        goto done;
+    if (!run_batch(&b, threads, NULL, offs, out.view.buf, total))
         PyErr_SetString(PyExc_ValueError, "offsets do not match the rows' lengths");
     else
         result = Py_NewRef(Py_None);

@@ -533,34 +533,9 @@ static void segment_fill(int family, const Seg *g, const Box *box, int endpoint,
 /* fast/_volume.c includes this file up to here for the walk and the supercover. */
 #ifndef VOXLINE_WALK_CORE_ONLY
 
-/* ---- Python: buffers ---- */
+/* ---- Python: buffers and threads (fast/_pyjobs.h, shared with fast/_real.c) ---- */
 
-typedef struct {
-    Py_buffer view;
-    int held;
-} Buf;
-
-static int get_buffer(PyObject *obj, Buf *b, int writable, Py_ssize_t itemsize,
-                      Py_ssize_t items, const char *name)
-{
-    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
-    if (PyObject_GetBuffer(obj, &b->view, flags) < 0)
-        return -1;
-    b->held = 1;
-    if (b->view.itemsize != itemsize || (items >= 0 && b->view.len != items * itemsize)) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of %zd bytes", name, items,
-                     itemsize);
-        return -1;
-    }
-    return 0;
-}
-
-static void release(Buf *b)
-{
-    if (b->held)
-        PyBuffer_Release(&b->view);
-    b->held = 0;
-}
+#include "_pyjobs.h"
 
 typedef struct {
     int family, policy, dim, endpoint;
@@ -678,22 +653,6 @@ static void *fill_job(void *arg)
                      job->offsets[j]);
     }
     return NULL;
-}
-
-/* Run jobs[0..count) on threads (the first on this one). */
-static void run_jobs(void *(*body)(void *), void *jobs, size_t size, int count)
-{
-    pthread_t ids[MAX_THREADS];
-    int started[MAX_THREADS];
-    for (int t = 1; t < count; t++)
-        started[t] = pthread_create(&ids[t], NULL, body, (char *)jobs + t * size) == 0;
-    body(jobs);
-    for (int t = 1; t < count; t++) {
-        if (started[t])
-            pthread_join(ids[t], NULL);
-        else
-            body((char *)jobs + t * size);
-    }
 }
 
 /* fill(family, starts, ends, m, dim, policy, lo, hi, endpoint, offsets, out, threads):

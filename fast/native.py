@@ -157,9 +157,9 @@ def lines(
     Float or Fraction endpoints: :func:`voxline.fast.real.lines`.
     """
     if real.takes(starts, ends):  # float or Fraction endpoints: fast/real.py
-        batch.thread_count(threads)
         return real.lines(starts, ends, ties=ties, out=out, box=box, shape=shape,
-                          endpoint=endpoint, family=family, corners=corners)
+                          endpoint=endpoint, family=family, corners=corners,
+                          threads=batch.thread_count(threads))
     if family != "line":
         return walks.lines_of(family, starts, ends, ties, corners, box, shape, endpoint, out,
                              threads, native=True)

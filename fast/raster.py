@@ -149,11 +149,11 @@ def _run_real(starts: object, ends: object, shape: object, ties: object, weights
     """Real rays: the meaning in the module doc, literally (their voxels from
     :func:`voxline.fast.real.lines` clipped to the grid, added by ``np.add.at``)."""
     dim = real.as_real_batch(starts, "starts").shape[1]
-    batch.thread_count(threads)
+    count = batch.thread_count(threads)
     w0 = None if weights is None else np.asarray(weights)
     grid = _grid(out, shape, dim, w0)
     voxels, offsets = real.lines(starts, ends, ties=ties, shape=grid.shape, endpoint=endpoint,
-                                 family=family, corners=corners)
+                                 family=family, corners=corners, threads=count)
     w = _weights(weights, len(offsets) - 1, grid.dtype)
     np.add.at(grid, tuple(voxels.T), 1 if w is None else np.repeat(w, np.diff(offsets)))
     return grid

@@ -9,11 +9,11 @@ arithmetic is done on the way to the answer.
 
 Paths. A segment in the C domain (:func:`domain`: D = 2 or 3, every coordinate a
 multiple of ``2**-F`` for some ``1 <= F <= 61`` with every ``|x| * 2**F < 2**62``)
-runs ``fast/_real.c`` in fixed point; any other segment (D = 1 or D >= 4, tiny
-magnitudes next to large ones, subnormals, Fractions like 1/3, the extension not
-built) runs the definition itself (:mod:`voxline.spec.real`, :mod:`voxline.spec.real_walk`)
-in exact integers: the caller sees one result either way. The supercover with real
-endpoints has no C path yet: it is always :mod:`voxline.spec.real_supercover`.
+runs ``fast/_real.c`` in fixed point (the line, the walk and the supercover); any other
+segment (D = 1 or D >= 4, tiny magnitudes next to large ones, subnormals, Fractions like
+1/3, the extension not built) runs the definition itself (:mod:`voxline.spec.real`,
+:mod:`voxline.spec.real_walk`, :mod:`voxline.spec.real_supercover`) in exact
+arithmetic: the caller sees one result either way.
 
 Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
 ``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
@@ -56,7 +56,7 @@ DOMAIN = ("D = 2 or 3, and a shift 1 <= F <= 61 with every coordinate of the seg
           "else runs the exact Python path")
 
 Rational = int | Fraction
-_FAMILY_CODE = {"line": 0, "walk": 1}
+_FAMILY_CODE = {"line": 0, "walk": 1, "supercover": 2}
 
 
 def _holds_real(value: object) -> bool:
@@ -160,25 +160,30 @@ def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
     return block
 
 
-def _policy_code(family: str, policy: str) -> int:
+def _policy_code(family: str, policy: str, endpoint: bool) -> int:
+    """The kernel's ``policy``: the ties, the corners, or the supercover's ``endpoint``."""
+    if family == "supercover":
+        return 0 if endpoint else 1
     return TIES.index(policy) if family == "line" else CORNERS.index(policy)
 
 
 def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
-                endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None
-                ) -> tuple[np.ndarray, np.ndarray]:
+                endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None,
+                threads: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest.
 
     ``starts``, ``ends``: float64, or object arrays of exact rationals (then ``fixed``,
-    their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes)."""
+    their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes).
+    ``threads``: how many threads the kernel's rows may share (the same result for any)."""
     m, dim = starts.shape
     lengths = np.full(m, -1, dtype=np.int64)
     use_c = (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
              and (fixed is not None or starts.dtype == np.float64))
     if use_c:
         P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
-        code, pol = _FAMILY_CODE[family], _policy_code(family, policy)
-        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths)  # type: ignore[union-attr]
+        code, pol = _FAMILY_CODE[family], _policy_code(family, policy, endpoint)
+        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths,  # type: ignore[union-attr]
+                        threads)
     exact: dict[int, np.ndarray] = {}
     for j in np.flatnonzero(lengths < 0).tolist():
         exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
@@ -189,7 +194,8 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
                         f"the {family} from p to q")
     block = np.empty((dim, total), dtype=np.int64)
     if use_c:
-        _KERNEL.fill(code, P, Q, F, m, dim, pol, offsets, block)  # type: ignore[union-attr]
+        _KERNEL.fill(code, P, Q, F, m, dim, pol, offsets, block,  # type: ignore[union-attr]
+                     threads)
     for j, b in exact.items():
         block[:, offsets[j]:offsets[j + 1]] = b
     return block, offsets
@@ -262,9 +268,10 @@ def fixed_rows(p: tuple[Rational, ...], q: tuple[Rational, ...]) -> tuple[np.nda
 
 def lines(starts: object, ends: object, *, ties: object = "symmetric", out: object = None,
           box: object = None, shape: object = None, endpoint: object = True,
-          family: object = "line", corners: object = "symmetric") -> tuple[np.ndarray,
-                                                                             np.ndarray]:
-    """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``."""
+          family: object = "line", corners: object = "symmetric", threads: int = 1
+          ) -> tuple[np.ndarray, np.ndarray]:
+    """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``; the kernel's
+    rows shared by up to ``threads`` threads (checked by the caller), the same result."""
     kind = _as_family(family)
     starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
     if starts_.shape != ends_.shape:
@@ -275,7 +282,7 @@ def lines(starts: object, ends: object, *, ties: object = "symmetric", out: obje
     keep_end = as_endpoint(endpoint)
     if object in (starts_.dtype, ends_.dtype):
         starts_, ends_ = starts_.astype(object), ends_.astype(object)
-    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end)
+    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end, threads=threads)
     block, offsets = _kept(block, offsets, region, keep_end, kind)
     if out is not None:
         target = batch.batch_out(out, block.shape[0], block.shape[1], True)
@@ -319,5 +326,5 @@ def walk(p: object, q: object, *, corners: object = "symmetric", box: object = N
 def supercover(p: object, q: object, *, box: object = None, shape: object = None,
                endpoint: object = True) -> np.ndarray:
     """``voxline.supercover`` for real endpoints: ``spec.real_supercover.supercover`` as
-    ``(count, D)`` int64 (the exact Python path: no C kernel yet)."""
+    ``(count, D)`` int64."""
     return segment("supercover", p, q, box=box, shape=shape, endpoint=endpoint).T

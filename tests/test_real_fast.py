@@ -8,6 +8,7 @@ Tests whose name holds ``native`` run under the sanitizers too (make test-saniti
 
 from __future__ import annotations
 
+import itertools
 import math
 from fractions import Fraction
 
@@ -20,7 +21,7 @@ from voxline.spec import real as spec_real
 from voxline.spec import real_supercover, real_walk
 
 import voxline
-from tests.conftest import fewer_examples
+from tests.conftest import THOROUGH, fewer_examples
 from voxline import fast, spec
 
 needs_kernel = pytest.mark.skipif(real._KERNEL is None, reason="fast._real is not built")
@@ -160,6 +161,81 @@ def test_supercover_is_the_spec():
         assert _rows(voxline.supercover(p, q)) == real_supercover.supercover(p, q)
         assert (_rows(voxline.supercover(p, q, endpoint=False))
                 == real_supercover.supercover(p, q, endpoint=False))
+
+
+# ---- the supercover in C ----
+
+@needs_kernel
+@fewer_examples(0.5)
+@given(float_segments(), st.booleans())
+@example(([0.5, 0.5], [2.5, -1.5]), True)  # vertices all along, p and q on vertices
+@example(([0.5, 0.5, 0.5], [0.5, 0.5, 0.5]), False)  # one point on a vertex: 8 cubes, all dropped
+@example(([0.25, 0.5], [3.75, 0.5]), True)  # a still axis on a face: two rows
+@example(([3.0, 1.5, 0.5], [-1.0, 2.5, 0.5]), False)  # edges and a still face, backwards
+def test_native_supercover_is_the_spec(segment, endpoint):
+    p, q = segment
+    assume(_in_kernel(p, q))
+    got = _rows(voxline.supercover(p, q, endpoint=endpoint))
+    assert got == real_supercover.supercover(p, q, endpoint=endpoint)
+
+
+#: Every segment between points of a small dyadic grid, per dimension: faces (x.5),
+#: centres and quarter points, so every event kind (p, q or a crossing on a face, edge or
+#: vertex; still axes on a face) occurs, forwards and backwards.
+SMALL_GRIDS = {2: [-1.0, -0.5, 0.0, 0.25, 0.5, 1.5] + ([-0.25, 0.75, 1.0] if THOROUGH else []),
+               3: [-0.5, 0.0, 0.5, 1.25] if THOROUGH else [0.0, 0.5, 1.25]}
+
+
+@needs_kernel
+@pytest.mark.parametrize("dim", [2, 3])
+def test_native_supercover_of_every_small_dyadic_segment_is_the_spec(dim):
+    points = list(itertools.product(SMALL_GRIDS[dim], repeat=dim))
+    segments = [(p, q) for p in points for q in points]
+    starts = np.array([p for p, _ in segments])
+    ends = np.array([q for _, q in segments])
+    assert real.domain(starts, ends)[3].all()
+    for endpoint in (True, False):
+        voxels, offsets = voxline.lines(starts, ends, family="supercover", endpoint=endpoint)
+        for j, (p, q) in enumerate(segments):
+            got = _rows(voxels[offsets[j]:offsets[j + 1]])
+            assert got == real_supercover.supercover(p, q, endpoint=endpoint), (p, q, endpoint)
+
+
+@needs_kernel
+def test_native_fill_refuses_offsets_that_do_not_fit_the_rows():
+    P, Q = np.array([[1, 1]], dtype=np.int64), np.array([[5, -3]], dtype=np.int64)
+    F = np.array([1], dtype=np.int64)  # (0.5, 0.5) -> (2.5, -1.5): 7 voxels
+    lengths = np.zeros(1, dtype=np.int64)
+    real._KERNEL.lengths(2, P, Q, F, 1, 2, 0, lengths)
+    assert lengths.tolist() == [len(real_supercover.supercover((0.5, 0.5), (2.5, -1.5)))]
+    for family in (0, 1, 2):
+        rows = np.full((2, 4), -7, dtype=np.int64)  # room for 4 voxels, offsets say 4
+        with pytest.raises(ValueError, match="offsets do not match"):
+            real._KERNEL.fill(family, P, Q, F, 1, 2, 0, np.array([0, 4]), rows)
+        if family == 2:  # the supercover wrote its first 4 voxels and stopped there
+            assert rows.T.tolist() == [list(v) for v in real_supercover.supercover(
+                (0.5, 0.5), (2.5, -1.5))[:4]]
+
+
+# ---- threads ----
+
+@needs_kernel
+@pytest.mark.parametrize("family", ["line", "walk", "supercover"])
+def test_native_threads_share_the_rows_and_give_the_same_voxels(family):
+    rng = np.random.default_rng(4)
+    starts, ends = rng.uniform(0.5, 12, (200, 3)), rng.uniform(0.5, 12, (200, 3))
+    starts[[5, 77, 150]] = OUTSIDE[1][0] + [0.0]  # rows for the exact path in between
+    one = voxline.lines(starts, ends, family=family, threads=1)
+    for threads in (2, 3, 64, None):
+        many = voxline.lines(starts, ends, family=family, threads=threads)
+        assert np.array_equal(one[0], many[0]) and np.array_equal(one[1], many[1])
+    make = {"line": spec_real.line, "walk": real_walk.walk,
+            "supercover": real_supercover.supercover}[family]
+    for j in (0, 1, 99, 199):
+        assert _rows(one[0][one[1][j]:one[1][j + 1]]) == make(starts[j].tolist(),
+                                                               ends[j].tolist())
+    grid = voxline.rasterize(starts, ends, (8, 8, 8), family=family, threads=4)
+    assert grid.sum() == len(voxline.lines(starts, ends, family=family, shape=(8, 8, 8))[0])
 
 
 @pytest.mark.parametrize("p, q", [((0, 0, 0), (27, 11, 4)), ((3, -2), (-5, 7))])
