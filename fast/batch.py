@@ -29,14 +29,20 @@ from . import checks
 MAX_THREADS = 256
 
 
-def line_lengths(starts: object, ends: object) -> np.ndarray:
+def line_lengths(starts: object, ends: object, *, ties: object = "symmetric") -> np.ndarray:
     """``n + 1`` (int64) for every line ``starts[j] -> ends[j]``; the batch checked as ``lines``
-    checks it (shapes, dtypes, int64 range, the output bound).
+    checks it (shapes, dtypes, int64 range, the output bound). ``ties`` only matters for
+    real endpoints (:func:`voxline.fast.real.line_lengths`: the voxel count of each line
+    of ``lines(starts, ends, ties=ties)``, where a tie can merge two voxels).
 
     >>> line_lengths([[0, 0, 0], [1, 1, 1]], [[27, 11, 4], [1, 1, 1]]).tolist()
     [28, 1]
     """
-    starts_, ends_, _ = checks.batch_args(starts, ends, "symmetric")
+    from . import real  # fast/real.py imports this module
+
+    if real.takes(starts, ends):
+        return real.line_lengths(starts, ends, ties=ties)
+    starts_, ends_, _ = checks.batch_args(starts, ends, ties)
     return checks.batch_lengths(starts_, ends_)
 
 

@@ -5,6 +5,11 @@ with ``endpoint=False`` (each segment's end is the next one's start); an open
 polyline then gets its last point appended, which is exactly the end its
 last segment left out. Guarantee: equal to ``voxline.spec.polyline``.
 
+Real points (a float or Fraction coordinate): the same rule with the real segments
+(:mod:`voxline.fast.real`): every segment's traversal with ``endpoint=False``, the last
+segment of an open polyline (or of one whose points are all the same) whole, so its
+end voxels are the last segment's own (a real point is no voxel); int64 voxels.
+
 Cost: linear in the points. An ``(m, D)`` integer array goes to the batch
 call as two views of itself (no Python work per point: 10**6 points cost what
 ``lines`` on 10**6 segments costs, in C); a sequence of points is validated
@@ -18,6 +23,8 @@ from collections.abc import Callable
 import numpy as np
 from voxline.spec.inputs import as_policy
 from voxline.spec.polyline import as_polyline_points, segments
+
+from . import real
 
 
 def _array(points: list[list[int]]) -> np.ndarray:
@@ -52,6 +59,8 @@ def polyline(points: object, *, closed: bool = False, ties: str = "symmetric",
     if lines is None:
         from voxline.fast import lines
     extra = {} if family == "line" else {"family": family, "corners": corners}
+    if real.takes(points):  # a float or Fraction coordinate: the same rule, real segments
+        return _from_table(_real_table(points), closed, policy, lines, extra)
     table = _integer_table(points)
     if table is not None:
         return _from_table(table, closed, policy, lines, extra)
@@ -81,10 +90,26 @@ def _integer_table(points: object) -> np.ndarray | None:
     return points.astype(np.int64, copy=False)
 
 
+def _real_table(points: object) -> np.ndarray:
+    """Real points as an ``(m, D)`` float64 or exact object table (errors name
+    ``points[j][k]``), ``m >= 1``."""
+    if isinstance(points, (list, tuple)):
+        dims = [len(v) if hasattr(v, "__len__") else -1 for v in points]
+        for j, d in enumerate(dims):
+            if d != dims[0]:
+                raise ValueError(f"points[{j}] has {d} coordinates, points[0] has {dims[0]}: "
+                                 f"every point needs the same dimension")
+    table = real.as_real_batch(points, "points")
+    if len(table) < 1:
+        raise ValueError("points must hold at least one point, got none")
+    return table
+
+
 def _from_table(pts: np.ndarray, closed: bool, policy: str,
                 lines: Callable[..., tuple[np.ndarray, np.ndarray]], extra: dict[str, str],
                 ) -> tuple[np.ndarray, np.ndarray]:
-    """The polyline of an int64 table: the segments are two views of it, one batch call."""
+    """The polyline of a table: the segments are two views of it, one batch call (an
+    integer table's end voxel is its last point; a real one's is its last segment's)."""
     if len(pts) == 1:
         starts = ends = pts
     elif closed:
@@ -95,5 +120,9 @@ def _from_table(pts: np.ndarray, closed: bool, policy: str,
     if closed and bool((pts != pts[0]).any()):
         return voxels, offsets
     offsets = offsets.copy()
-    offsets[-1] += 1
-    return np.concatenate([voxels, pts[-1:].astype(voxels.dtype)]), offsets
+    if pts.dtype.kind in "iu":
+        offsets[-1] += 1
+        return np.concatenate([voxels, pts[-1:].astype(voxels.dtype)]), offsets
+    last = lines(starts[-1:], ends[-1:], ties=policy, **extra)[0]  # endpoint=True
+    offsets[-1] = offsets[-2] + len(last)
+    return np.concatenate([voxels[:offsets[-2]], last.astype(voxels.dtype)]), offsets

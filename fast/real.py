@@ -167,6 +167,27 @@ def _policy_code(family: str, policy: str, endpoint: bool) -> int:
     return TIES.index(policy) if family == "line" else CORNERS.index(policy)
 
 
+def _lengths(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
+             endpoint: bool, fixed: tuple[np.ndarray, ...] | None, threads: int
+             ) -> tuple[np.ndarray, dict[int, np.ndarray], tuple[Any, ...] | None]:
+    """Every row's voxel count: ``(lengths, exact, kernel)``; ``exact`` holds the blocks
+    of the rows outside the kernel (computed by the definition), ``kernel`` the
+    arguments of ``_KERNEL.fill`` before ``offsets`` (None when no row runs in C)."""
+    m, dim = starts.shape
+    lengths = np.full(m, -1, dtype=np.int64)
+    kernel = None
+    if (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
+            and (fixed is not None or starts.dtype == np.float64)):
+        P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
+        kernel = (_FAMILY_CODE[family], P, Q, F, m, dim, _policy_code(family, policy, endpoint))
+        _KERNEL.lengths(*kernel, lengths, threads)  # type: ignore[union-attr]
+    exact: dict[int, np.ndarray] = {}
+    for j in np.flatnonzero(lengths < 0).tolist():
+        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
+        lengths[j] = exact[j].shape[1]
+    return lengths, exact, kernel
+
+
 def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
                 endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None,
                 threads: int = 1) -> tuple[np.ndarray, np.ndarray]:
@@ -176,29 +197,36 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
     their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes).
     ``threads``: how many threads the kernel's rows may share (the same result for any)."""
     m, dim = starts.shape
-    lengths = np.full(m, -1, dtype=np.int64)
-    use_c = (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
-             and (fixed is not None or starts.dtype == np.float64))
-    if use_c:
-        P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
-        code, pol = _FAMILY_CODE[family], _policy_code(family, policy, endpoint)
-        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths,  # type: ignore[union-attr]
-                        threads)
-    exact: dict[int, np.ndarray] = {}
-    for j in np.flatnonzero(lengths < 0).tolist():
-        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
-        lengths[j] = exact[j].shape[1]
+    lengths, exact, kernel = _lengths(family, starts, ends, policy, endpoint, fixed, threads)
     offsets = batch.offsets_of(lengths)
     total = int(offsets[-1])
     checks.check_length(total, dim, f"the batch of {m} segments" if m != 1 else
                         f"the {family} from p to q")
     block = np.empty((dim, total), dtype=np.int64)
-    if use_c:
-        _KERNEL.fill(code, P, Q, F, m, dim, pol, offsets, block,  # type: ignore[union-attr]
-                     threads)
+    if kernel is not None:
+        _KERNEL.fill(*kernel, offsets, block, threads)  # type: ignore[union-attr]
     for j, b in exact.items():
         block[:, offsets[j]:offsets[j + 1]] = b
     return block, offsets
+
+
+def _batch_pair(starts: object, ends: object) -> tuple[np.ndarray, np.ndarray]:
+    """Two ``(m, D)`` real batches of one shape, both float64 or both exact objects."""
+    starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
+    if starts_.shape != ends_.shape:
+        raise ValueError(f"starts and ends must have the same shape, got {starts_.shape} "
+                         f"and {ends_.shape}")
+    if object in (starts_.dtype, ends_.dtype):
+        starts_, ends_ = starts_.astype(object), ends_.astype(object)
+    return starts_, ends_
+
+
+def line_lengths(starts: object, ends: object, *, ties: object = "symmetric") -> np.ndarray:
+    """``line_lengths`` for real endpoints: the voxel count (int64) of every line of
+    ``lines(starts, ends, ties=ties)``, from the kernel's counts (no voxel is made) and,
+    outside its domain, the definition's lines."""
+    starts_, ends_ = _batch_pair(starts, ends)
+    return _lengths("line", starts_, ends_, as_policy(ties), True, None, 1)[0]
 
 
 def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
@@ -273,15 +301,10 @@ def lines(starts: object, ends: object, *, ties: object = "symmetric", out: obje
     """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``; the kernel's
     rows shared by up to ``threads`` threads (checked by the caller), the same result."""
     kind = _as_family(family)
-    starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
-    if starts_.shape != ends_.shape:
-        raise ValueError(f"starts and ends must have the same shape, got {starts_.shape} "
-                         f"and {ends_.shape}")
+    starts_, ends_ = _batch_pair(starts, ends)
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, starts_.shape[1])
     keep_end = as_endpoint(endpoint)
-    if object in (starts_.dtype, ends_.dtype):
-        starts_, ends_ = starts_.astype(object), ends_.astype(object)
     block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end, threads=threads)
     block, offsets = _kept(block, offsets, region, keep_end, kind)
     if out is not None:

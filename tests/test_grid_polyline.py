@@ -8,6 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from voxline.fast import pure
 from voxline.fast.polyline import polyline
+from voxline.spec import real as spec_real
 from voxline.spec.polyline import polyline as spec_polyline
 from voxline.spec.polyline import segments
 
@@ -92,7 +93,6 @@ def test_one_point_is_one_voxel_open_or_closed():
 @pytest.mark.parametrize(("points", "kwargs", "error", "words"), [
     ([], {}, ValueError, "points must hold at least one point"),
     ([(0, 0), (1, 1, 1)], {}, ValueError, "points[1] has 3 coordinates"),
-    ([(0, 0), (1.5, 1)], {}, TypeError, "points[1][0] must be an integer, got float 1.5"),
     ([(0, 0)], {"closed": 1}, TypeError, "closed must be True or False"),
     ([(0, 0)], {"ties": "up"}, ValueError, "ties must be one of"),
     (5, {}, TypeError, "points must be a sequence of points"),
@@ -102,6 +102,13 @@ def test_bad_polylines_are_named(points, kwargs, error, words):
         with pytest.raises(error) as info:
             fn(points, **kwargs)
         assert words in str(info.value)
+
+
+def test_real_points_are_for_the_fast_polyline_only():
+    with pytest.raises(TypeError, match=r"points\[1\]\[0\] must be an integer, got float 1.5"):
+        spec_polyline([(0, 0), (1.5, 1)])
+    voxels = polyline([(0, 0), (1.5, 1)])[0]  # one segment, whole: its real line
+    assert [tuple(v) for v in voxels.tolist()] == spec_real.line((0, 0), (1.5, 1))
 
 
 def test_an_array_of_points_works_like_a_list():

@@ -400,3 +400,72 @@ def test_without_the_kernel_every_call_is_the_spec(monkeypatch):
     assert _rows(voxline.line(p, q, ties="start")) == spec_real.line(p, q, ties="start")
     voxels, offsets = voxline.lines(np.array([p]), np.array([q]), family="walk", corners="yxz")
     assert _rows(voxels) == real_walk.walk(p, q, corners="yxz")
+
+
+# ---- line_lengths and polyline ----
+
+@pytest.mark.parametrize("ties", spec.TIES)
+def test_line_lengths_of_real_endpoints_are_the_lines_voxel_counts(ties):
+    rng = np.random.default_rng(7)
+    starts, ends = rng.uniform(-3, 9, (40, 2)), rng.uniform(-3, 9, (40, 2))
+    starts[:3], ends[:3] = [[0, 0], [0, 1], [0.5, 0.5]], [[0.75, 1.5], [1.5, 0.25], [0.5, 0.5]]
+    starts[20], ends[20] = OUTSIDE[0]
+    lengths = voxline.line_lengths(starts, ends, ties=ties)
+    assert lengths.dtype == np.int64
+    assert lengths.tolist() == [len(spec_real.line(p, q, ties=ties))
+                                for p, q in zip(starts.tolist(), ends.tolist(), strict=True)]
+    assert lengths.tolist() == np.diff(voxline.lines(starts, ends, ties=ties)[1]).tolist()
+
+
+def test_line_lengths_count_the_voxels_a_tie_merges():
+    p, q = [[0.0, 0.0]], [[0.75, 1.5]]  # the tie at y = 1/2 merges (0, 0) and its neighbour
+    assert [voxline.line_lengths(p, q, ties=t)[0] for t in ("symmetric", "start")] == [2, 3]
+    assert voxline.line_lengths([[Fraction(1, 3), 0]], [[2, 1]]).tolist() == [
+        len(spec_real.line((Fraction(1, 3), 0), (2, 1)))]
+    with pytest.raises(ValueError, match="ties must be one of"):
+        voxline.line_lengths(p, q, ties="round")
+
+
+def _spec_polyline(points, closed, family, policy):
+    """spec.polyline's rule on the real definitions: every segment half-open, the last
+    of an open polyline (or of one whose points are all the same) whole."""
+    from voxline.spec.polyline import segments
+
+    make = {"line": lambda p, q, e: spec_real.line(p, q, ties=policy, endpoint=e),
+            "walk": lambda p, q, e: real_walk.walk(p, q, corners=policy, endpoint=e),
+            "supercover": lambda p, q, e: real_supercover.supercover(p, q, endpoint=e)}[family]
+    pieces = segments([tuple(v) for v in points], closed)
+    one_point = all(tuple(v) == tuple(points[0]) for v in points)
+    voxels, offsets = [], [0]
+    for j, (a, b) in enumerate(pieces):
+        voxels += make(a, b, j == len(pieces) - 1 and (not closed or one_point))
+        offsets.append(len(voxels))
+    return voxels, offsets
+
+
+@fewer_examples(0.3)
+@given(st.lists(st.lists(_ties_and_faces(reach=4), min_size=2, max_size=2), min_size=1,
+                max_size=4),
+       st.booleans(), st.sampled_from(["line", "walk", "supercover"]))
+@example([[0.5, 0.5], [2.5, 0.5], [0.5, 0.5]], True, "supercover")  # closed on a vertex
+@example([[0.25, 0.75], [0.25, 0.75]], False, "line")  # all points the same
+@example([[0.5, 0.0], [2.0, 0.5], [-1.0, 1.5]], False, "walk")
+def test_polyline_of_real_points_is_the_spec_rule_on_real_segments(points, closed, family):
+    policy = "symmetric" if family != "walk" else "yxz"
+    kw = {"ties": policy} if family == "line" else {"corners": policy, "family": family}
+    voxels, offsets = voxline.polyline(points, closed=closed, **kw)
+    expected, expected_offsets = _spec_polyline(points, closed, family, policy)
+    assert _rows(voxels) == expected and offsets.tolist() == expected_offsets
+    table_voxels, table_offsets = voxline.polyline(np.array(points), closed=closed, **kw)
+    assert np.array_equal(table_voxels, voxels) and np.array_equal(table_offsets, offsets)
+
+
+def test_polyline_of_real_points_names_bad_points():
+    with pytest.raises(ValueError, match=r"points\[1\] has 3 coordinates, points\[0\] has 2"):
+        voxline.polyline([(0.5, 0.5), (1.0, 2.0, 3.0)])
+    with pytest.raises(ValueError, match=r"points\[1\]\[0\] must be finite, got float nan"):
+        voxline.polyline([(0.5, 0.5), (math.nan, 2.0)])
+    with pytest.raises(ValueError, match="at least one point"):
+        voxline.polyline(np.zeros((0, 2)) + 0.5)
+    assert voxline.polyline([(Fraction(1, 3), 0), (2, 1)])[0].tolist() == [
+        list(v) for v in spec_real.line((Fraction(1, 3), 0), (2, 1))]
