@@ -179,6 +179,58 @@ static i128 floor_div(i128 n, i128 d, i128 *rem) /* d > 0 */
     return q;
 }
 
+/* ---- where clipped voxels go ----
+ *
+ * A sink: rows (NULL: count only), the next column `at`, the column no voxel may reach
+ * (`limit`: a wrong offset sets `over`, nothing is written past it); the voxels outside
+ * `box` and, with drop_q (the supercover's endpoint=False), those whose cube holds q are
+ * left out. */
+typedef struct {
+    int on;
+    int64_t lo[3], hi[3]; /* a voxel is kept when lo_k <= v_k < hi_k on every axis */
+} Box;
+
+typedef struct {
+    int64_t *const *rows;
+    int64_t at, limit;
+    int dim, drop_q, over;
+    const RSeg *g;
+    const Box *box; /* NULL: every voxel kept */
+} Sink;
+
+static int in_box(const Box *box, int dim, const int64_t *v)
+{
+    for (int k = 0; k < dim; k++)
+        if (v[k] < box->lo[k] || v[k] >= box->hi[k])
+            return 0;
+    return 1;
+}
+
+/* Whether voxel v's closed cube holds q: |2*v_k*S - 2*Q_k| <= S on every axis. */
+static int holds_q(const RSeg *g, const int64_t *v)
+{
+    i128 S = (i128)1 << g->F;
+    for (int k = 0; k < g->dim; k++) {
+        i128 gap = 2 * ((i128)v[k] * S - g->Q[k]);
+        if (gap < -S || gap > S)
+            return 0;
+    }
+    return 1;
+}
+
+static void sink_put(Sink *o, const int64_t *v)
+{
+    if ((o->drop_q && holds_q(o->g, v)) || (o->box && !in_box(o->box, o->dim, v)))
+        return;
+    if (o->rows && o->at >= o->limit) {
+        o->over = 1;
+        return;
+    }
+    if (o->rows)
+        put(o->rows, o->dim, v, o->at);
+    o->at++;
+}
+
 /* ---- the nearest-voxel line ---- */
 
 /* The line's planes: the integers m strictly between p_a and q_a, from m0 in steps s. */
@@ -317,6 +369,114 @@ static int64_t line_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
+/* ---- the line clipped to a box, from its first plane that can be kept ----
+ *
+ * A plane voxel is in the box only where every coordinate of the segment there is within
+ * 1/2 of the box's range: on the driving axis m itself, on a minor axis k the point's
+ * X_k = P_k + u*D_k/A in [lo_k*S - S/2, hi_k*S - S/2] (u the plane's time, in (0, A)). Each
+ * bound is a range of u (moving axis: one division) and so of planes; a still axis's
+ * coordinate is one voxel for every plane (no tie policy depends on u there). The planes
+ * left hold every kept voxel, plus at most one tie plane per bound, checked voxel by
+ * voxel by the sink: O(D) set-up (planes_at starts there), then the kept planes. */
+
+static i128 ceil_div(i128 n, i128 d) /* d > 0 */
+{
+    i128 rem, q = floor_div(n, d, &rem);
+    return q + (rem != 0);
+}
+
+/* Narrow [*lo_u, *hi_u] to the u in [0, A] with P + u*(Q - P)/A >= Y; 0 if there is none. */
+static int at_least(i128 P, i128 Q, i128 A, i128 Y, i128 *lo_u, i128 *hi_u)
+{
+    i128 d = Q - P, rem;
+    if (d == 0 || Y <= (d > 0 ? P : Q))
+        return P >= Y || d != 0;
+    if (Y > (d > 0 ? Q : P))
+        return 0;
+    if (d > 0) { /* (Y - P)*A <= d*A < 2**126 */
+        i128 u = ceil_div((Y - P) * A, d);
+        *lo_u = u > *lo_u ? u : *lo_u;
+    } else {
+        i128 u = floor_div((P - Y) * A, -d, &rem);
+        *hi_u = u < *hi_u ? u : *hi_u;
+    }
+    return 1;
+}
+
+/* The planes i (m = m0 + s*i) of [*first, *last] that can hold a kept voxel; `plane0` is
+ * the voxel on plane 0 (for the still axes). 0 when none can. */
+static int clip_planes(const RSeg *g, const Box *box, int64_t m0, int64_t s,
+                       const int64_t *plane0, int64_t *first, int64_t *last)
+{
+    int a = g->a;
+    i128 S = (i128)1 << g->F, H = S / 2, A = abs64(g->Q[a] - g->P[a]);
+    i128 lo_i = *first, hi_i = *last, lo_u = 0, hi_u = A;
+    i128 i0 = s > 0 ? (i128)box->lo[a] - m0 : (i128)m0 - ((i128)box->hi[a] - 1);
+    i128 i1 = s > 0 ? (i128)box->hi[a] - 1 - m0 : (i128)m0 - box->lo[a];
+    lo_i = i0 > lo_i ? i0 : lo_i;
+    hi_i = i1 < hi_i ? i1 : hi_i;
+    for (int k = 0; k < g->dim; k++) {
+        if (k == a)
+            continue;
+        if (g->P[k] == g->Q[k]) {
+            if (plane0[k] < box->lo[k] || plane0[k] >= box->hi[k])
+                return 0;
+            continue;
+        }
+        i128 Y_lo = (i128)box->lo[k] * S - H, Y_hi = (i128)box->hi[k] * S - H;
+        if (!at_least(g->P[k], g->Q[k], A, Y_lo, &lo_u, &hi_u) ||
+            !at_least(-(i128)g->P[k], -(i128)g->Q[k], A, -Y_hi, &lo_u, &hi_u))
+            return 0;
+    }
+    i128 u0 = s * ((i128)m0 * S - g->P[a]), rem; /* plane i is at u0 + i*S */
+    i128 j0 = ceil_div(lo_u - u0, S), j1 = floor_div(hi_u - u0, S, &rem);
+    lo_i = j0 > lo_i ? j0 : lo_i;
+    hi_i = j1 < hi_i ? j1 : hi_i;
+    if (lo_i > hi_i)
+        return 0;
+    *first = (int64_t)lo_i;
+    *last = (int64_t)hi_i;
+    return 1;
+}
+
+/* The line's voxels in the box, the line's last voxel left out unless `endpoint`. */
+static void line_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
+{
+    int64_t start[3], end[3], v0[3], vn[3], m0, s;
+    end_voxels(g, start, end);
+    int64_t n = planes(g, &m0, &s), first = 0;
+    Planes w;
+    if (n) {
+        planes_at(g, &w, m0, s);
+        plane_voxel(g, &w, v0);
+        first = same(g->dim, start, v0); /* plane 0 repeats V_start: not listed */
+        planes_at(g, &w, m0 + s * (n - 1), s);
+        plane_voxel(g, &w, vn);
+    }
+    int has_end = !same(g->dim, end, n ? vn : start), has_start = 1;
+    int64_t last = n - 1;
+    if (!endpoint) { /* the line's last voxel: V_end, else the last listed plane or V_start */
+        if (has_end)
+            has_end = 0;
+        else if (n > first)
+            last = n - 2;
+        else
+            has_start = 0;
+    }
+    if (has_start)
+        sink_put(o, start);
+    if (first <= last && (!box || clip_planes(g, box, m0, s, v0, &first, &last))) {
+        planes_at(g, &w, m0 + s * first, s);
+        for (int64_t i = first; i <= last; i++) {
+            plane_voxel(g, &w, v0);
+            sink_put(o, v0);
+            planes_next(g, &w);
+        }
+    }
+    if (has_end)
+        sink_put(o, end);
+}
+
 /* ---- the 6-connected walk ---- */
 
 static int64_t walk_length(const RSeg *g)
@@ -386,42 +546,104 @@ static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
-/* ---- the supercover ---- */
+/* ---- the walk clipped to a box, from the last voxel before it enters ----
+ *
+ * Axis k is inside the box while its crossings done c_k lie in [in_k, out_k] (the walk is
+ * monotone on each axis), so the walk is in the box on one run of steps: after the
+ * crossing that brings the last axis in (time T_in) and before the first that takes an
+ * axis out (T_out). The walk restarts from its exact state just before T_in (every
+ * crossing earlier than T_in done: counted per axis with one division) and runs the
+ * steps up to T_out, its corners ordered as always; the sink keeps those in the box. */
 
-/* Where the supercover's voxels go: rows (NULL: count only), the next column `at`, the
- * column no voxel may reach (`limit`: a wrong offset sets `over`, nothing is written past
- * it), and with drop_q the voxels whose cube holds q left out (endpoint=False). */
-typedef struct {
-    int64_t *const *rows;
-    int64_t at, limit;
-    int dim, drop_q, over;
-    const RSeg *g;
-} Sink;
-
-/* Whether voxel v's closed cube holds q: |2*v_k*S - 2*Q_k| <= S on every axis. */
-static int holds_q(const RSeg *g, const int64_t *v)
+/* How many of axis k's crossings (the first at time first_k / A_k, then every S / A_k)
+ * come before the time tn / td (or at it too, when `or_at`). */
+static int64_t crossings_before(i128 first_k, i128 A_k, int64_t count_k, i128 S, i128 tn,
+                                i128 td, int or_at)
 {
-    i128 S = (i128)1 << g->F;
-    for (int k = 0; k < g->dim; k++) {
-        i128 gap = 2 * ((i128)v[k] * S - g->Q[k]);
-        if (gap < -S || gap > S)
-            return 0;
-    }
+    if (count_k == 0)
+        return 0;
+    i128 rem, x = tn * A_k - first_k * td; /* j crosses before <=> j*S*td < x */
+    i128 j = floor_div(x, S * td, &rem);
+    i128 n = or_at || rem != 0 ? j + 1 : j;
+    return n < 0 ? 0 : (n > count_k ? count_k : (int64_t)n);
+}
+
+/* The crossings each axis may have done inside the box: [*in_k, *out_k]; 0 if none. */
+static int axis_window(int64_t v0, int64_t s, int64_t count, int64_t lo, int64_t hi,
+                       int64_t *in, int64_t *out)
+{
+    i128 a = s > 0 ? (i128)lo - v0 : (i128)v0 - ((i128)hi - 1);
+    i128 b = s > 0 ? (i128)hi - 1 - v0 : (i128)v0 - lo;
+    a = a < 0 ? 0 : a;
+    b = b > count ? count : b;
+    if (a > b)
+        return 0;
+    *in = (int64_t)a, *out = (int64_t)b;
     return 1;
 }
 
-static void sink_put(Sink *o, const int64_t *v)
+static void walk_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
 {
-    if (o->drop_q && holds_q(o->g, v))
-        return;
-    if (o->rows && o->at >= o->limit) {
-        o->over = 1;
-        return;
+    i128 S = (i128)1 << g->F, first[3] = {0, 0, 0}, num[3] = {0, 0, 0}, A[3] = {0, 0, 0};
+    i128 E[3][3];
+    int64_t count[3] = {0, 0, 0}, left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0};
+    int64_t in[3] = {0, 0, 0}, out[3] = {0, 0, 0};
+    int forward = lex_forward(g), dim = g->dim, corners = g->ties;
+    i128 tin_n = 0, tin_d = 1, tout_n = 1, tout_d = 0; /* T_in = 0, T_out = never */
+    for (int k = 0; k < dim; k++) {
+        v[k] = axis_start(g->P[k], g->Q[k], g->F, &count[k], &first[k]);
+        s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
+        A[k] = abs64(g->Q[k] - g->P[k]);
+        if (!box)
+            in[k] = 0, out[k] = count[k];
+        else if (!axis_window(v[k], s[k], count[k], box->lo[k], box->hi[k], &in[k], &out[k]))
+            return;
+        i128 t_in = first[k] + (in[k] - 1) * S, t_out = first[k] + out[k] * S;
+        if (in[k] > 0 && t_in * tin_d > tin_n * A[k]) /* later than T_in */
+            tin_n = t_in, tin_d = A[k];
+        if (out[k] < count[k] && (tout_d == 0 || t_out * tout_d < tout_n * A[k]))
+            tout_n = t_out, tout_d = A[k];
     }
-    if (o->rows)
-        put(o->rows, o->dim, v, o->at);
-    o->at++;
+    if (tout_d != 0 && tin_n * tout_d > tout_n * tin_d) /* out before in: nothing kept */
+        return;
+    int64_t steps = 0;
+    for (int k = 0; k < dim; k++) {
+        int64_t done = crossings_before(first[k], A[k], count[k], S, tin_n, tin_d, 0);
+        int64_t until = tout_d == 0 ? count[k]
+                                    : crossings_before(first[k], A[k], count[k], S, tout_n,
+                                                       tout_d, 1);
+        v[k] += s[k] * done;
+        num[k] = first[k] + done * S;
+        left[k] = count[k] - done;
+        steps += until - done;
+    }
+    for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++)
+            E[k][l] = num[k] * A[l] - num[l] * A[k];
+    int64_t remaining = 0;
+    for (int k = 0; k < dim; k++)
+        remaining += left[k];
+    if (endpoint || remaining > 0)
+        sink_put(o, v);
+    for (int64_t i = 0; i < steps; i++) {
+        int best = -1;
+        for (int l = 0; l < dim; l++)
+            if (left[l] && (best < 0 || E[best][l] > 0 ||
+                            (E[best][l] == 0 &&
+                             first_at_corner(corners, forward, l, best, num[best], A[best]))))
+                best = l;
+        left[best] -= 1, remaining -= 1;
+        v[best] += s[best];
+        num[best] += S;
+        for (int l = 0; l < dim; l++)
+            if (l != best)
+                E[best][l] += S * A[l], E[l][best] = -E[best][l];
+        if (endpoint || remaining > 0)
+            sink_put(o, v);
+    }
 }
+
+/* ---- the supercover ---- */
 
 /* One axis at an event: the voxel coordinates whose cubes hold the point there (one, or
  * two when the coordinate is half way) and which of them is marked (below). `event`: the
@@ -551,13 +773,6 @@ static void super_run(const RSeg *g, Sink *o)
             moving_cubes(v[k], v[k] + s[k], &ax[k]);
     }
     event_voxels(o, ax, forward, AT_Q);
-}
-
-static int64_t super_length(const RSeg *g, int drop_q)
-{
-    Sink o = {NULL, 0, 0, g->dim, drop_q, 0, g};
-    super_run(g, &o);
-    return o.at;
 }
 
 /* ---- float baselines: timed and compared by `voxline bench --endpoints float64`, never
@@ -698,19 +913,40 @@ done:
 /* ---- the Python entry points ---- */
 
 typedef struct {
-    int family, policy, dim;
+    int family, policy, dim, endpoint;
     Py_ssize_t m;
     Buf P, Q, F;
+    Box box;
 } Batch;
 
-/* (family, P, Q, F, m, dim, policy, out[, offsets][, threads]): P, Q int64 (m, dim), F
- * int64 (m,); policy: the ties (line), the corners (walk), or 1 for endpoint=False
- * (supercover); threads 1 when left out. */
+/* The box of a batch: lo, hi int64 sequences of dim entries, or None (no box). */
+static int read_box(PyObject *lo, PyObject *hi, int dim, Box *box)
+{
+    box->on = lo != Py_None;
+    if (!box->on)
+        return 0;
+    Buf l = {.held = 0}, h = {.held = 0};
+    int status = -1;
+    if (get_buffer(lo, &l, 0, 8, dim, "lo") == 0 && get_buffer(hi, &h, 0, 8, dim, "hi") == 0) {
+        memcpy(box->lo, l.view.buf, dim * sizeof(int64_t));
+        memcpy(box->hi, h.view.buf, dim * sizeof(int64_t));
+        status = 0;
+    }
+    release(&l);
+    release(&h);
+    return status;
+}
+
+/* (family, P, Q, F, m, dim, policy, out[, offsets][, threads[, lo, hi, endpoint]]): P, Q
+ * int64 (m, dim), F int64 (m,); policy: the ties (line), the corners (walk), or 1 for
+ * endpoint=False (supercover); threads 1 when left out; lo, hi: the box (None: none) and
+ * endpoint (the line's and walk's last voxel kept), by default None, None, True. */
 static int read_batch(PyObject *args, Batch *b, PyObject **rest, int nrest, int *threads)
 {
-    PyObject *po, *qo, *fo, *more[3] = {NULL, NULL, NULL};
-    if (!PyArg_ParseTuple(args, "iOOOnii|OOO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
-                          &b->policy, &more[0], &more[1], &more[2]))
+    PyObject *po, *qo, *fo, *more[6] = {NULL, NULL, NULL, NULL, NULL, NULL};
+    if (!PyArg_ParseTuple(args, "iOOOnii|OOOOOO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
+                          &b->policy, &more[0], &more[1], &more[2], &more[3], &more[4],
+                          &more[5]))
         return -1;
     for (int i = 0; i < nrest; i++)
         if (!more[i]) {
@@ -722,12 +958,18 @@ static int read_batch(PyObject *args, Batch *b, PyObject **rest, int nrest, int 
     if (wanted == -1 && PyErr_Occurred())
         return -1;
     *threads = wanted < 1 ? 1 : (wanted > MAX_THREADS ? MAX_THREADS : (int)wanted);
+    b->endpoint = more[nrest + 3] ? PyObject_IsTrue(more[nrest + 3]) : 1;
+    if (b->endpoint < 0)
+        return -1;
     int policies = b->family == LINE ? NTIES : (b->family == WALK ? NCORNERS : 2);
     if ((b->dim != 2 && b->dim != 3) || b->m < 0 || b->family < LINE || b->family > SUPER ||
         b->policy < 0 || b->policy >= policies) {
         PyErr_SetString(PyExc_ValueError, "family, dim (2, 3) or policy out of range");
         return -1;
     }
+    if (read_box(more[nrest + 1] ? more[nrest + 1] : Py_None,
+                 more[nrest + 2] ? more[nrest + 2] : Py_None, b->dim, &b->box) < 0)
+        return -1;
     if (get_buffer(po, &b->P, 0, 8, b->m * b->dim, "P") < 0 ||
         get_buffer(qo, &b->Q, 0, 8, b->m * b->dim, "Q") < 0 ||
         get_buffer(fo, &b->F, 0, 8, b->m, "F") < 0)
@@ -748,22 +990,48 @@ static int row(const Batch *b, Py_ssize_t j, RSeg *g)
     return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
 }
 
-static int64_t row_length(const Batch *b, const RSeg *g)
+/* Whether a row goes through a sink: the supercover, and every clipped line or walk. */
+static int sunk(const Batch *b)
+{
+    return b->family == SUPER || b->box.on || !b->endpoint;
+}
+
+static void row_sink(const Batch *b, const RSeg *g, Sink *o)
 {
     if (b->family == LINE)
-        return line_length(g);
-    return b->family == WALK ? walk_length(g) : super_length(g, b->policy);
+        line_clipped(g, o->box, b->endpoint, o);
+    else if (b->family == WALK)
+        walk_clipped(g, o->box, b->endpoint, o);
+    else
+        super_run(g, o);
+}
+
+static Sink sink_of(const Batch *b, const RSeg *g, int64_t *const *rows, int64_t at,
+                    int64_t limit)
+{
+    return (Sink){.rows = rows, .at = at, .limit = limit, .dim = g->dim,
+                  .drop_q = b->family == SUPER && b->policy, .over = 0, .g = g,
+                  .box = b->box.on ? &b->box : NULL};
+}
+
+static int64_t row_length(const Batch *b, const RSeg *g)
+{
+    if (!sunk(b))
+        return b->family == LINE ? line_length(g) : walk_length(g);
+    Sink o = sink_of(b, g, NULL, 0, 0);
+    row_sink(b, g, &o);
+    return o.at;
 }
 
 /* Row j's voxels into columns lo..hi-1 of rows; 0 when they are not hi - lo voxels
- * (nothing is written past hi: the line's and walk's counts are checked first, the
- * supercover's sink stops at its limit). */
+ * (nothing is written past hi: the line's and walk's counts are checked first, a sink
+ * stops at its limit). */
 static int row_fill(const Batch *b, const RSeg *g, int64_t *const *rows, int64_t lo,
                     int64_t hi)
 {
-    if (b->family == SUPER) {
-        Sink o = {rows, lo, hi, g->dim, b->policy, 0, g};
-        super_run(g, &o);
+    if (sunk(b)) {
+        Sink o = sink_of(b, g, rows, lo, hi);
+        row_sink(b, g, &o);
         return !o.over && o.at == hi;
     }
     if (row_length(b, g) != hi - lo)
@@ -837,7 +1105,7 @@ static int run_batch(const Batch *b, int count, int64_t *lengths, const int64_t 
 static PyObject *py_lengths(PyObject *self, PyObject *args)
 {
     (void)self;
-    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0, .box.on = 0};
     Buf out = {.held = 0};
     PyObject *rest[1], *result = NULL;
     int threads;
@@ -859,7 +1127,7 @@ done:
 static PyObject *py_fill(PyObject *self, PyObject *args)
 {
     (void)self;
-    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0, .box.on = 0};
     Buf offsets = {.held = 0}, out = {.held = 0};
     PyObject *rest[2], *result = NULL;
     int threads;

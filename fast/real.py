@@ -145,15 +145,14 @@ def domain(starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 
 def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
-                 policy: str, endpoint: bool = True) -> np.ndarray:
-    """One segment's voxels as a ``(D, count)`` int64 block, by the definition itself
-    (``endpoint`` is the supercover's: it drops every voxel touched at ``t = 1``)."""
+                 policy: str, endpoint: bool = True, region: Any = None) -> np.ndarray:
+    """One segment's kept voxels as a ``(D, count)`` int64 block, by the definition itself."""
     if family == "line":
-        voxels = spec_real.line(p, q, ties=policy)
+        voxels = spec_real.line(p, q, ties=policy, box=region, endpoint=endpoint)
     elif family == "walk":
-        voxels = real_walk.walk(p, q, corners=policy)
+        voxels = real_walk.walk(p, q, corners=policy, box=region, endpoint=endpoint)
     else:
-        voxels = real_supercover.supercover(p, q, endpoint=endpoint)
+        voxels = real_supercover.supercover(p, q, box=region, endpoint=endpoint)
     block = np.empty((len(p), len(voxels)), dtype=np.int64)
     for i, v in enumerate(voxels):
         block[:, i] = v
@@ -167,44 +166,60 @@ def _policy_code(family: str, policy: str, endpoint: bool) -> int:
     return TIES.index(policy) if family == "line" else CORNERS.index(policy)
 
 
+def _box_args(region: Any, dim: int) -> tuple[Any, Any]:
+    """The kernel's ``lo``, ``hi``: int64 arrays (a face beyond int64 moved to its end, which
+    keeps the same voxels: every kernel voxel lies inside int64), or ``None, None``."""
+    if region is None:
+        return None, None
+    lo, hi = (np.array([min(max(c, -2**63), 2**63 - 1) for c in face], dtype=np.int64)
+              for face in region)
+    return lo, hi
+
+
 def _lengths(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
-             endpoint: bool, fixed: tuple[np.ndarray, ...] | None, threads: int
+             endpoint: bool, fixed: tuple[np.ndarray, ...] | None, threads: int,
+             region: Any = None
              ) -> tuple[np.ndarray, dict[int, np.ndarray], tuple[Any, ...] | None]:
-    """Every row's voxel count: ``(lengths, exact, kernel)``; ``exact`` holds the blocks
-    of the rows outside the kernel (computed by the definition), ``kernel`` the
-    arguments of ``_KERNEL.fill`` before ``offsets`` (None when no row runs in C)."""
+    """Every row's kept voxel count: ``(lengths, exact, kernel)``; ``exact`` holds the
+    blocks of the rows outside the kernel (computed by the definition), ``kernel`` the
+    arguments of ``_KERNEL.fill`` around ``offsets, out`` (None when no row runs in C)."""
     m, dim = starts.shape
     lengths = np.full(m, -1, dtype=np.int64)
     kernel = None
     if (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
             and (fixed is not None or starts.dtype == np.float64)):
         P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
-        kernel = (_FAMILY_CODE[family], P, Q, F, m, dim, _policy_code(family, policy, endpoint))
-        _KERNEL.lengths(*kernel, lengths, threads)  # type: ignore[union-attr]
+        kernel = ((_FAMILY_CODE[family], P, Q, F, m, dim, _policy_code(family, policy, endpoint)),
+                  (threads, *_box_args(region, dim), endpoint))
+        _KERNEL.lengths(*kernel[0], lengths, *kernel[1])  # type: ignore[union-attr]
     exact: dict[int, np.ndarray] = {}
     for j in np.flatnonzero(lengths < 0).tolist():
-        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
+        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint,
+                                region)
         lengths[j] = exact[j].shape[1]
     return lengths, exact, kernel
 
 
 def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
                 endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None,
-                threads: int = 1) -> tuple[np.ndarray, np.ndarray]:
-    """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest.
+                threads: int = 1, region: Any = None) -> tuple[np.ndarray, np.ndarray]:
+    """The batch's kept voxels: ``(block (D, total) int64, offsets)``; C rows, then the rest.
 
     ``starts``, ``ends``: float64, or object arrays of exact rationals (then ``fixed``,
     their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes).
-    ``threads``: how many threads the kernel's rows may share (the same result for any)."""
+    ``threads``: how many threads the kernel's rows may share (the same result for any).
+    ``region`` (a box ``(lo, hi)`` or None) and ``endpoint``: the definitions' clipping,
+    done in the kernel from each row's first kept voxel (the supercover: filtered)."""
     m, dim = starts.shape
-    lengths, exact, kernel = _lengths(family, starts, ends, policy, endpoint, fixed, threads)
+    lengths, exact, kernel = _lengths(family, starts, ends, policy, endpoint, fixed, threads,
+                                      region)
     offsets = batch.offsets_of(lengths)
     total = int(offsets[-1])
     checks.check_length(total, dim, f"the batch of {m} segments" if m != 1 else
                         f"the {family} from p to q")
     block = np.empty((dim, total), dtype=np.int64)
     if kernel is not None:
-        _KERNEL.fill(*kernel, offsets, block, threads)  # type: ignore[union-attr]
+        _KERNEL.fill(*kernel[0], offsets, block, *kernel[1])  # type: ignore[union-attr]
     for j, b in exact.items():
         block[:, offsets[j]:offsets[j + 1]] = b
     return block, offsets
@@ -227,24 +242,6 @@ def line_lengths(starts: object, ends: object, *, ties: object = "symmetric") ->
     outside its domain, the definition's lines."""
     starts_, ends_ = _batch_pair(starts, ends)
     return _lengths("line", starts_, ends_, as_policy(ties), True, None, 1)[0]
-
-
-def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
-          family: str) -> tuple[np.ndarray, np.ndarray]:
-    """The voxels the definitions keep: the last of each line or walk dropped when
-    ``endpoint`` is False (the supercover has done its own), then those inside
-    ``region``, in order."""
-    if region is None and (endpoint or family == "supercover"):
-        return block, offsets
-    keep = np.ones(block.shape[1], dtype=bool)
-    if not endpoint and family != "supercover":
-        keep[offsets[1:][np.diff(offsets) > 0] - 1] = False
-    if region is not None:
-        lo, hi = ([min(max(c, -2**63), 2**63 - 1) for c in face] for face in region)
-        for k in range(block.shape[0]):
-            keep &= (block[k] >= lo[k]) & (block[k] < hi[k])
-    kept_before = np.concatenate([[0], np.cumsum(keep, dtype=np.int64)])
-    return block[:, keep], kept_before[offsets]
 
 
 def _policy(family: str, ties: object, corners: object) -> str:
@@ -275,8 +272,8 @@ def segment(family: str, p: object, q: object, *, ties: object = "symmetric",
     keep_end = as_endpoint(endpoint)
     starts, ends = np.empty((1, len(p_)), dtype=object), np.empty((1, len(p_)), dtype=object)
     starts[0, :], ends[0, :] = p_, q_
-    block, offsets = _full_batch(kind, starts, ends, policy, keep_end, fixed_rows(p_, q_))
-    return _kept(block, offsets, region, keep_end, kind)[0]
+    return _full_batch(kind, starts, ends, policy, keep_end, fixed_rows(p_, q_),
+                       region=region)[0]
 
 
 def fixed_rows(p: tuple[Rational, ...], q: tuple[Rational, ...]) -> tuple[np.ndarray, ...]:
@@ -305,8 +302,8 @@ def lines(starts: object, ends: object, *, ties: object = "symmetric", out: obje
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, starts_.shape[1])
     keep_end = as_endpoint(endpoint)
-    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end, threads=threads)
-    block, offsets = _kept(block, offsets, region, keep_end, kind)
+    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end, threads=threads,
+                                 region=region)
     if out is not None:
         target = batch.batch_out(out, block.shape[0], block.shape[1], True)
         batch.write_into(block, target)

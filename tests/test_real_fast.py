@@ -469,3 +469,106 @@ def test_polyline_of_real_points_names_bad_points():
         voxline.polyline(np.zeros((0, 2)) + 0.5)
     assert voxline.polyline([(Fraction(1, 3), 0), (2, 1)])[0].tolist() == [
         list(v) for v in spec_real.line((Fraction(1, 3), 0), (2, 1))]
+
+
+# ---- clipping in the kernel ----
+
+@st.composite
+def boxes(draw: st.DrawFn, dim: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    lo = draw(st.lists(st.integers(-6, 8), min_size=dim, max_size=dim))
+    return tuple(lo), tuple(a + draw(st.integers(0, 6)) for a in lo)
+
+
+@needs_kernel
+@fewer_examples(0.6)
+@given(float_segments(), st.data(), st.booleans(),
+       st.sampled_from(["line", "walk", "supercover"]))
+@example(([0.5, 0.5], [6.5, 2.5]), None, False, "walk")  # vertices at the box's corners
+@example(([0.0, 0.5], [8.0, 0.5]), None, True, "line")  # a still axis on a face
+def test_native_clipping_is_the_spec(segment, data, endpoint, family):
+    p, q = segment
+    assume(_in_kernel(p, q))
+    box = data.draw(boxes(len(p))) if data is not None else ((1, 0), (5, 2))
+    policy = data.draw(st.sampled_from(spec.TIES if family == "line" else spec.CORNERS)) if (
+        data is not None) else "symmetric"
+    if family == "line":
+        got, want = (voxline.line(p, q, ties=policy, box=box, endpoint=endpoint),
+                     spec_real.line(p, q, ties=policy, box=box, endpoint=endpoint))
+    elif family == "walk":
+        got, want = (voxline.walk(p, q, corners=policy, box=box, endpoint=endpoint),
+                     real_walk.walk(p, q, corners=policy, box=box, endpoint=endpoint))
+    else:
+        got, want = (voxline.supercover(p, q, box=box, endpoint=endpoint),
+                     real_supercover.supercover(p, q, box=box, endpoint=endpoint))
+    assert _rows(got) == want
+
+
+#: Long segments through small boxes, and coordinates near the kernel's limits: |X| =
+#: 2**61 with F = 8, and F = 61 (X = x * 2**F); a box face at the ends of int64.
+LONG = [((0.5, 0.25, 0.125), (2000.5, 600.25, 10.375), ((1000, 0, 0), (1010, 10**6, 10**6))),
+        ((2.0**53, 2.0**-8), (2.0**53 - 40.5, 3.5), ((2**53 - 30, 0), (2**53 - 20, 3))),
+        ((2.0**-61, 0.5), (2 - 2.0**-52, -1.5), ((1, -1), (2, 0))),
+        ((0.25, 1.5), (1.75, 0.125), ((1, 0), (2, 2))),
+        ((-3.5, 200.5, 7.0), (3.5, -200.5, 7.25), ((-1, -3, -(2**63)), (2, 3, 2**63 - 1)))]
+
+
+@needs_kernel
+@pytest.mark.parametrize("p, q, box", LONG)
+@pytest.mark.parametrize("endpoint", [True, False])
+def test_native_clipping_of_long_and_large_segments_is_the_spec(p, q, box, endpoint):
+    assert real.domain(np.array([p]), np.array([q]))[3][0]
+    for ties in ("symmetric", "even") if endpoint else ("start", "floor"):
+        want = spec_real.line(p, q, ties=ties, box=box, endpoint=endpoint)
+        assert _rows(voxline.line(p, q, ties=ties, box=box, endpoint=endpoint)) == want
+    for corners in ("symmetric", "zyx") if endpoint else ("xyz", "yxz"):
+        want = real_walk.walk(p, q, corners=corners, box=box, endpoint=endpoint)
+        assert _rows(voxline.walk(p, q, corners=corners, box=box, endpoint=endpoint)) == want
+
+
+def _split(voxels: np.ndarray, offsets: np.ndarray) -> list[list[tuple[int, ...]]]:
+    return [_rows(voxels[a:b]) for a, b in zip(offsets[:-1], offsets[1:], strict=True)]
+
+
+def _filtered(voxels, offsets, shape, endpoint):
+    """Every row of an unclipped batch kept as the definitions keep it: its last voxel
+    dropped unless ``endpoint``, then the voxels inside ``shape``."""
+    return [[v for v in row[:None if endpoint else -1]
+             if all(0 <= c < s for c, s in zip(v, shape, strict=True))]
+            for row in _split(voxels, offsets)]
+
+
+@needs_kernel
+def test_native_clipped_batches_are_the_spec_row_by_row():
+    rng = np.random.default_rng(11)
+    starts, ends = rng.uniform(-4, 20, (150, 3)), rng.uniform(-4, 20, (150, 3))
+    starts[[3, 90]] = OUTSIDE[1][0] + [0.0]
+    shape = (9, 7, 12)
+    for family in ("line", "walk", "supercover"):
+        for endpoint in (True, False):
+            voxels, offsets = voxline.lines(starts, ends, family=family, shape=shape,
+                                            endpoint=endpoint, threads=3)
+            make = {"line": spec_real.line, "walk": real_walk.walk,
+                    "supercover": real_supercover.supercover}[family]
+            for j in range(0, 150, 7):
+                assert _rows(voxels[offsets[j]:offsets[j + 1]]) == make(
+                    starts[j].tolist(), ends[j].tolist(), shape=shape, endpoint=endpoint)
+            own_end = family == "supercover"  # drops the cubes holding q itself
+            whole = voxline.lines(starts, ends, family=family, endpoint=endpoint or not own_end)
+            assert _filtered(*whole, shape, endpoint or own_end) == _split(voxels, offsets)
+
+
+@needs_kernel
+@pytest.mark.parametrize("p, q, box", [
+    ((0.0, 0.0), (4.0, 2.0), ((0, 1), (5, 3))),  # y = 1/2 on plane x = 1: a tie on lo's face
+    ((4.0, 2.0), (0.0, 0.0), ((0, 1), (5, 3))),
+    ((0.0, 2.0), (4.0, 0.0), ((0, 0), (5, 1))),  # the tie y = 3/2 on hi's face
+    ((0.25, 0.25), (0.375, 0.125), ((0, 0), (1, 1))),  # one voxel: no step
+])
+def test_native_clipping_on_the_box_faces_is_the_spec(p, q, box):
+    for ties in spec.TIES:
+        for endpoint in (True, False):
+            want = spec_real.line(p, q, ties=ties, box=box, endpoint=endpoint)
+            assert _rows(voxline.line(p, q, ties=ties, box=box, endpoint=endpoint)) == want
+    for endpoint in (True, False):
+        want = real_walk.walk(p, q, box=box, endpoint=endpoint)
+        assert _rows(voxline.walk(p, q, box=box, endpoint=endpoint)) == want
