@@ -6,14 +6,17 @@ Meaning. With ``t_max`` given: the 6-connected walk
 ``shape`` is given (by filtering, as ``walk(..., shape=shape)``). With
 ``t_max=None``: the walk of the whole ray ``t >= 0`` clipped to the grid, that
 is the clipped walk of the segment to ``origin + T*direction`` for any ``T``
-past the time the ray leaves the grid's closed box ``[-1/2, shape_k - 1/2]``:
-every such ``T`` gives the same voxels (after that time every voxel the walk
-enters lies outside the grid), so the corner at the exit, where the ray leaves
-through an edge or a vertex, is walked as the ray walks it. ``shape`` is then
+past twice the time ``t_exit`` the ray leaves the grid's closed box
+``[-1/2, shape_k - 1/2]``: every such ``T`` gives the same voxels (after ``t_exit``
+every voxel the walk enters lies outside the grid, and every corner before it lies
+in the segment's first half, where ``corners="symmetric"`` orders it as a ray's
+corners are ordered: ascending axes; a ``T`` between ``t_exit`` and ``2*t_exit`` could
+put a corner in the second half and flip it), so the corner at the exit, where the
+ray leaves through an edge or a vertex, is walked as the ray walks it. ``shape`` is then
 required; a ray that never reaches the grid gives no voxels, a ray with
 ``direction == 0`` the voxel of ``origin`` (if it is in the grid).
 
-Exact: ``T`` is the least power of two past the exit time (an exact rational),
+Exact: ``T`` is the least power of two past ``2*t_exit`` (an exact rational),
 so a float ray's far point is dyadic and, in the kernel's domain, the walk runs
 in ``fast/_real.c``.
 """
@@ -56,8 +59,8 @@ def ray(origin: object, direction: object, *, t_max: object = None, shape: objec
 
     Guarantee: ``ray(o, d, t_max=t, shape=s, corners=c)`` equals
     ``voxline.spec.real_walk.walk(o, o + t*d, corners=c, shape=s)`` exactly; with
-    ``t_max=None`` the same for every ``t`` past the ray's exit from the grid
-    (module doc). ``origin``, ``direction``, ``t_max``: ints, floats, Fractions.
+    ``t_max=None`` the same for every ``t`` past twice the ray's exit time from the
+    grid (module doc). ``origin``, ``direction``, ``t_max``: ints, floats, Fractions.
 
     >>> ray((0.5, 0.25), (1.0, 0.5), shape=(3, 3)).tolist()
     [[1, 0], [1, 1], [2, 1]]
@@ -75,7 +78,7 @@ def ray(origin: object, direction: object, *, t_max: object = None, shape: objec
         exit_time = _exit_time(o, d, tuple(region[1]))
         if exit_time is not None and exit_time < 0:
             return np.empty((0, len(o)), dtype=np.int64)
-        t = Fraction(0) if exit_time is None else _past(max(exit_time, Fraction(1, 2**64)))
+        t = Fraction(0) if exit_time is None else _past(max(2 * exit_time, Fraction(1, 2**64)))
     else:
         t = Fraction(*as_real(t_max, "t_max"))
         if t < 0:

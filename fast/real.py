@@ -17,8 +17,9 @@ arithmetic: the caller sees one result either way.
 
 Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
 ``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
-voxels of the full segment's result as the definitions do, by filtering (so a
-segment far larger than its box costs its full length).
+voxels the definitions keep; the kernel clips the line and the walk from their first
+kept voxel (O(D) plus the kept voxels), and filters the supercover (its full length).
+``threads=`` shares a batch's kernel rows over threads, the same result for any count.
 """
 
 from __future__ import annotations

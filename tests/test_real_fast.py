@@ -343,11 +343,13 @@ def test_ray_is_the_walk_of_its_segment(origin, direction, t_max, corners):
        st.lists(_ties_and_faces(reach=2), min_size=2, max_size=2))
 @example([0.25, 2.5], [1.0, 1.0])  # leaves through the grid's corner (5.5, 5.5)... at y
 @example([4.5, 4.5], [1.0, 1.0])  # leaves through the vertex (5.5, 5.5) at once
+@example([0.0, 0.0], [0.25, 0.25])  # vertices in the second half of the walk to T = 32
 def test_ray_to_the_grid_edge_is_every_longer_walk_clipped(origin, direction):
-    shape = (6, 6)
+    shape = (6, 6)  # the exit time is below 14 / 0.24: T = 128 and 1000 are past twice it
     got = _rows(voxline.ray(origin, direction, shape=shape))
-    far = [Fraction(o) + 64 * Fraction(d) for o, d in zip(origin, direction, strict=True)]
-    assert got == real_walk.walk(origin, far, shape=shape)
+    for t in (128, 1000):
+        far = [Fraction(o) + t * Fraction(d) for o, d in zip(origin, direction, strict=True)]
+        assert got == real_walk.walk(origin, far, shape=shape), t
 
 
 def test_ray_without_a_grid_needs_t_max():
