@@ -7,7 +7,8 @@ Public API (also ``voxline.line``, ``voxline.indices``, ``voxline.lines``):
 - ``lines(starts, ends, *, ties, out=None, threads=None) -> (voxels, offsets)``:
   line ``j`` is ``voxels[offsets[j]:offsets[j + 1]]``; ``threads=None`` uses every
   usable core, the same result for any ``threads``;
-- ``line_lengths(starts, ends)``: ``n + 1`` per line, so ``offsets`` and an
+- ``line_lengths(starts, ends, *, ties="symmetric")``: ``n + 1`` per line (with real
+  endpoints each line's voxel count, which ``ties`` can change), so ``offsets`` and an
   ``out=`` array of shape ``(D, total)`` can be made before the call;
 - ``box=``, ``shape=``, ``endpoint=`` on ``line``/``indices``/``lines``: the
   spec's clipped, half-open lines, only the kept steps generated (:mod:`.clip`);
