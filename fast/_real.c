@@ -29,6 +29,10 @@
  * each event and at q the voxels first touched there are listed from the point's cubes
  * (event_voxels), as spec/real_supercover.py lists them.
  *
+ * Clipping (box, endpoint=False): the line from its first plane that can be kept, the
+ * walk and the supercover from the walk's exact state before it enters the box (for the
+ * supercover widened by 1), each voxel checked by a Sink: O(D) plus the voxels kept.
+ *
  * Batches: the rows are split over up to `threads` threads by voxel count (fast/_pyjobs.h),
  * each row written by one thread, so the result does not depend on the count.
  *
@@ -569,11 +573,11 @@ static int64_t crossings_before(i128 first_k, i128 A_k, int64_t count_k, i128 S,
 }
 
 /* The crossings each axis may have done inside the box: [*in_k, *out_k]; 0 if none. */
-static int axis_window(int64_t v0, int64_t s, int64_t count, int64_t lo, int64_t hi,
+static int axis_window(int64_t v0, int64_t s, int64_t count, i128 lo, i128 hi,
                        int64_t *in, int64_t *out)
 {
-    i128 a = s > 0 ? (i128)lo - v0 : (i128)v0 - ((i128)hi - 1);
-    i128 b = s > 0 ? (i128)hi - 1 - v0 : (i128)v0 - lo;
+    i128 a = s > 0 ? lo - v0 : (i128)v0 - (hi - 1);
+    i128 b = s > 0 ? hi - 1 - v0 : (i128)v0 - lo;
     a = a < 0 ? 0 : a;
     b = b > count ? count : b;
     if (a > b)
@@ -582,64 +586,97 @@ static int axis_window(int64_t v0, int64_t s, int64_t count, int64_t lo, int64_t
     return 1;
 }
 
-static void walk_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
+/* The walk's state, restarted inside the segment. */
+typedef struct {
+    i128 num[3], A[3], E[3][3];
+    int64_t left[3], s[3], v[3];
+    int64_t skipped, steps, remaining; /* crossings before the restart, to run, left */
+} Run;
+
+/* The walk restarted just before it enters `box` widened by `widen` on every side (box
+ * NULL: at its start), with r->steps its crossings up to the one that takes it out; 0
+ * when it is never inside. */
+static int walk_run(const RSeg *g, const Box *box, int widen, Run *r)
 {
-    i128 S = (i128)1 << g->F, first[3] = {0, 0, 0}, num[3] = {0, 0, 0}, A[3] = {0, 0, 0};
-    i128 E[3][3];
-    int64_t count[3] = {0, 0, 0}, left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0};
-    int64_t in[3] = {0, 0, 0}, out[3] = {0, 0, 0};
-    int forward = lex_forward(g), dim = g->dim, corners = g->ties;
+    i128 S = (i128)1 << g->F, first[3] = {0, 0, 0};
+    int64_t count[3] = {0, 0, 0}, in[3] = {0, 0, 0}, out[3] = {0, 0, 0};
     i128 tin_n = 0, tin_d = 1, tout_n = 1, tout_d = 0; /* T_in = 0, T_out = never */
-    for (int k = 0; k < dim; k++) {
-        v[k] = axis_start(g->P[k], g->Q[k], g->F, &count[k], &first[k]);
-        s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
-        A[k] = abs64(g->Q[k] - g->P[k]);
+    *r = (Run){.skipped = 0};
+    for (int k = 0; k < 3; k++)
+        r->s[k] = 1;
+    for (int k = 0; k < g->dim; k++) {
+        r->v[k] = axis_start(g->P[k], g->Q[k], g->F, &count[k], &first[k]);
+        r->s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
+        r->A[k] = abs64(g->Q[k] - g->P[k]);
         if (!box)
             in[k] = 0, out[k] = count[k];
-        else if (!axis_window(v[k], s[k], count[k], box->lo[k], box->hi[k], &in[k], &out[k]))
-            return;
+        else if (!axis_window(r->v[k], r->s[k], count[k], (i128)box->lo[k] - widen,
+                              (i128)box->hi[k] + widen, &in[k], &out[k]))
+            return 0;
         i128 t_in = first[k] + (in[k] - 1) * S, t_out = first[k] + out[k] * S;
-        if (in[k] > 0 && t_in * tin_d > tin_n * A[k]) /* later than T_in */
-            tin_n = t_in, tin_d = A[k];
-        if (out[k] < count[k] && (tout_d == 0 || t_out * tout_d < tout_n * A[k]))
-            tout_n = t_out, tout_d = A[k];
+        if (in[k] > 0 && t_in * tin_d > tin_n * r->A[k]) /* later than T_in */
+            tin_n = t_in, tin_d = r->A[k];
+        if (out[k] < count[k] && (tout_d == 0 || t_out * tout_d < tout_n * r->A[k]))
+            tout_n = t_out, tout_d = r->A[k];
     }
     if (tout_d != 0 && tin_n * tout_d > tout_n * tin_d) /* out before in: nothing kept */
-        return;
-    int64_t steps = 0;
-    for (int k = 0; k < dim; k++) {
-        int64_t done = crossings_before(first[k], A[k], count[k], S, tin_n, tin_d, 0);
+        return 0;
+    for (int k = 0; k < g->dim; k++) {
+        int64_t done = crossings_before(first[k], r->A[k], count[k], S, tin_n, tin_d, 0);
         int64_t until = tout_d == 0 ? count[k]
-                                    : crossings_before(first[k], A[k], count[k], S, tout_n,
+                                    : crossings_before(first[k], r->A[k], count[k], S, tout_n,
                                                        tout_d, 1);
-        v[k] += s[k] * done;
-        num[k] = first[k] + done * S;
-        left[k] = count[k] - done;
-        steps += until - done;
+        r->v[k] += r->s[k] * done;
+        r->num[k] = first[k] + done * S;
+        r->left[k] = count[k] - done;
+        r->skipped += done;
+        r->steps += until - done;
+        r->remaining += r->left[k];
     }
     for (int k = 0; k < 3; k++)
         for (int l = 0; l < 3; l++)
-            E[k][l] = num[k] * A[l] - num[l] * A[k];
-    int64_t remaining = 0;
-    for (int k = 0; k < dim; k++)
-        remaining += left[k];
-    if (endpoint || remaining > 0)
-        sink_put(o, v);
-    for (int64_t i = 0; i < steps; i++) {
-        int best = -1;
-        for (int l = 0; l < dim; l++)
-            if (left[l] && (best < 0 || E[best][l] > 0 ||
-                            (E[best][l] == 0 &&
-                             first_at_corner(corners, forward, l, best, num[best], A[best]))))
-                best = l;
-        left[best] -= 1, remaining -= 1;
-        v[best] += s[best];
-        num[best] += S;
-        for (int l = 0; l < dim; l++)
-            if (l != best)
-                E[best][l] += S * A[l], E[l][best] = -E[best][l];
-        if (endpoint || remaining > 0)
-            sink_put(o, v);
+            r->E[k][l] = r->num[k] * r->A[l] - r->num[l] * r->A[k];
+    return 1;
+}
+
+/* Axis k moves: one crossing done. */
+static void run_move(const RSeg *g, Run *r, int k)
+{
+    i128 S = (i128)1 << g->F;
+    r->left[k] -= 1, r->remaining -= 1, r->steps -= 1;
+    r->v[k] += r->s[k];
+    r->num[k] += S;
+    for (int l = 0; l < g->dim; l++)
+        if (l != k)
+            r->E[k][l] += S * r->A[l], r->E[l][k] = -r->E[k][l];
+}
+
+/* The axis whose next crossing comes first (ties: the one the policy moves first;
+ * corners < 0: the lowest of them). */
+static int run_next(const RSeg *g, const Run *r, int corners, int forward)
+{
+    int best = -1;
+    for (int l = 0; l < g->dim; l++)
+        if (r->left[l] && (best < 0 || r->E[best][l] > 0 ||
+                           (corners >= 0 && r->E[best][l] == 0 &&
+                            first_at_corner(corners, forward, l, best, r->num[best],
+                                            r->A[best]))))
+            best = l;
+    return best;
+}
+
+static void walk_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
+{
+    Run r;
+    int forward = lex_forward(g);
+    if (!walk_run(g, box, 0, &r))
+        return;
+    if (endpoint || r.remaining > 0)
+        sink_put(o, r.v);
+    while (r.steps > 0) {
+        run_move(g, &r, run_next(g, &r, g->ties, forward));
+        if (endpoint || r.remaining > 0)
+            sink_put(o, r.v);
     }
 }
 
@@ -718,59 +755,46 @@ static void moving_cubes(int64_t here, int64_t there, Cubes *x)
 }
 
 /* The supercover into o (spec.real_supercover): the walk's events (the crossings of the
- * half-integer planes strictly inside, equal times together) between t = 0 and t = 1. */
+ * half-integer planes strictly inside, equal times together) between t = 0 and t = 1.
+ * With a box, the events whose walk voxel before them lies in the box widened by 1 (a
+ * voxel first touched at an event is within 1 of it on every axis, so no other event
+ * touches the box): the walk restarts before them (walk_run), p's and q's events only
+ * when the run holds them. */
 static void super_run(const RSeg *g, Sink *o)
 {
-    i128 S = (i128)1 << g->F, num[3] = {0, 0, 0}, A[3] = {0, 0, 0}, E[3][3];
-    int64_t left[3] = {0, 0, 0}, s[3] = {1, 1, 1}, v[3] = {0, 0, 0}, total = 0;
+    Run r;
     int forward = lex_forward(g), dim = g->dim, moving = 0;
     Cubes ax[3];
-    for (int k = 0; k < dim; k++) {
-        v[k] = axis_start(g->P[k], g->Q[k], g->F, &left[k], &num[k]);
-        s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
-        A[k] = abs64(g->Q[k] - g->P[k]);
-        total += left[k];
-        moving |= A[k] != 0;
-    }
-    for (int k = 0; k < 3; k++)
-        for (int l = 0; l < 3; l++)
-            E[k][l] = num[k] * A[l] - num[l] * A[k];
-    for (int k = 0; k < dim; k++) {
-        still_cubes(g, k, v[k], &ax[k]);
-        if (A[k] && half_way(g, g->P[k])) /* the walk starts on the side it moves to */
-            moving_cubes(v[k], v[k] - s[k], &ax[k]);
-    }
-    event_voxels(o, ax, forward, AT_P);
-    while (total > 0) {
-        int best = -1, now[3] = {0, 0, 0};
-        for (int l = 0; l < dim; l++)
-            if (left[l] && (best < 0 || E[best][l] > 0))
-                best = l;
-        for (int l = 0; l < dim; l++)
-            now[l] = left[l] && (l == best || E[best][l] == 0);
-        for (int k = 0; k < dim; k++) {
-            still_cubes(g, k, v[k], &ax[k]);
-            if (now[k])
-                moving_cubes(v[k], v[k] + s[k], &ax[k]);
-        }
-        event_voxels(o, ax, forward, INSIDE);
-        for (int k = 0; k < dim; k++) {
-            if (!now[k])
-                continue;
-            left[k] -= 1, total -= 1;
-            v[k] += s[k];
-            num[k] += S;
-            for (int l = 0; l < 3; l++)
-                if (l != k)
-                    E[k][l] += S * A[l], E[l][k] = -E[k][l];
-        }
-    }
-    if (!moving)
+    if (!walk_run(g, o->box, 1, &r))
         return;
     for (int k = 0; k < dim; k++) {
-        still_cubes(g, k, v[k], &ax[k]);
-        if (A[k] && half_way(g, g->Q[k]))
-            moving_cubes(v[k], v[k] + s[k], &ax[k]);
+        moving |= r.A[k] != 0;
+        still_cubes(g, k, r.v[k], &ax[k]);
+        if (r.A[k] && half_way(g, g->P[k])) /* the walk starts on the side it moves to */
+            moving_cubes(r.v[k], r.v[k] - r.s[k], &ax[k]);
+    }
+    if (r.skipped == 0)
+        event_voxels(o, ax, forward, AT_P);
+    while (r.steps > 0) {
+        int best = run_next(g, &r, -1, forward), now[3] = {0, 0, 0};
+        for (int l = 0; l < dim; l++)
+            now[l] = r.left[l] && (l == best || r.E[best][l] == 0);
+        for (int k = 0; k < dim; k++) {
+            still_cubes(g, k, r.v[k], &ax[k]);
+            if (now[k])
+                moving_cubes(r.v[k], r.v[k] + r.s[k], &ax[k]);
+        }
+        event_voxels(o, ax, forward, INSIDE);
+        for (int k = 0; k < dim; k++)
+            if (now[k])
+                run_move(g, &r, k);
+    }
+    if (!moving || r.remaining > 0)
+        return;
+    for (int k = 0; k < dim; k++) {
+        still_cubes(g, k, r.v[k], &ax[k]);
+        if (r.A[k] && half_way(g, g->Q[k]))
+            moving_cubes(r.v[k], r.v[k] + r.s[k], &ax[k]);
     }
     event_voxels(o, ax, forward, AT_Q);
 }

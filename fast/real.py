@@ -17,8 +17,8 @@ arithmetic: the caller sees one result either way.
 
 Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
 ``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
-voxels the definitions keep; the kernel clips the line and the walk from their first
-kept voxel (O(D) plus the kept voxels), and filters the supercover (its full length).
+voxels the definitions keep; the kernel clips the line, the walk and the supercover
+from their first kept voxel (O(D) plus the kept voxels).
 ``threads=`` shares a batch's kernel rows over threads, the same result for any count.
 """
 
@@ -210,7 +210,7 @@ def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
     their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes).
     ``threads``: how many threads the kernel's rows may share (the same result for any).
     ``region`` (a box ``(lo, hi)`` or None) and ``endpoint``: the definitions' clipping,
-    done in the kernel from each row's first kept voxel (the supercover: filtered)."""
+    done in the kernel from each row's first kept voxel."""
     m, dim = starts.shape
     lengths, exact, kernel = _lengths(family, starts, ends, policy, endpoint, fixed, threads,
                                       region)

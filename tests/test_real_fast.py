@@ -565,6 +565,8 @@ def test_native_clipped_batches_are_the_spec_row_by_row():
     ((4.0, 2.0), (0.0, 0.0), ((0, 1), (5, 3))),
     ((0.0, 2.0), (4.0, 0.0), ((0, 0), (5, 1))),  # the tie y = 3/2 on hi's face
     ((0.25, 0.25), (0.375, 0.125), ((0, 0), (1, 1))),  # one voxel: no step
+    ((5.25, 0.5), (6.75, 4.75), ((4, 0), (8, 1))),  # the box only touched at p, on a face
+    ((4.25, -1.5, 5.25), (6.0, 2.0, 4.75), ((3, -2, 3), (5, -1, 8))),  # ... at an edge
 ])
 def test_native_clipping_on_the_box_faces_is_the_spec(p, q, box):
     for ties in spec.TIES:
@@ -574,3 +576,5 @@ def test_native_clipping_on_the_box_faces_is_the_spec(p, q, box):
     for endpoint in (True, False):
         want = real_walk.walk(p, q, box=box, endpoint=endpoint)
         assert _rows(voxline.walk(p, q, box=box, endpoint=endpoint)) == want
+        want = real_supercover.supercover(p, q, box=box, endpoint=endpoint)
+        assert _rows(voxline.supercover(p, q, box=box, endpoint=endpoint)) == want
