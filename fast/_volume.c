@@ -71,13 +71,36 @@ enum { F_LINE, F_WALK, F_SUPERCOVER, NFAMILIES };
 
 /* ------------------------------------------------------------ generators */
 
+/* The line by running offsets, for every tie policy whose choice at a tie does not depend on
+ * the voxel ("even" does; it keeps fast/_raster.c's Axis). The coordinate of axis k at step
+ * i is p + s*floor((2ie + n - d)/2n), d = 1 where a tie goes down (to Y - 1) and 0 where it
+ * goes up (to Y): off a tie both are the nearest integer to ie/n, at a tie (2ie + n a
+ * multiple of 2n) they are the two candidates. So with d fixed no step tests for a tie:
+ * the state is r = (2ie + n - d) mod 2n, one step adds 2e to r and, when r reaches 2n,
+ * subtracts 2n and moves the offset by s*stride (2e <= 2n: one carry at most). A policy's
+ * d is constant along the ray except "symmetric" (down before the middle step, up after,
+ * at 2i == n up iff s < 0): there d turns 1 -> 0 once per axis, at step sw, where r += 1
+ * (with its carry at 2n) makes the state the one of d = 0; blocks end at sw. An axis with
+ * e == n moves every step whatever d is (r never reaches 0 twice: floor((2in+n-d)/2n) = i),
+ * one with e == 0 never: both are folded into `drive` and the start offset, so a block
+ * costs one add per step plus one compare-and-add per minor axis (0 < e < n). */
+typedef struct {
+    int minors;                 /* the axes with 0 < e < n, in order */
+    int64_t r[MAX_DIM], two_e[MAX_DIM], sw[MAX_DIM];
+    Py_ssize_t move[MAX_DIM];   /* s*stride of each minor axis */
+    int64_t two_n, next_sw;     /* the next step where an axis turns up (INT64_MAX: none) */
+    Py_ssize_t at, drive;       /* the offset at the next step; its move per step */
+} Run;
+
 /* A family's walk through the volume: the next block of byte offsets, and what is needed
  * to name the voxel and the index of an entry of the last block (gen_voxel). */
 typedef struct {
     int family, dim, policy;
     const Py_ssize_t *strides;
-    /* the line */
+    /* the line: the DDA's axes (policy "even"), or the running offsets (every other) */
     Axis axes[MAX_DIM];
+    Run run;
+    int running;
     int64_t n, i, stop; /* next step i, one past the last kept step */
     /* the walk and the supercover */
     Seg seg;
@@ -88,19 +111,122 @@ typedef struct {
     int64_t c0[3], w0, stop0, skipped;
 } Gen;
 
+/* The step from which ties of an axis with direction s go up under policy "symmetric": the
+ * first i with 2i > n, or 2i == n when s < 0 (fast/_raster.c's tie_up). */
+static int64_t symmetric_turn(int64_t n, int64_t s)
+{
+    return (n + 1) / 2 + (n % 2 == 0 && s > 0);
+}
+
+/* The running offsets of the line p..q from its kept step i0 (count > 0: that voxel is in
+ * the volume). From i0 = 0, the usual case, no division. */
+static void run_at(Gen *g, const int64_t *p, const int64_t *q, int64_t n, int64_t i0)
+{
+    Run *run = &g->run;
+    run->minors = 0, run->two_n = 2 * n, run->next_sw = INT64_MAX, run->at = 0, run->drive = 0;
+    for (int k = 0; k < g->dim; k++) {
+        int64_t s = q[k] >= p[k] ? 1 : -1, e = s * (q[k] - p[k]);
+        Py_ssize_t move = s * g->strides[k];
+        if (e == n || e == 0) { /* every step (n > 0: i0 moves), or never */
+            run->at += (p[k] + (e == 0 ? 0 : s * i0)) * g->strides[k];
+            run->drive += e == 0 ? 0 : move;
+            continue;
+        }
+        int64_t sw = g->policy == SYMMETRIC ? symmetric_turn(n, s) : INT64_MAX;
+        int64_t d = g->policy == SYMMETRIC ? i0 < sw : !tie_up(g->policy, 0, s, 0);
+        uint64_t num = 2 * (uint64_t)i0 * (uint64_t)e + (uint64_t)(n - d);
+        uint64_t y = i0 == 0 ? 0 : num / (uint64_t)(2 * n);
+        int m = run->minors++;
+        run->r[m] = (int64_t)(num - y * (uint64_t)(2 * n));
+        run->two_e[m] = 2 * e, run->move[m] = move;
+        run->sw[m] = d ? sw : INT64_MAX;
+        run->next_sw = run->sw[m] < run->next_sw ? run->sw[m] : run->next_sw;
+        run->at += (p[k] + s * (int64_t)y) * g->strides[k];
+    }
+}
+
+/* The axes whose ties turn up at the next step i (policy "symmetric"): d 1 -> 0. */
+static void run_turn(Run *run, int64_t i)
+{
+    run->next_sw = INT64_MAX;
+    for (int m = 0; m < run->minors; m++) {
+        if (run->sw[m] == i) {
+            run->sw[m] = INT64_MAX;
+            if (++run->r[m] == run->two_n)
+                run->r[m] = 0, run->at += run->move[m];
+        }
+        run->next_sw = run->sw[m] < run->next_sw ? run->sw[m] : run->next_sw;
+    }
+}
+
+/* Whether the box [0, shape) holds p and q, so every voxel of the line (between them on
+ * every axis) and no clip is needed. */
+static int both_inside(const int64_t *p, const int64_t *q, int dim, const int64_t *shape)
+{
+    int in = 1;
+    for (int k = 0; k < dim; k++)
+        in &= p[k] >= 0 && p[k] < shape[k] && q[k] >= 0 && q[k] < shape[k];
+    return in;
+}
+
 /* Start the line p..q clipped to the volume; returns the kept count. */
 static int64_t line_start(Gen *g, const int64_t *p, const int64_t *q, const int64_t *shape,
                           int skip_first, int skip_last)
 {
     static const int64_t ZEROS[MAX_DIM]; /* the volume's lower faces */
-    int64_t i0, n;
-    int64_t count = clip_line(p, q, g->dim, ZEROS, shape, g->policy, !skip_last, &i0, &n);
+    int64_t i0 = 0, n = 0, count;
+    if (both_inside(p, q, g->dim, shape)) {
+        for (int k = 0; k < g->dim; k++) {
+            int64_t e = q[k] >= p[k] ? q[k] - p[k] : p[k] - q[k];
+            n = e > n ? e : n;
+        }
+        count = skip_last ? n : n + 1; /* clip_line's [0, n] or [0, n - 1] */
+    } else {
+        count = clip_line(p, q, g->dim, ZEROS, shape, g->policy, !skip_last, &i0, &n);
+    }
     if (skip_first && i0 == 0 && count > 0)
         i0 = 1, count -= 1;
     g->n = n, g->i = i0, g->stop = i0 + count;
-    for (int k = 0; k < g->dim && count > 0; k++)
+    g->running = g->policy != EVEN;
+    g->run.minors = 0, g->run.next_sw = INT64_MAX; /* no turn to make when nothing is kept */
+    if (count > 0 && g->running)
+        run_at(g, p, q, n, i0);
+    for (int k = 0; k < g->dim && count > 0 && !g->running; k++)
         axis_at(&g->axes[k], p[k], q[k], n, i0);
     return count;
+}
+
+/* Up to `want` (<= BLOCK) offsets into off by the running offsets (ending at the next
+ * turn of a symmetric axis); returns how many. Axis by axis: a first pass for the axes
+ * that move every step, then one pass per minor axis adding its carries. */
+static int64_t run_next(Gen *g, Py_ssize_t *off, int64_t want)
+{
+    Run *run = &g->run;
+    if (g->i == run->next_sw)
+        run_turn(run, g->i);
+    int64_t len = g->stop - g->i < want ? g->stop - g->i : want;
+    if (run->next_sw - g->i < len)
+        len = run->next_sw - g->i;
+    Py_ssize_t at = run->at, drive = run->drive;
+    for (int64_t j = 0; j < len; j++, at += drive)
+        off[j] = at;
+    int64_t two_n = run->two_n;
+    for (int m = 0; m < run->minors; m++) {
+        int64_t r = run->r[m], two_e = run->two_e[m];
+        Py_ssize_t move = run->move[m], acc = 0;
+        for (int64_t j = 0; j < len; j++) {
+            off[j] += acc;
+            r += two_e;
+            int64_t carry = r >= two_n;
+            r -= carry ? two_n : 0;
+            acc += carry ? move : 0;
+        }
+        run->r[m] = r;
+        at += acc;
+    }
+    run->at = at;
+    g->i += len;
+    return len;
 }
 
 /* Up to `want` (<= BLOCK) offsets into off; returns how many (0 at the end). Axis by
@@ -236,7 +362,7 @@ static int64_t gen_start(Gen *g, int family, const int64_t *p, const int64_t *q,
 static int64_t gen_next(Gen *g, Py_ssize_t *off, int64_t want)
 {
     if (g->family == F_LINE)
-        return line_next(g, off, want);
+        return g->running ? run_next(g, off, want) : line_next(g, off, want);
     int64_t len = 0;
     while (len == 0 && !g->ended) {
         len = g->family == F_WALK ? walk_next(g, off, want) : supercover_next(g, off, want, NULL);
@@ -447,6 +573,104 @@ static const hit_fn HITS[NCODES] = {hit_i8, hit_i16, hit_i32, hit_i64, hit_u8,
 static const sum_fn SUMS[NCODES] = {sum_i8, sum_i16, sum_i32, sum_i64, sum_u8,
                                     sum_u16, sum_u32, sum_u64, sum_f32, sum_f64};
 
+/* ------------------------------------------------------------ the running line, fused */
+
+/* The running line (Run) with at most two minor axes (D <= 3, and most rays of any D),
+ * read without a buffer: the next `len` steps are walked in registers, BODY run at each
+ * with `x` the voxel's value (type T) and `j` its position; BODY may return (then the
+ * state is left behind: the ray is done). An absent minor axis has 2e = 0 and r = 0,
+ * so it never carries. */
+#define RUN_STEPS(run, len, T, BODY)                                                          \
+    do {                                                                                    \
+        int64_t r0 = 0, r1 = 0, e0 = 0, e1 = 0, two_n = (run)->two_n;                       \
+        Py_ssize_t m0 = 0, m1 = 0, at = (run)->at, drive = (run)->drive;                    \
+        if ((run)->minors > 0)                                                              \
+            r0 = (run)->r[0], e0 = (run)->two_e[0], m0 = (run)->move[0];                    \
+        if ((run)->minors > 1)                                                              \
+            r1 = (run)->r[1], e1 = (run)->two_e[1], m1 = (run)->move[1];                    \
+        for (int64_t j = 0; j < (len); j++) {                                               \
+            T x = *(const T *)(base + at);                                                  \
+            BODY                                                                            \
+            at += drive;                                                                    \
+            r0 += e0, r1 += e1;                                                             \
+            int64_t c0 = r0 >= two_n, c1 = r1 >= two_n;                                     \
+            r0 -= c0 ? two_n : 0, r1 -= c1 ? two_n : 0;                                     \
+            at += (c0 ? m0 : 0) + (c1 ? m1 : 0);                                            \
+        }                                                                                   \
+        if ((run)->minors > 0)                                                              \
+            (run)->r[0] = r0;                                                               \
+        if ((run)->minors > 1)                                                              \
+            (run)->r[1] = r1;                                                               \
+        (run)->at = at;                                                                     \
+    } while (0)
+
+typedef int64_t (*scan_fn)(const char *base, Run *run, int64_t len, const Test *t);
+typedef void (*add_fn)(const char *base, Run *run, int64_t len, void *acc);
+
+/* The first of the next `len` steps whose voxel is a hit (its position), or -1 (the run
+ * then `len` steps further): hit_ SUFFIX's test, step by step. */
+#define SCAN(SUFFIX, T, ABOVE)                                                                \
+    static int64_t scan_##SUFFIX(const char *base, Run *run, int64_t len, const Test *t)    \
+    {                                                                                       \
+        if (t->mode == T_ALWAYS)                                                            \
+            return len > 0 ? 0 : -1;                                                        \
+        if (t->mode == T_NONZERO)                                                           \
+            RUN_STEPS(run, len, T, if (x != 0) return j;);                                  \
+        else                                                                                \
+            RUN_STEPS(run, len, T, if (ABOVE) return j;);                                   \
+        return -1;                                                                          \
+    }
+
+SCAN(i8, int8_t, (int64_t)x > t->ti)
+SCAN(i16, int16_t, (int64_t)x > t->ti)
+SCAN(i32, int32_t, (int64_t)x > t->ti)
+SCAN(i64, int64_t, x > t->ti)
+SCAN(u8, uint8_t, (uint64_t)x > t->tu)
+SCAN(u16, uint16_t, (uint64_t)x > t->tu)
+SCAN(u32, uint32_t, (uint64_t)x > t->tu)
+SCAN(u64, uint64_t, x > t->tu)
+SCAN(f32, float, (double)x > t->tf)
+SCAN(f64, double, x > t->tf)
+
+/* acc += the next `len` steps' voxels, one at a time in ray order (sum_ SUFFIX's rule). */
+#define ADD(SUFFIX, T, ACC, CAST)                                                             \
+    static void add_##SUFFIX(const char *base, Run *run, int64_t len, void *acc)            \
+    {                                                                                       \
+        ACC total = *(ACC *)acc;                                                            \
+        RUN_STEPS(run, len, T, total += CAST(x););                                          \
+        *(ACC *)acc = total;                                                                \
+    }
+
+ADD(i8, int8_t, uint64_t, AS_U64)
+ADD(i16, int16_t, uint64_t, AS_U64)
+ADD(i32, int32_t, uint64_t, AS_U64)
+ADD(i64, int64_t, uint64_t, AS_U64)
+ADD(u8, uint8_t, uint64_t, (uint64_t))
+ADD(u16, uint16_t, uint64_t, (uint64_t))
+ADD(u32, uint32_t, uint64_t, (uint64_t))
+ADD(u64, uint64_t, uint64_t, (uint64_t))
+ADD(f32, float, double, AS_F64)
+ADD(f64, double, double, AS_F64)
+
+static const scan_fn SCANS[NCODES] = {scan_i8, scan_i16, scan_i32, scan_i64, scan_u8,
+                                      scan_u16, scan_u32, scan_u64, scan_f32, scan_f64};
+static const add_fn ADDS[NCODES] = {add_i8, add_i16, add_i32, add_i64, add_u8,
+                                    add_u16, add_u32, add_u64, add_f32, add_f64};
+
+/* Whether a started generator is the running line with at most two minor axes. */
+static int fused(const Gen *g)
+{
+    return g->family == F_LINE && g->running && g->run.minors <= 2;
+}
+
+/* The steps of the running line up to its next turn (or its end); the turn made first. */
+static int64_t run_stretch(Gen *g)
+{
+    if (g->i == g->run.next_sw)
+        run_turn(&g->run, g->i);
+    return (g->stop < g->run.next_sw ? g->stop : g->run.next_sw) - g->i;
+}
+
 /* ------------------------------------------------------------ jobs over rays */
 
 enum { OP_FIRST_HIT, OP_PROJECT };
@@ -479,8 +703,18 @@ static int64_t first_hit_ray(const Job *b, Py_ssize_t j)
     Gen g;
     gen_start(&g, b->family, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
               b->skip_last);
+    if (fused(&g)) { /* the line, in registers: no blocks, no buffer */
+        scan_fn scan = SCANS[b->code];
+        while (found < 0 && (len = run_stretch(&g)) > 0) {
+            int64_t at = scan(b->base, &g.run, len, &b->test);
+            walked += at >= 0 ? at + 1 : len;
+            g.i += len;
+            if (at >= 0)
+                found = gen_voxel(&g, p, q, len, at, v);
+        }
+    }
     hit_fn hit = HITS[b->code];
-    while (found < 0 && (len = gen_next(&g, off, want)) > 0) {
+    while (found < 0 && !fused(&g) && (len = gen_next(&g, off, want)) > 0) {
         walked += len;
         want = 2 * want < BLOCK ? 2 * want : BLOCK;
         int64_t at = hit(b->base, off, len, &b->test);
@@ -504,8 +738,15 @@ static int64_t project_ray(const Job *b, Py_ssize_t j)
     Gen g;
     gen_start(&g, b->family, p, q, b->dim, b->shape, b->strides, b->policy, b->skip_first,
               b->skip_last);
+    if (fused(&g)) {
+        add_fn add = ADDS[b->code];
+        while ((len = run_stretch(&g)) > 0) {
+            add(b->base, &g.run, len, acc);
+            walked += len, g.i += len;
+        }
+    }
     sum_fn sum = SUMS[b->code];
-    while ((len = gen_next(&g, off, BLOCK)) > 0) {
+    while (!fused(&g) && (len = gen_next(&g, off, BLOCK)) > 0) {
         walked += len;
         sum(b->base, off, len, acc);
     }

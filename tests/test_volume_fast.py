@@ -142,6 +142,53 @@ def test_project_and_values_along_are_the_spec_per_ray(path, scene, ties, endpoi
             assert int(got[j]) == wrapped(int(exact), got.dtype)
 
 
+@st.composite
+def long_lines(draw):
+    """``(volume, starts, ends)``: an int16 volume of 1 to 5 axes, up to 40 voxels along
+    each, its values spread over -99..99 (so a wrong voxel shows in every reading), and
+    rays of up to ~100 steps inside, across and outside it: the kernel's blocks join,
+    its symmetric ties turn at the middle step, clipped rays start mid-line."""
+    dim = draw(st.integers(1, 5))
+    shape = tuple(draw(st.integers(1, 40 if dim <= 3 else 9)) for _ in range(dim))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    vol = rng.integers(-99, 100, size=shape).astype(np.int16)
+    m = draw(st.integers(1, 12))
+    inside = st.tuples(*[st.integers(0, s - 1) for s in shape])
+    around = st.tuples(*[st.integers(-30, s + 30) for s in shape])
+    ray = inside | around
+    starts = np.array(draw(st.lists(ray, min_size=m, max_size=m)), np.int64)
+    ends = np.array(draw(st.lists(ray, min_size=m, max_size=m)), np.int64)
+    return layout(vol, draw(st.sampled_from(["C", "F", "view"]))), starts, ends
+
+
+TIE_AT_THE_MIDDLE = (np.arange(50, dtype=np.int16).reshape(5, 10), np.array([[0, 0], [1, 8]]),
+                     np.array([[1, 8], [0, 0]]))
+
+
+@fewer_examples(0.3)
+@given(long_lines(), policies, st.booleans(), st.sampled_from([None, 90, 97, 200]))
+@example(TIE_AT_THE_MIDDLE, "symmetric", True, None)
+@example(TIE_AT_THE_MIDDLE, "start", True, 20)
+@example(TIE_AT_THE_MIDDLE, "end", False, 10)
+@example((TIE_AT_THE_MIDDLE[0], np.array([[-1, -1], [5, 9]]), np.array([[4, 9], [-1, 1]])),
+         "floor", True, 30)  # rays entering at step 1
+def test_long_lines_are_the_spec_in_every_policy(path, scene, ties, endpoint, threshold):
+    """Every reading of the line family equals the spec on rays much longer than a block
+    (a threshold of 90 or 97 leaves ~5% or ~1% of the voxels occupied)."""
+    vol, starts, ends = scene
+    args = {"ties": ties, "endpoint": endpoint}
+    index, voxel = voxline.first_hit(vol, starts, ends, threshold=threshold, **args)
+    sums = voxline.project(vol, starts, ends, **args)
+    seen = voxline.visible(vol, starts, ends, ties=ties, threshold=threshold)
+    for j, (p, q) in enumerate(zip(starts.tolist(), ends.tolist(), strict=True)):
+        values = spec_volume.values_along(vol, p, q, **args)
+        assert voxline.values_along(vol, p, q, **args).tolist() == values
+        assert (int(index[j]), tuple(voxel[j].tolist())) == spec_hit(
+            vol, p, q, threshold=threshold, **args)
+        assert int(sums[j]) == sum(values)
+        assert bool(seen[j]) is spec_volume.visible(vol, p, q, ties=ties, threshold=threshold)
+
+
 @pytest.mark.parametrize("dtype", ["float32", "float64"])
 def test_float_sums_are_float64_additions_in_ray_order(path, dtype):
     rng = np.random.default_rng(3)
