@@ -13,8 +13,10 @@ walk and the supercover in O(D^2), with fast/_raster.c's and fast/_walk.c's own
 code), walks only the kept voxels from their exact state, in blocks of byte
 offsets into the volume (any strides), and tests or adds each block; first_hit
 asks for 4, 8, ... 64 steps per block and stops at the block of its hit, so a
-ray costs what it walks. Threads take the rays in chunks of 512, the GIL
-released; every result is per ray, so any ``threads`` gives the same bits.
+ray costs what it walks. ``project`` walks a large batch in
+:func:`memory_order` (rays starting side by side one after the other, so they
+share cache lines). Threads take the rays in chunks of 512, the GIL released;
+every result is per ray, so any ``threads`` and any order give the same bits.
 
 Volumes: any NumPy numeric dtype (bool read as 0/1, float16 widened to float32:
 a copy, exact), any strides and order, non-native byte order or unaligned
@@ -329,6 +331,23 @@ def _python_sum(values: np.ndarray, dtype: np.dtype) -> Any:
     return wrapped if dtype.kind == "u" or wrapped < 2**63 else wrapped - 2**64
 
 
+#: ``project`` walks a batch of at least this many kernel rays in :func:`memory_order`.
+SORT_FROM = 4 * CHUNK
+
+
+def memory_order(vol: np.ndarray, starts: np.ndarray) -> np.ndarray | None:
+    """The order in which ``project`` walks its rays: by the memory offset of each start
+    clamped into the volume, so that rays which start side by side (a detector's row of
+    parallel rays, whatever order the caller gave them in) run one after the other and
+    read the same cache lines; ``None`` (the given order) for batches under
+    :data:`SORT_FROM` rays or an empty volume. Only the order of the rays changes:
+    each ray's sum is still its own, in its own order, so the result is the same bits."""
+    if len(starts) < SORT_FROM or vol.size == 0:
+        return None
+    clamped = np.clip(starts, 0, np.array(vol.shape, np.int64) - 1)
+    return np.argsort(clamped @ np.array(vol.strides, np.int64))
+
+
 def sums(volume: object, starts: object, ends: object, ties: object, family: object,
          endpoint: bool, threads: object, kernel: ModuleType | None,
          corners: object = "symmetric") -> tuple[np.ndarray, int]:
@@ -345,8 +364,15 @@ def sums(volume: object, starts: object, ends: object, ties: object, family: obj
     if near.any():
         assert kernel is not None
         raw = np.empty(int(near.sum()), np.uint64 if dtype.kind != "f" else np.float64)
-        walked = kernel.read(1, *rays.kernel_args(near), False, not endpoint, vol,
+        code, first, last, k, dim, policy = rays.kernel_args(near)
+        order = memory_order(vol, first)
+        if order is not None:
+            first, last = first[order], last[order]
+        walked = kernel.read(1, code, first, last, k, dim, policy, False, not endpoint, vol,
                              CODES[vol.dtype], NONZERO, 0, 0, 0.0, count, raw, None)
+        if order is not None:
+            walked_order, raw = raw, np.empty_like(raw)
+            raw[order] = walked_order
         if near.all():
             out = raw.view(dtype)
         else:

@@ -262,6 +262,31 @@ def test_results_do_not_depend_on_the_thread_count(path):
         assert sums.tobytes() == runs[0][1].tobytes()
 
 
+@pytest.mark.parametrize("family", ["line", "walk"])
+def test_a_large_batch_walked_in_memory_order_gives_each_ray_its_own_sum(path, family):
+    """``project`` walks a batch of SORT_FROM rays or more in another order
+    (``memory_order``); each ray's sum is still its own, bit for bit."""
+    if path == "pure":
+        pytest.skip("the kernel's rays are the ones walked in memory order")
+    rng = np.random.default_rng(5)
+    shape = (30, 20, 25)
+    vol = layout(rng.standard_normal(shape), "F")  # floats: the order of each sum shows
+    m = fast_volume.SORT_FROM + 37
+    starts, ends = rng.integers(-8, 38, size=(m, 3)), rng.integers(-8, 38, size=(m, 3))
+    order = fast_volume.memory_order(vol, starts)
+    assert order is not None and not (order == np.arange(m)).all()
+    whole = voxline.project(vol, starts, ends, family=family)
+    small = np.concatenate([voxline.project(vol, starts[j:j + 100], ends[j:j + 100],
+                                            family=family) for j in range(0, m, 100)])
+    assert whole.tobytes() == small.tobytes()
+    for j in range(0, m, 97):
+        total = 0.0
+        for x in spec_volume.values_along(vol, starts[j].tolist(), ends[j].tolist(),
+                                          family=family):
+            total += x
+        assert whole[j] == total
+
+
 #: The kernel, taken at import (the ``path`` fixture switches ``_KERNEL`` off for a
 #: module's worth of tests; under pytest-xdist other tests may run meanwhile).
 NATIVE = fast_volume._KERNEL
