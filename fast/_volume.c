@@ -115,7 +115,8 @@ typedef struct {
  * first i with 2i > n, or 2i == n when s < 0 (fast/_raster.c's tie_up). */
 static int64_t symmetric_turn(int64_t n, int64_t s)
 {
-    return (n + 1) / 2 + (n % 2 == 0 && s > 0);
+    uint64_t u = (uint64_t)n; /* n >= 0 */
+    return (int64_t)((u + 1) / 2 + ((u & 1) == 0 && s > 0));
 }
 
 /* The running offsets of the line p..q from its kept step i0 (count > 0: that voxel is in
@@ -163,9 +164,9 @@ static void run_turn(Run *run, int64_t i)
  * every axis) and no clip is needed. */
 static int both_inside(const int64_t *p, const int64_t *q, int dim, const int64_t *shape)
 {
-    int in = 1;
+    int in = 1; /* 0 <= c < shape as one unsigned compare (shape >= 0) */
     for (int k = 0; k < dim; k++)
-        in &= p[k] >= 0 && p[k] < shape[k] && q[k] >= 0 && q[k] < shape[k];
+        in &= ((uint64_t)p[k] < (uint64_t)shape[k]) & ((uint64_t)q[k] < (uint64_t)shape[k]);
     return in;
 }
 

@@ -179,6 +179,9 @@ class Rays:
             limit, fits = walks.C_LIMIT, dim in (2, 3)
         if kernel is None or not fits:
             return np.zeros(len(self.starts), dtype=bool)
+        if len(self.starts) and all(-limit < a.min() and a.max() < limit
+                                    for a in (self.starts, self.ends)):
+            return np.ones(len(self.starts), dtype=bool)  # the usual case, in 4 passes
         return ((np.abs(self.starts) < limit) & (np.abs(self.ends) < limit)).all(axis=1)
 
     def kernel_args(self, near: np.ndarray) -> tuple[Any, ...]:
