@@ -4,11 +4,13 @@
  *
  * One idea: a line family is a generator of byte offsets into the volume, block by
  * block, and each reading (first_hit, project, gather) is a consumer of those blocks.
- * The generators are the families' own stepping code, included from the files that
- * define it (one copy of each):
+ * The clips, the walk's and the supercover's stepping are the families' own code,
+ * included from the files that define them (one copy of each):
  *
- * - "line" (voxline.spec.line clipped to the volume): fast/_raster.c's DDA and O(D) clip
- *   (its state w, r per axis; see there), started at the first kept step;
+ * - "line" (voxline.spec.line clipped to the volume): fast/_raster.c's O(D) clip, then
+ *   this file's running offsets (Run: no tie test, no multiplication per step), walked
+ *   in registers by first_hit and project when at most two axes are minor; the policy
+ *   "even" keeps fast/_raster.c's DDA (its state w, r per axis; see there);
  * - "walk" (voxline.spec.walk) and "supercover" (voxline.spec.supercover), D = 2, 3:
  *   fast/_walk.c's exact integer Amanatides-Woo, its O(D^2) clip (kept), walk_range
  *   writing byte offsets (its rasterize's output) and supercover_range, run on windows
