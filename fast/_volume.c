@@ -37,7 +37,7 @@
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
-/* The line's Axis, tie_up, axis_next, axis_at, first_reaching, clip_line, coords_ok. */
+/* The line's Axis, clip_tie_up, axis_next, axis_at, clip_line, coords_ok (with _clip.h). */
 #define VOXLINE_LINE_DDA_ONLY
 #include "_raster.c"
 /* The walk's Seg, seg_init, kept, walk_range, supercover_range, segment_length, ...; its
@@ -114,7 +114,7 @@ typedef struct {
 } Gen;
 
 /* The step from which ties of an axis with direction s go up under policy "symmetric": the
- * first i with 2i > n, or 2i == n when s < 0 (fast/_raster.c's tie_up). */
+ * first i with 2i > n, or 2i == n when s < 0 (fast/_clip.h's clip_tie_up). */
 static int64_t symmetric_turn(int64_t n, int64_t s)
 {
     uint64_t u = (uint64_t)n; /* n >= 0 */
@@ -136,7 +136,7 @@ static void run_at(Gen *g, const int64_t *p, const int64_t *q, int64_t n, int64_
             continue;
         }
         int64_t sw = g->policy == SYMMETRIC ? symmetric_turn(n, s) : INT64_MAX;
-        int64_t d = g->policy == SYMMETRIC ? i0 < sw : !tie_up(g->policy, 0, s, 0);
+        int64_t d = g->policy == SYMMETRIC ? i0 < sw : !clip_tie_up(g->policy, 0, s, 0);
         uint64_t num = 2 * (uint64_t)i0 * (uint64_t)e + (uint64_t)(n - d);
         uint64_t y = i0 == 0 ? 0 : num / (uint64_t)(2 * n);
         int m = run->minors++;
