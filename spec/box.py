@@ -14,6 +14,8 @@ Giving both is an error; giving neither means no clipping (``None``).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from .inputs import Point, as_integer
 
 #: A validated region: the half-open box ``lo_k <= v_k < hi_k``.
@@ -63,6 +65,25 @@ def inside(v: Point, region: Box) -> bool:
     """Whether voxel ``v`` lies in the half-open box ``region``."""
     lo, hi = region
     return all(a <= c < b for a, c, b in zip(lo, v, hi, strict=True))
+
+
+def kept(voxels: Iterator[Point], region: Box | None) -> Iterator[Point]:
+    """The voxels of ``voxels`` that lie in ``region``, in their order (all for ``None``).
+
+    The clipping of every spec traversal (``box``/``shape``): a filter over the
+    full traversal, never a re-drawing between clipped endpoints.
+    """
+    return voxels if region is None else (v for v in voxels if inside(v, region))
+
+
+def all_but_last(voxels: Iterator[Point]) -> Iterator[Point]:
+    """Every voxel of ``voxels`` but the last, lazily: ``endpoint=False`` of a traversal
+    whose length is not known before it ends."""
+    previous = None
+    for v in voxels:
+        if previous is not None:
+            yield previous
+        previous = v
 
 
 def as_endpoint(endpoint: object) -> bool:

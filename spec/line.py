@@ -31,7 +31,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from ._select import select
-from .box import as_box, as_endpoint, inside
+from .box import as_box, as_endpoint, kept
 from .inputs import (
     Point,
     PointLike,
@@ -159,7 +159,7 @@ def iter_line(
     region = as_box(box, shape, len(p_))
     last = n if as_endpoint(endpoint) else n - 1
     voxels = (_voxel(p_, q_, i, n, ties) for i in range(last + 1))
-    return voxels if region is None else (v for v in voxels if inside(v, region))
+    return kept(voxels, region)
 
 
 def line(

@@ -39,7 +39,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from ._select import select
-from .box import as_box, as_endpoint, inside
+from .box import all_but_last, as_box, as_endpoint, kept
 from .inputs import Point, PointLike, as_policy, as_real_points, distance
 from .line import nearest
 
@@ -175,14 +175,6 @@ def _without_repeats(voxels: Iterator[Point]) -> Iterator[Point]:
         previous = v
 
 
-def _all_but_last(voxels: Iterator[Point]) -> Iterator[Point]:
-    previous = None
-    for v in voxels:
-        if previous is not None:
-            yield previous
-        previous = v
-
-
 def iter_line(
     p: PointLike,
     q: PointLike,
@@ -206,8 +198,8 @@ def iter_line(
     keep_last = as_endpoint(endpoint)
     voxels = _without_repeats(_voxels(big_p, big_q, scale, ties))
     if not keep_last:
-        voxels = _all_but_last(voxels)
-    return voxels if region is None else (v for v in voxels if inside(v, region))
+        voxels = all_but_last(voxels)
+    return kept(voxels, region)
 
 
 def line(

@@ -30,7 +30,7 @@ from collections.abc import Iterator
 from fractions import Fraction
 from itertools import product
 
-from .box import as_box, as_endpoint, inside
+from .box import as_box, as_endpoint, kept
 from .inputs import Point, PointLike, as_real_points
 from .real_walk import iter_corners
 from .supercover import touch_interval
@@ -102,7 +102,7 @@ def iter_supercover(
     if not keep_last:
         q_cubes = cubes_at(tuple(Fraction(c, scale) for c in big_q))
         voxels = (v for v in voxels if v not in q_cubes)
-    return voxels if region is None else (v for v in voxels if inside(v, region))
+    return kept(voxels, region)
 
 
 def supercover(

@@ -26,12 +26,11 @@ from collections.abc import Iterator
 from typing import Any
 
 from ._select import select
-from .box import as_box, as_endpoint, inside
+from .box import all_but_last, as_box, as_endpoint, kept
 from .corners import as_corners, order_at
 from .inputs import Point, PointLike, as_real_points
-from .real import _all_but_last
 
-__all__ = ["axis_crossings", "iter_walk", "start_voxel", "walk", "walk_length"]
+__all__ = ["axis_crossings", "crossing_time", "iter_walk", "start_voxel", "walk", "walk_length"]
 
 #: A time ``num / den`` (``den > 0``) as an integer pair.
 Time = tuple[int, int]
@@ -61,6 +60,17 @@ def axis_crossings(pk: Any, qk: Any, scale: Any) -> tuple[Any, Any, Any]:
     return start, count, first
 
 
+def crossing_time(first: Any, scale: Any, size: Any, done: Any) -> tuple[Any, Any]:
+    """The time of an axis's crossing after ``done`` others: ``(first + 2*L*done) / size``.
+
+    ``first`` is :func:`axis_crossings`' numerator of the first crossing,
+    ``size`` is ``2*|qk - pk|``; the planes are ``L`` apart in ``L*x``, so
+    ``2*L`` apart in the numerator. Integer operations only: ``proofs/real.py``
+    evaluates it.
+    """
+    return first + 2 * scale * done, size
+
+
 def _earlier(t: Time, u: Time) -> bool:
     return t[0] * u[1] < u[0] * t[1]
 
@@ -82,7 +92,7 @@ def iter_corners(big_p: Point, big_q: Point, scale: int) -> Iterator[tuple[Time,
         live = [k for k, (_, count, _) in enumerate(axes) if done[k] < count]
         if not live:
             return
-        times = {k: (axes[k][2] + 2 * scale * done[k], size[k]) for k in live}
+        times = {k: crossing_time(axes[k][2], scale, size[k], done[k]) for k in live}
         first = times[live[0]]
         for k in live[1:]:
             if _earlier(times[k], first):
@@ -144,8 +154,8 @@ def iter_walk(
     keep_last = as_endpoint(endpoint)
     voxels = _voxels(big_p, big_q, scale, corners)
     if not keep_last:
-        voxels = _all_but_last(voxels)
-    return voxels if region is None else (v for v in voxels if inside(v, region))
+        voxels = all_but_last(voxels)
+    return kept(voxels, region)
 
 
 def walk(

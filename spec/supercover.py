@@ -43,7 +43,7 @@ from collections.abc import Iterator
 from fractions import Fraction
 from itertools import combinations
 
-from .box import as_box, as_endpoint, inside
+from .box import as_box, as_endpoint, kept
 from .crossings import iter_corners
 from .inputs import Point, PointLike, as_points
 
@@ -127,7 +127,7 @@ def iter_supercover(
     voxels = _voxels(p_, q_)
     if not keep_last:
         voxels = (v for v in voxels if v != q_)
-    return voxels if region is None else (v for v in voxels if inside(v, region))
+    return kept(voxels, region)
 
 
 def supercover(

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from .box import as_box, as_endpoint, inside
+from .box import all_but_last, as_box, as_endpoint, kept
 from .corners import CORNERS, as_corners, order_at
 from .crossings import (
     Time,
@@ -171,16 +171,8 @@ def iter_walk(
     keep_last = as_endpoint(endpoint)
     voxels = _voxels(p_, q_, corners)
     if not keep_last:
-        voxels = _all_but_last(voxels)
-    return voxels if region is None else (v for v in voxels if inside(v, region))
-
-
-def _all_but_last(voxels: Iterator[Point]) -> Iterator[Point]:
-    previous = None
-    for v in voxels:
-        if previous is not None:
-            yield previous
-        previous = v
+        voxels = all_but_last(voxels)
+    return kept(voxels, region)
 
 
 def walk(
