@@ -14,6 +14,8 @@ from . import (
     local,
     paper,
     real,
+    real_symmetry,
+    real_walk,
     reversal,
     spans,
     spans_loop,
@@ -41,6 +43,8 @@ LEMMAS: tuple[Lemma, ...] = with_forms((
     *WALK_LEMMAS,
     *WALK_REFERENCE_LEMMAS,
     *real.LEMMAS,
+    *real_walk.LEMMAS,
+    *real_symmetry.LEMMAS,
 ))
 
 #: One lemma or two per group, a few seconds in all: what ``make run`` prints.
