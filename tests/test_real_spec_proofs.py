@@ -15,7 +15,6 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-
 from voxline.spec import real as spec_real
 from voxline.spec import real_supercover, real_walk
 
