@@ -121,14 +121,16 @@ def connected(ties: str, bound: int | None, rule=None) -> Query:
     """Counterexamples to ``|V(m + s) - V(m)| <= 1``, ``s = sign(d_a)``, ``|d_k| <= |d_a|``."""
     (pk, dk, pa, da, m, scale), facts = _general(bound)
     s = z3.If(da < 0, -1, 1)
+    # the rule plane_coordinate reads: its own module's (a planted copy has a module of its own)
+    scope = spec_real.plane_coordinate.__globals__
     if rule is not None:
-        saved, spec_real.tie_goes_down = spec_real.tie_goes_down, rule
+        saved, scope["tie_goes_down"] = scope["tie_goes_down"], rule
     try:
         v0, h0, _, _ = _plane(ties, pk, dk, pa, da, m, scale, "_0")
         v1, h1, _, _ = _plane(ties, pk, dk, pa, da, m + s, scale, "_1")
     finally:
         if rule is not None:
-            spec_real.tie_goes_down = saved
+            scope["tie_goes_down"] = saved
     inside = [(m * scale - pa) * s > 0, ((m + s) * scale - pa - da) * s < 0]
     return Query([*facts, *inside, *h0, *h1], _abs(v1 - v0) <= 1,
                  {"pk": pk, "dk": dk, "pa": pa, "da": da, "m": m, "scale": scale,

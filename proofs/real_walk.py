@@ -34,7 +34,7 @@ import z3
 from voxline.spec import corners as spec_corners
 from voxline.spec import real_walk as spec_walk
 
-from .lemma import Lemma, Query
+from .lemma import Lemma, Query, Reformulation
 from .real import GROUP, _abs
 from .symbolic import Candidate, Free, evaluate
 
@@ -132,9 +132,16 @@ def reversal_corner(policy: str, bound: int | None) -> Query:
                   "reversed middle x": middle_back[0], "reversed middle y": middle_back[1]})
 
 
+#: the lemmas cvc5 1.4.2 decides within its budget only in the logic ALL (tried 18 Dec 2026)
+IN_LOGIC_ALL = frozenset({"real-walk-reversal-axis", "real-walk-reversal-corner-symmetric"})
+NOTE = ("the same query, declared in the logic ALL: under QF_NIA cvc5 1.4.2 runs out of its "
+        "budget on it")
+
+
 def _lemma(name, statement, formula, policy, expected, build) -> Lemma:
+    form = Reformulation(build, "relogic", NOTE, logic="ALL") if name in IN_LOGIC_ALL else None
     return Lemma(name=name, group=GROUP, statement=statement, formula=formula, policy=policy,
-                 expected=expected, build=build, world=WORLD, ties_to=SPEC)
+                 expected=expected, build=build, world=WORLD, ties_to=SPEC, cvc5_form=form)
 
 
 def _corner_lemma(policy: str) -> Lemma:
