@@ -11,13 +11,14 @@ every lemma whose text it changes with its expected verdict. Applied with
 
 from __future__ import annotations
 
+import importlib
 import itertools
 from collections.abc import Iterator
 from fractions import Fraction
 
 from voxline.spec import CORNERS, TIES
 
-from .plants import Plant, mutant
+from .plants import Plant, _run, mutant
 
 REAL = "voxline.spec.real"
 REAL_WALK = "voxline.spec.real_walk"
@@ -72,8 +73,6 @@ def calls(plant: Plant, reach: int = 4) -> Iterator[tuple[str, tuple, dict]]:
 
 def changes_a_traversal(plant: Plant, reach: int = 4) -> bool:
     """Whether the planted module answers another traversal than the module on :func:`calls`."""
-    import importlib
-
     module = importlib.import_module(plant.module)
     copy = mutant(plant)
     for function, arguments, keywords in calls(plant, reach):
@@ -83,10 +82,3 @@ def changes_a_traversal(plant: Plant, reach: int = 4) -> bool:
                                                              keywords):
             return True
     return False
-
-
-def _run(module, function: str, arguments: tuple, keywords: dict) -> object:
-    try:
-        return getattr(module, function)(*arguments, **keywords)
-    except Exception as exc:  # noqa: BLE001 - a planted module may fail instead of answering
-        return f"raised {type(exc).__name__}"
