@@ -28,7 +28,8 @@ signs; a rational endpoint is every such tuple, so "for all integers" here is
   too (``sat``): the exception is needed.
 - ``real-connected-start-<policy>``: the start voxel and the voxel on the first
   plane are at most 1 apart on every minor axis, and the driving coordinate
-  steps by 0 or 1 (the end at ``q`` is the mirror image: argued).
+  steps by 0 or 1; ``real-connected-end-<policy>``: the same for the last plane
+  and the end voxel.
 - ``real-reversal-<policy>``: the reversed segment gives the same plane voxel
   (``symmetric``, ``floor``, ``ceil``, ``even``; ``end`` reversed is ``start``),
   and its start voxel is the forward end voxel.
@@ -161,6 +162,26 @@ def connected_start(ties: str, bound: int | None) -> Query:
                   "start_k": start_k, "start_a": start_a, "V(first)": v})
 
 
+def connected_end(ties: str, bound: int | None) -> Query:
+    """Counterexamples to: the last plane's voxel and the end voxel are neighbours."""
+    (pk, dk, pa, da, m, scale), facts = _general(bound)
+    s = z3.If(da < 0, -1, 1)
+    qk, qa = pk + dk, pa + da
+    last = z3.Int("last")  # the last plane strictly before q_a: q_a - 1 <= last < q_a
+    facts += [(last * scale - qa) * s < 0, ((last + s) * scale - qa) * s >= 0,
+              (last * scale - pa) * s > 0]
+    end_k, run_k = evaluate(spec_real.end_coordinate, ties, qk, dk, scale, True,
+                            plan=[Free("up_k", "r_k")])
+    end_a, run_a = evaluate(spec_real.end_coordinate, ties, qa, da, scale, True,
+                            plan=[Free("up_a", "r_a")])
+    v, hyps, _, _ = _plane(ties, pk, dk, pa, da, last, scale, "")
+    step = (end_a - last) * s
+    claim = z3.And(_abs(end_k - v) <= 1, step >= 0, step <= 1)
+    return Query([*facts, *run_k.hypotheses, *run_a.hypotheses, *hyps], claim,
+                 {"pk": pk, "dk": dk, "pa": pa, "da": da, "scale": scale, "last": last,
+                  "end_k": end_k, "end_a": end_a, "V(last)": v})
+
+
 def reversal(forward: str, backward: str, bound: int | None) -> Query:
     """Counterexamples to: reversed, the plane voxel and the start voxel are the forward ones."""
     (pk, dk, pa, da, m, scale), facts = _general(bound)
@@ -235,6 +256,13 @@ def _policy_lemmas(ties: str) -> tuple[Lemma, ...]:
             "forall L >= 1, |d_k| <= |d_a| != 0, first plane past p_a inside the segment: "
             "|V(first) - V_start| <= 1, 0 <= (first - V_start_a)*s <= 1",
             ties, "unsat", lambda bound: connected_start(ties, bound)))
+        lemmas.append(_lemma(
+            f"real-connected-end-{ties}",
+            f"{ties} policy: the last plane's voxel and the end voxel are neighbours "
+            "(minor axes within 1, the driving axis steps by 0 or 1)",
+            "forall L >= 1, |d_k| <= |d_a| != 0, last plane before q_a inside the segment: "
+            "|V_end - V(last)| <= 1, 0 <= (V_end_a - last)*s <= 1",
+            ties, "unsat", lambda bound: connected_end(ties, bound)))
     return tuple(lemmas)
 
 
