@@ -87,9 +87,10 @@ def ends(bound: int | None) -> Query:
                  {"pk": pk, "dk": dk, "scale": scale, "sk": sk, "start": at_p, "end": at_q})
 
 
-def _lemma(name, statement, formula, expected, build) -> Lemma:
+def _lemma(name, statement, formula, expected, build, tactic=None) -> Lemma:
     return Lemma(name=name, group=GROUP, statement=statement, formula=formula,
-                 policy="symmetric", expected=expected, build=build, world=WORLD, ties_to=SPEC)
+                 policy="symmetric", expected=expected, build=build, world=WORLD, ties_to=SPEC,
+                 tactic=tactic)
 
 
 def _refutation(dropped: str) -> Lemma:
@@ -110,7 +111,10 @@ LEMMAS: tuple[Lemma, ...] = (
            "p_a + q_a - m add up to p + q, except a tie at 2t == 1 and an axis with "
            "d_k == 0 and p_k half way (steep axes included)",
            "forall L >= 1, |d_k| <= |d_a| != 0, dk = L*sk - 2pk, da = L*sa - 2pa, m inside, "
-           "no exception: V_k(m) + V_k(sa - m) = sk", "unsat", planes),
+           "no exception: V_k(m) + V_k(sa - m) = sk", "unsat", planes,
+           # z3's default solver decides this text in a second or not in 120 s, by the
+           # order of the terms in its context (18 Dec 2026); the smt tactic in 0.3 s
+           tactic="smt"),
     _lemma("real-symmetry-ends",
            "symmetric policy, p + q integral: the end voxels add up to p + q on every axis "
            "but one with d_k == 0 and p_k half way",
