@@ -100,7 +100,7 @@ test-coq:
 # The whole mutation suite (proofs/plants.py): every planted bug turns its lemma sat,
 # every meaning-preserving edit keeps every lemma's verdict. make test runs a subset.
 test-plants: $(STAMP)
-	VOXLINE_PLANTS=all $(PY) -m pytest -q -p no:xdist tests/test_proofs_plants.py
+	VOXLINE_PLANTS=all $(PY) -m pytest -q -p no:xdist tests/test_proofs_plants.py tests/test_real_spec_plants.py
 
 # The hostile-input suite with its slow cases (every signal to every long
 # command, floods, hangs): tests/hostile/README.md. make test runs the quick ones.
