@@ -49,9 +49,8 @@ def test_lemma_reproduces_its_committed_verdict(name):
 def test_every_record_names_the_z3_budget_it_was_decided_under():
     """A resource count (``z3_rlimit``), the lemma's own, beside the wall-clock net."""
     older = [name for name in NAMES if "z3_rlimit" not in committed(name)]
-    # the real-endpoint records (proofs/real.py) are re-made on their own branch this session
-    assert all(name.startswith("real-") for name in older), older
-    for name in set(NAMES) - set(older):
+    assert not older, older
+    for name in NAMES:
         record = committed(name)
         assert record["z3_rlimit"] == runner.rlimit_of(registry.BY_NAME[name]), name
         assert record["z3_wall_clock_net_s"] == runner.WALL_NET_S, name
