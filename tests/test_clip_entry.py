@@ -20,7 +20,7 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 from voxline.fast import clip
 
-from tests.clip_cases import boxes, oracle_range
+from tests.clip_cases import boxes, oracle_range, tie_bounds
 from tests.conftest import fewer_examples
 from tests.strategies import policies
 from voxline import spec
@@ -91,6 +91,37 @@ def test_the_c_entry_clips_like_the_spec(isa, call, ties, as_shape):
     assert got.shape == (len(got), len(p))
 
 
+#: Lines with ties on several axes (even n, odd moves), both directions on each axis.
+TIED_LINES = [((0, 0, 0), (4, 1, 3)), ((3, -2, 1), (-5, 1, 0)), ((0, 0, 0), (6, -3, 1)),
+              ((-1, 2, 0), (1, 1, -1)), ((0, 0, 0), (10, 3, -5)), ((7, 7, 7), (-3, 0, 2)),
+              ((2, 0), (-6, 3)), ((0, 0), (8, -5))]
+
+
+def tie_face_boxes(p, q):
+    """Every box whose one face lies where the line ties on that axis (the other faces
+    wide): the policy alone decides whether the voxel of the tie is kept."""
+    wide_lo = tuple(min(a, b) - 1 for a, b in zip(p, q, strict=True))
+    wide_hi = tuple(max(a, b) + 2 for a, b in zip(p, q, strict=True))
+    for k in range(len(p)):
+        for t in tie_bounds(p, q, k):
+            yield wide_lo[:k] + (t,) + wide_lo[k + 1:], wide_hi
+            yield wide_lo, wide_hi[:k] + (t,) + wide_hi[k + 1:]
+
+
+@pytest.mark.parametrize("ties", spec.TIES)
+def test_a_face_at_every_tie_keeps_the_voxel_the_policy_chooses(isa, ties):
+    """Deterministic, for each policy: the random boxes above put a face at a tie only
+    sometimes, and a wrong tie rule in one policy of fast/_clip.h went unseen there."""
+    checked = 0
+    for p, q in TIED_LINES:
+        for region in tie_face_boxes(p, q):
+            with c_only():
+                got = voxline.line(p, q, box=region, ties=ties)
+            assert as_list(got) == expected(p, q, ties, region), (p, q, region)
+            checked += 1
+    assert checked == 48  # every line above ties on its axes: 48 tie faces in all
+
+
 @pytest.mark.parametrize("ties", spec.TIES)
 def test_lines_outside_inside_and_in_empty_boxes(isa, ties):
     cases = [((5, 5, 5), (9, 2, 7), ((0, 0, 0), (3, 3, 3))),        # entirely outside
@@ -98,6 +129,8 @@ def test_lines_outside_inside_and_in_empty_boxes(isa, ties):
              ((1, 1, 1), (9, 2, 7), ((4, 0, 0), (4, 10, 10))),      # an empty box
              ((2, 2, 2), (2, 2, 2), ((0, 0, 0), (3, 3, 3))),        # one voxel, kept
              ((2, 2, 2), (2, 2, 2), ((3, 0, 0), (4, 3, 3))),        # one voxel, cut
+             ((3, 2, 2), (3, 2, 2), ((0, 0, 0), (3, 3, 3))),        # one voxel on hi: cut
+             ((3, 2, 2), (3, 2, 2), ((3, 2, 0), (4, 3, 3))),        # one voxel on lo: kept
              ((-7, 0), (7, 0), ((-2**31, -1), (2**31 - 1, 1))),     # faces at the int32 ends
              ((0, 0, 0), (-40, 13, -5), ((-30, 0, -4), (-10, 9, 0)))]
     for p, q, region in cases:
