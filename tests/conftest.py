@@ -7,6 +7,12 @@
   (``HYPOTHESIS_PROFILE=thorough make test``).
 
 Tests read :data:`THOROUGH` to widen their exhaustive ranges.
+
+Two speeds (``full``): a costly case whose reduced form ``make test`` runs, or
+which ``make test`` leaves out, is marked ``@pytest.mark.full``; it is skipped
+unless ``VOXLINE_FULL=1``, which ``make test-full`` sets (it runs only those
+cases). ``.ci/run`` runs both targets, so CI tests everything ``make test``
+used to.
 """
 
 from __future__ import annotations
@@ -37,6 +43,9 @@ settings.load_profile(PROFILE)
 #: True under the ``thorough`` profile: exhaustive tests then cover larger cubes.
 THOROUGH = PROFILE == "thorough"
 
+#: True under ``make test-full`` (``VOXLINE_FULL=1``): the cases marked ``full`` run.
+FULL = os.environ.get("VOXLINE_FULL", "") == "1"
+
 
 def fewer_examples(fraction: float) -> settings:
     """Settings with ``fraction`` of the profile's examples, for costly tests (at least 10)."""
@@ -49,10 +58,19 @@ def fewer_examples(fraction: float) -> settings:
 Z3_ORDERED = ("test_proofs",)
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "full: a costly case run by make test-full (VOXLINE_FULL=1), not make test")
+
+
 def pytest_collection_modifyitems(config, items):
-    """Keep the z3 tests together in one worker, in their default order."""
+    """Keep the z3 tests together in one worker, in their default order; skip the
+    ``full`` cases outside ``make test-full``."""
     import pytest
 
+    skip = pytest.mark.skip(reason="a full case: make test-full (VOXLINE_FULL=1) runs it")
     for item in items:
         if item.path.name.startswith(Z3_ORDERED):
             item.add_marker(pytest.mark.xdist_group("z3"))
+        if not FULL and item.get_closest_marker("full") is not None:
+            item.add_marker(skip)

@@ -1,9 +1,11 @@
 """``voxline check`` on the examples: one target of each kind, with the verdict each deserves.
 
 The C examples are compiled once per session with the system compiler. A whole
-default run is the costly part, so each target's default run is done once (a
-fixture) and shared by the tests that read it; those tests are one xdist group,
-so ``make test``'s workers do not each repeat the run.
+default run is the costly part, so each target's run is done once (a fixture)
+and shared by the tests that read it; those tests are one xdist group, so
+``make test``'s workers do not each repeat the run. ``make test`` runs a reduced
+form of each (every mode, smaller sizes: :data:`REDUCED`); the whole default run
+is its ``full`` form (``make test-full``), which also checks the request counts.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import pytest
 
 from voxline import spec
 from voxline.cli import main
+from voxline.conformance import ties
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 FLOAT = f"python:{EXAMPLES / 'float_line.py'}:line"
@@ -52,18 +55,38 @@ def check(argv, tmp_path, capsys=None):
     return status, out.getvalue(), json.loads(report.read_text())
 
 
-@pytest.fixture(scope="session")
-def bresenham_default(built, tmp_path_factory):
-    """One default run of the C Bresenham (``--examples 40``), shared."""
-    return check([f"cmd:{built['bresenham3d']}", "--examples", "40"],
-                 tmp_path_factory.mktemp("bresenham"))
+#: make test's form of a default run: every mode, on the cube of radius 1, lines of up
+#: to 64 steps, and the tie search up to n = 64 in 2D and 16 in 3D (a tie needs n >= 2:
+#: the smallest counterexamples are all inside).
+REDUCED = ("--cube", "1", "--max-length", "64")
+REDUCED_TIES = ties.Sizes(64, 16, 16)
+#: which run the fixtures below make: the reduced one, or the default one (make test-full)
+FORMS = ["reduced", pytest.param("default", marks=pytest.mark.full)]
 
 
-@pytest.fixture(scope="session")
-def libnearest_default(built, tmp_path_factory):
-    """One default run of the C library (``--examples 40 --cube 1``), shared."""
-    return check([f"lib:{built['libnearest.so']}:voxline_line", "--examples", "40",
-                  "--cube", "1"], tmp_path_factory.mktemp("libnearest"))
+def run_form(form, argv, tmp_path):
+    """``check(argv)`` as the default run or in its reduced form."""
+    if form == "default":
+        return check(argv, tmp_path)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(ties, "DEFAULT_SIZES", REDUCED_TIES)
+        return check([*argv, *REDUCED], tmp_path)
+
+
+@pytest.fixture(scope="session", params=FORMS)
+def bresenham_default(request, built, tmp_path_factory):
+    """One run of the C Bresenham (``--examples 40``), shared: (form, check's result)."""
+    return request.param, run_form(request.param, [f"cmd:{built['bresenham3d']}",
+                                                   "--examples", "40"],
+                                   tmp_path_factory.mktemp("bresenham"))
+
+
+@pytest.fixture(scope="session", params=FORMS)
+def libnearest_default(request, built, tmp_path_factory):
+    """One run of the C library (``--examples 40 --cube 1``), shared: (form, result)."""
+    return request.param, run_form(request.param, [
+        f"lib:{built['libnearest.so']}:voxline_line", "--examples", "40", "--cube", "1"],
+        tmp_path_factory.mktemp("libnearest"))
 
 
 SHARED_BRESENHAM = pytest.mark.xdist_group("check-bresenham-default")
@@ -71,20 +94,23 @@ SHARED_BRESENHAM = pytest.mark.xdist_group("check-bresenham-default")
 
 @SHARED_BRESENHAM
 def test_classic_bresenham_is_found_to_follow_the_start_policy(bresenham_default):
-    status, text, report = bresenham_default
+    form, (status, text, report) = bresenham_default
     assert status == 0 and report["verdict"] == "conforms"
     assert report["matching_policies"] == ["start"]
     assert "CONFORMS to start" in text
     assert report["nearest"]["holds"] is True
     assert report["properties"]["26-connected"]["holds"] is True
-    assert report["cases"]["exhaustive"] > 15000 and report["cases"]["ties"] > 35000
+    if form == "default":
+        assert report["cases"]["exhaustive"] > 15000 and report["cases"]["ties"] > 35000
+    else:  # the cube of radius 1: 27**2 segments; planar and 3D ties up to n = 64 / 16
+        assert report["cases"]["exhaustive"] > 600 and report["cases"]["ties"] > 5000
     assert report["cases"]["outside_domain"] > 0  # the vectors beyond int64: not sent
 
 
 @SHARED_BRESENHAM
 def test_classic_bresenham_fails_symmetric_with_a_minimal_real_difference(
         built, bresenham_default):
-    _, text, report = bresenham_default  # (the same run: symmetric is one policy in scope)
+    _, (_, text, report) = bresenham_default  # (the same run: symmetric is one in scope)
     assert report["policies"]["symmetric"]["conforms"] is False
     c = report["policies"]["symmetric"]["counterexample"]
     p, q = tuple(c["p"]), tuple(c["q"])
@@ -116,7 +142,7 @@ def test_bresenham_drawn_from_the_lower_end_is_start_from_that_end(built, tmp_pa
 
 def test_c_shared_library_conforms_to_symmetric(built, libnearest_default, tmp_path, capsys):
     lib = f"lib:{built['libnearest.so']}:voxline_line"
-    status, text, report = libnearest_default
+    _, (status, text, report) = libnearest_default
     assert status == 0 and report["matching_policies"] == ["symmetric"]
     assert "CONFORMS to symmetric" in text
     assert report["cases"]["outside_domain"] > 0  # BeyondInt64 vectors: never sent to the ABI

@@ -23,8 +23,8 @@ EXAMPLES = ROOT / "examples"
 SIZES = corner_search.Sizes(8, 6, 2)
 
 
-def _run(target: str, dim: int, modes=("vectors", "ties"), sizes=SIZES):
-    options = Options(dim=dim, modes=modes, examples=20, max_length=64, timeout=30.0)
+def _run(target: str, dim: int, modes=("vectors", "ties"), sizes=SIZES, cube=None):
+    options = Options(dim=dim, modes=modes, examples=20, max_length=64, timeout=30.0, cube=cube)
     return FamilyCheck(traversal_target(target, dim=dim, timeout=30.0), options, "walk",
                        "auto", sizes).run()
 
@@ -132,10 +132,11 @@ for k, request in enumerate(sys.stdin):
 """
 
 
-def test_a_child_that_dies_on_some_requests_fails_them_and_is_restarted(tmp_path):
+@pytest.mark.parametrize("cube", [1, pytest.param(None, marks=pytest.mark.full)])
+def test_a_child_that_dies_on_some_requests_fails_them_and_is_restarted(tmp_path, cube):
     script = tmp_path / "crasher.py"
     script.write_text(CRASHER)
-    r = _run(f"cmd:{sys.executable} {script}", 3, modes=("exhaustive",))
+    r = _run(f"cmd:{sys.executable} {script}", 3, modes=("exhaustive",), cube=cube)
     assert r.verdict == "nonconforming" and r.failed
     assert all(sum(abs(b - a) for a, b in zip(f.p, f.q, strict=True)) == 3 for f in r.errors)
     assert r.compared["xzy"] > r.failed and r.mismatches["xzy"] is None  # the rest: xzy

@@ -57,6 +57,7 @@ def load(name: str):
 
 
 # -- 1. no false "conforms" ------------------------------------------------------------
+@pytest.mark.full  # make test-full: a costly run (make test: its vectors form)
 def test_np_round_linspace_conforms_to_no_policy_in_a_default_run(tmp_path, capsys):
     status, text, report = check([target("linspace_line")], tmp_path, capsys)
     assert status == 1 and report["matching_policies"] == []
@@ -325,6 +326,7 @@ def test_mode_takes_a_list_and_may_not_be_repeated(tmp_path, capsys):
 
 
 # -- 3. what the code is -----------------------------------------------------------------
+@pytest.mark.full  # make test-full: a costly run (make test: its vectors form)
 def test_the_sorted_endpoint_c_bresenham_is_start_from_the_lower_end(tmp_path, capsys):
     cc = shutil.which("cc") or shutil.which("gcc")
     if cc is None:
@@ -339,6 +341,7 @@ def test_the_sorted_endpoint_c_bresenham_is_start_from_the_lower_end(tmp_path, c
     assert report["properties"]["reversal-invariant"]["holds"] is True
 
 
+@pytest.mark.full  # make test-full: a costly run (make test: its vectors form)
 def test_a_6_connected_walk_is_said_to_be_one_first(tmp_path, capsys):
     status, text, report = check([target("walk6"), "--mode", "vectors,exhaustive"],
                                  tmp_path, capsys)

@@ -21,6 +21,7 @@ def docs():
     return {name: vectors.load(name) for name in FILES}
 
 
+@pytest.mark.full  # make test-full: regenerating every group takes 15-20 s
 def test_committed_files_equal_a_fresh_regeneration(tmp_path, capsys):
     assert main(["vectors", "--out", str(tmp_path)]) == 0
     written = sorted(p for p in tmp_path.iterdir() if p.name in FILES)  # (traversal files:

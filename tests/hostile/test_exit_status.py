@@ -80,6 +80,7 @@ def test_a_memory_error_anywhere_is_one_line_and_exit_2():
     assert_one_line_error(result, "voxline fake: error: out of memory")
 
 
+@pytest.mark.full  # make test-full: 8-11 s of filling memory (make test: the fake one)
 def test_running_out_of_memory_for_real_is_one_line_and_exit_2():
     # the paper's printed algorithm draws the whole line at once: 10**7 voxels take more
     # than the 1 GB of address space allowed

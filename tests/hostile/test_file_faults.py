@@ -48,6 +48,8 @@ def _cases() -> list[object]:
     for name in WRITERS:
         for fault in FAULTS:
             marks = [] if fault == "fsync" else [pytest.mark.slow]
+            if (name, fault) == ("vectors --out", "fsync"):  # regenerates every group first
+                marks = [pytest.mark.full]
             if name in IN_PLACE:
                 marks.append(pytest.mark.xfail(reason=IN_PLACE[name]))
             cases.append(pytest.param(name, fault, marks=marks, id=f"{name}-{fault}"))
