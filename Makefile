@@ -12,7 +12,7 @@ export HYPOTHESIS_PROFILE
 PYTEST_XDIST ?= -n auto --dist loadgroup
 PYTEST_ARGS  ?=
 
-.PHONY: run test test-quick test-ci test-sanitize test-coq test-plants test-hostile test-docs-cli test-dist dist docs lint clean bench prove prove-c test-plants-c
+.PHONY: run test test-full test-quick test-ci test-sanitize test-coq test-plants test-hostile test-docs-cli test-dist dist docs lint clean bench prove prove-c test-plants-c
 
 # Re-install when the packaging or the C sources change. pip's own notices (the
 # editable-install box) go to the log, shown only when the install fails.
@@ -51,6 +51,13 @@ test: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(MAKE) --no-print-directory test-sanitize
 	$(MAKE) --no-print-directory test-coq
+
+# The full forms of the costly cases make test skips or reduces (marked `full`: whole
+# default checker runs, the vector regeneration, the z3 re-decisions beyond one per
+# group, ...; tests/README.md). .ci/run runs it after make test.
+test-full: $(STAMP)
+	VOXLINE_FULL=1 VOXLINE_REQUIRE_NATIVE=1 VOXLINE_REQUIRE_PROOFS=1 $(PY) -m pytest -q \
+	  $(PYTEST_XDIST) -m full $(PYTEST_ARGS)
 
 # For iteration (< 2 min; hypothesis "dev" profile): the definition, the reference, the
 # fast paths (pure and native), the input rules, the docs and a few checker runs; no
@@ -134,6 +141,7 @@ test-sanitize: $(STAMP)
 	  LD_PRELOAD="$$(gcc -print-file-name=libasan.so) $$(gcc -print-file-name=libubsan.so)" \
 	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  $(VENV)/bin/pytest -q -p no:cacheprovider --import-mode=append --capture=sys -k native \
+	  $(PYTEST_XDIST) \
 	  tests/test_fast_native.py tests/test_fast_differential.py tests/test_fast_exhaustive.py \
   tests/test_clip_fast.py tests/test_raster.py tests/test_fast_native_lanes.py \
   tests/test_walk_fast.py tests/test_volume_fast.py tests/test_volume_family.py \

@@ -32,7 +32,17 @@ def committed(name: str) -> dict:
     return json.loads((ARTIFACTS / f"{name}.json").read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("name", NAMES)
+def _redecided() -> list[object]:
+    """make test re-decides registry.QUICK and the first lemma of every group QUICK
+    misses; every other lemma's re-decision is a ``full`` case (make test-full)."""
+    chosen = set(registry.QUICK)
+    for group in {lemma.group for lemma in registry.LEMMAS}:
+        if not chosen & {lemma.name for lemma in registry.LEMMAS if lemma.group == group}:
+            chosen.add(next(lm.name for lm in registry.LEMMAS if lm.group == group))
+    return [n if n in chosen else pytest.param(n, marks=pytest.mark.full) for n in NAMES]
+
+
+@pytest.mark.parametrize("name", _redecided())
 def test_lemma_reproduces_its_committed_verdict(name):
     lemma = registry.BY_NAME[name]
     old = committed(name)
