@@ -112,7 +112,7 @@ test-plants: $(STAMP)
 # The hostile-input suite with its slow cases (every signal to every long
 # command, floods, hangs): tests/hostile/README.md. make test runs the quick ones.
 test-hostile: $(STAMP)
-	VOXLINE_HOSTILE=all VOXLINE_HOSTILE_SLOW=1 $(PY) -m pytest -q tests/hostile
+	VOXLINE_HOSTILE=all VOXLINE_HOSTILE_SLOW=1 VOXLINE_FULL=1 $(PY) -m pytest -q tests/hostile
 
 # Every command line of README.md and docs/*.md run, the long ones too (full prove, bench,
 # default checker runs: most of an hour); make test runs only the quick ones.
