@@ -1,11 +1,13 @@
 /*
- * voxline.fast._real: the nearest-voxel line and the 6-connected walk of a segment with
- * real (dyadic) endpoints, exact, in plain C99 plus the compiler's 128-bit integers.
+ * voxline.fast._real: the nearest-voxel line, the 6-connected walk and the supercover of a
+ * segment with real (dyadic) endpoints, exact, in plain C99 plus the compiler's 128-bit
+ * integers.
  *
  * One idea: a float64 is an integer times a power of two, so a segment whose 2D
  * coordinates are multiples of 2**-F is the integer segment P -> Q in units of
  * S = 2**F (fast/real.py makes P, Q, F from the arrays). The definitions are
- * spec/real.py (line) and spec/real_walk.py (walk), docs/real-endpoints.md: this file
+ * spec/real.py (line), spec/real_walk.py (walk) and spec/real_supercover.py,
+ * docs/real-endpoints.md: this file
  * computes exactly them, and tests/test_real_fast.py holds it to them.
  *
  * End voxels (spec.real.end_coordinate): (X + S/2) >> F, except on a face (X + S/2 a
@@ -23,10 +25,22 @@
  * orders two axes (t_k < t_l <=> E < 0), a move on k adds S*A_l; equal times are a
  * corner, ordered by the policy (spec/corners.py). Counted moves: no bound is crossed.
  *
+ * Supercover. The walk's events with equal times taken together (no policy); at p, at
+ * each event and at q the voxels first touched there are listed from the point's cubes
+ * (event_voxels), as spec/real_supercover.py lists them.
+ *
+ * Clipping (box, endpoint=False): the line from its first plane that can be kept, the
+ * walk and the supercover from the walk's exact state before it enters the box (for the
+ * supercover widened by 1), each voxel checked by a Sink: O(D) plus the voxels kept.
+ *
+ * Batches: the rows are split over up to `threads` threads by voxel count (fast/_pyjobs.h),
+ * each row written by one thread, so the result does not depend on the count.
+ *
  * Range (the domain, checked here and in fast/real.py, which sends every other segment
  * to the spec's exact path): D = 2 or 3, 1 <= F <= 61, every |P_k|, |Q_k| < 2**62.
  * Then |D_k| < 2**63, u < A, |P_k*A + u*D_k| < 2**126, S*A < 2**124, the Minor state
- * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127.
+ * w < A < 2**63 (so 2w < 2**64 unsigned), num_k <= A_k + S and 0 <= products < 2**127;
+ * the supercover's |v_k*S - Q_k| < 2**64.
  * Output: int64 rows (voxel coordinates lie within one of p/S and q/S).
  *
  * The float baselines at the end (float_line, float_walk) are for the benchmark only.
@@ -35,8 +49,11 @@
 #include <Python.h>
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <string.h>
+
+#include "_pyjobs.h" /* Buf, get_buffer, release, run_jobs: shared with fast/_walk.c */
 
 #ifndef __SIZEOF_INT128__
 #error "voxline.fast._real needs a compiler with __int128 (gcc, clang)"
@@ -52,7 +69,7 @@ typedef __int128 i128;
 
 #define COORD_LIMIT ((int64_t)1 << 62)
 #define MAX_SHIFT 61
-enum { LINE, WALK };
+enum { LINE, WALK, SUPER };
 enum { SYMMETRIC, START, END, FLOOR, CEIL, EVEN, NTIES };
 #define NCORNERS 7 /* symmetric, then the axis orders of spec/corners.py */
 static const int RANKS[NCORNERS][3] = { /* the rank of axis k in each order */
@@ -164,6 +181,58 @@ static i128 floor_div(i128 n, i128 d, i128 *rem) /* d > 0 */
         r += d, q -= 1;
     *rem = r;
     return q;
+}
+
+/* ---- where clipped voxels go ----
+ *
+ * A sink: rows (NULL: count only), the next column `at`, the column no voxel may reach
+ * (`limit`: a wrong offset sets `over`, nothing is written past it); the voxels outside
+ * `box` and, with drop_q (the supercover's endpoint=False), those whose cube holds q are
+ * left out. */
+typedef struct {
+    int on;
+    int64_t lo[3], hi[3]; /* a voxel is kept when lo_k <= v_k < hi_k on every axis */
+} Box;
+
+typedef struct {
+    int64_t *const *rows;
+    int64_t at, limit;
+    int dim, drop_q, over;
+    const RSeg *g;
+    const Box *box; /* NULL: every voxel kept */
+} Sink;
+
+static int in_box(const Box *box, int dim, const int64_t *v)
+{
+    for (int k = 0; k < dim; k++)
+        if (v[k] < box->lo[k] || v[k] >= box->hi[k])
+            return 0;
+    return 1;
+}
+
+/* Whether voxel v's closed cube holds q: |2*v_k*S - 2*Q_k| <= S on every axis. */
+static int holds_q(const RSeg *g, const int64_t *v)
+{
+    i128 S = (i128)1 << g->F;
+    for (int k = 0; k < g->dim; k++) {
+        i128 gap = 2 * ((i128)v[k] * S - g->Q[k]);
+        if (gap < -S || gap > S)
+            return 0;
+    }
+    return 1;
+}
+
+static void sink_put(Sink *o, const int64_t *v)
+{
+    if ((o->drop_q && holds_q(o->g, v)) || (o->box && !in_box(o->box, o->dim, v)))
+        return;
+    if (o->rows && o->at >= o->limit) {
+        o->over = 1;
+        return;
+    }
+    if (o->rows)
+        put(o->rows, o->dim, v, o->at);
+    o->at++;
 }
 
 /* ---- the nearest-voxel line ---- */
@@ -304,6 +373,114 @@ static int64_t line_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
+/* ---- the line clipped to a box, from its first plane that can be kept ----
+ *
+ * A plane voxel is in the box only where every coordinate of the segment there is within
+ * 1/2 of the box's range: on the driving axis m itself, on a minor axis k the point's
+ * X_k = P_k + u*D_k/A in [lo_k*S - S/2, hi_k*S - S/2] (u the plane's time, in (0, A)). Each
+ * bound is a range of u (moving axis: one division) and so of planes; a still axis's
+ * coordinate is one voxel for every plane (no tie policy depends on u there). The planes
+ * left hold every kept voxel, plus at most one tie plane per bound, checked voxel by
+ * voxel by the sink: O(D) set-up (planes_at starts there), then the kept planes. */
+
+static i128 ceil_div(i128 n, i128 d) /* d > 0 */
+{
+    i128 rem, q = floor_div(n, d, &rem);
+    return q + (rem != 0);
+}
+
+/* Narrow [*lo_u, *hi_u] to the u in [0, A] with P + u*(Q - P)/A >= Y; 0 if there is none. */
+static int at_least(i128 P, i128 Q, i128 A, i128 Y, i128 *lo_u, i128 *hi_u)
+{
+    i128 d = Q - P, rem;
+    if (d == 0 || Y <= (d > 0 ? P : Q))
+        return P >= Y || d != 0;
+    if (Y > (d > 0 ? Q : P))
+        return 0;
+    if (d > 0) { /* (Y - P)*A <= d*A < 2**126 */
+        i128 u = ceil_div((Y - P) * A, d);
+        *lo_u = u > *lo_u ? u : *lo_u;
+    } else {
+        i128 u = floor_div((P - Y) * A, -d, &rem);
+        *hi_u = u < *hi_u ? u : *hi_u;
+    }
+    return 1;
+}
+
+/* The planes i (m = m0 + s*i) of [*first, *last] that can hold a kept voxel; `plane0` is
+ * the voxel on plane 0 (for the still axes). 0 when none can. */
+static int clip_planes(const RSeg *g, const Box *box, int64_t m0, int64_t s,
+                       const int64_t *plane0, int64_t *first, int64_t *last)
+{
+    int a = g->a;
+    i128 S = (i128)1 << g->F, H = S / 2, A = abs64(g->Q[a] - g->P[a]);
+    i128 lo_i = *first, hi_i = *last, lo_u = 0, hi_u = A;
+    i128 i0 = s > 0 ? (i128)box->lo[a] - m0 : (i128)m0 - ((i128)box->hi[a] - 1);
+    i128 i1 = s > 0 ? (i128)box->hi[a] - 1 - m0 : (i128)m0 - box->lo[a];
+    lo_i = i0 > lo_i ? i0 : lo_i;
+    hi_i = i1 < hi_i ? i1 : hi_i;
+    for (int k = 0; k < g->dim; k++) {
+        if (k == a)
+            continue;
+        if (g->P[k] == g->Q[k]) {
+            if (plane0[k] < box->lo[k] || plane0[k] >= box->hi[k])
+                return 0;
+            continue;
+        }
+        i128 Y_lo = (i128)box->lo[k] * S - H, Y_hi = (i128)box->hi[k] * S - H;
+        if (!at_least(g->P[k], g->Q[k], A, Y_lo, &lo_u, &hi_u) ||
+            !at_least(-(i128)g->P[k], -(i128)g->Q[k], A, -Y_hi, &lo_u, &hi_u))
+            return 0;
+    }
+    i128 u0 = s * ((i128)m0 * S - g->P[a]), rem; /* plane i is at u0 + i*S */
+    i128 j0 = ceil_div(lo_u - u0, S), j1 = floor_div(hi_u - u0, S, &rem);
+    lo_i = j0 > lo_i ? j0 : lo_i;
+    hi_i = j1 < hi_i ? j1 : hi_i;
+    if (lo_i > hi_i)
+        return 0;
+    *first = (int64_t)lo_i;
+    *last = (int64_t)hi_i;
+    return 1;
+}
+
+/* The line's voxels in the box, the line's last voxel left out unless `endpoint`. */
+static void line_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
+{
+    int64_t start[3], end[3], v0[3], vn[3], m0, s;
+    end_voxels(g, start, end);
+    int64_t n = planes(g, &m0, &s), first = 0;
+    Planes w;
+    if (n) {
+        planes_at(g, &w, m0, s);
+        plane_voxel(g, &w, v0);
+        first = same(g->dim, start, v0); /* plane 0 repeats V_start: not listed */
+        planes_at(g, &w, m0 + s * (n - 1), s);
+        plane_voxel(g, &w, vn);
+    }
+    int has_end = !same(g->dim, end, n ? vn : start), has_start = 1;
+    int64_t last = n - 1;
+    if (!endpoint) { /* the line's last voxel: V_end, else the last listed plane or V_start */
+        if (has_end)
+            has_end = 0;
+        else if (n > first)
+            last = n - 2;
+        else
+            has_start = 0;
+    }
+    if (has_start)
+        sink_put(o, start);
+    if (first <= last && (!box || clip_planes(g, box, m0, s, v0, &first, &last))) {
+        planes_at(g, &w, m0 + s * first, s);
+        for (int64_t i = first; i <= last; i++) {
+            plane_voxel(g, &w, v0);
+            sink_put(o, v0);
+            planes_next(g, &w);
+        }
+    }
+    if (has_end)
+        sink_put(o, end);
+}
+
 /* ---- the 6-connected walk ---- */
 
 static int64_t walk_length(const RSeg *g)
@@ -373,29 +550,253 @@ static int64_t walk_fill(const RSeg *g, int64_t *const *rows, int64_t at)
     return at;
 }
 
-typedef struct {
-    Py_buffer view;
-    int held;
-} Buf;
+/* ---- the walk clipped to a box, from the last voxel before it enters ----
+ *
+ * Axis k is inside the box while its crossings done c_k lie in [in_k, out_k] (the walk is
+ * monotone on each axis), so the walk is in the box on one run of steps: after the
+ * crossing that brings the last axis in (time T_in) and before the first that takes an
+ * axis out (T_out). The walk restarts from its exact state just before T_in (every
+ * crossing earlier than T_in done: counted per axis with one division) and runs the
+ * steps up to T_out, its corners ordered as always; the sink keeps those in the box. */
 
-static int get_buffer(PyObject *obj, Buf *b, int writable, Py_ssize_t items, const char *name)
+/* How many of axis k's crossings (the first at time first_k / A_k, then every S / A_k)
+ * come before the time tn / td (or at it too, when `or_at`). */
+static int64_t crossings_before(i128 first_k, i128 A_k, int64_t count_k, i128 S, i128 tn,
+                                i128 td, int or_at)
 {
-    int flags = PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0);
-    if (PyObject_GetBuffer(obj, &b->view, flags) < 0)
-        return -1;
-    b->held = 1;
-    if (b->view.itemsize != 8 || b->view.len != items * 8) {
-        PyErr_Format(PyExc_ValueError, "%s: expected %zd items of 8 bytes", name, items);
-        return -1;
-    }
-    return 0;
+    if (count_k == 0)
+        return 0;
+    i128 rem, x = tn * A_k - first_k * td; /* j crosses before <=> j*S*td < x */
+    i128 j = floor_div(x, S * td, &rem);
+    i128 n = or_at || rem != 0 ? j + 1 : j;
+    return n < 0 ? 0 : (n > count_k ? count_k : (int64_t)n);
 }
 
-static void release(Buf *b)
+/* The crossings each axis may have done inside the box: [*in_k, *out_k]; 0 if none. */
+static int axis_window(int64_t v0, int64_t s, int64_t count, i128 lo, i128 hi,
+                       int64_t *in, int64_t *out)
 {
-    if (b->held)
-        PyBuffer_Release(&b->view);
-    b->held = 0;
+    i128 a = s > 0 ? lo - v0 : (i128)v0 - (hi - 1);
+    i128 b = s > 0 ? hi - 1 - v0 : (i128)v0 - lo;
+    a = a < 0 ? 0 : a;
+    b = b > count ? count : b;
+    if (a > b)
+        return 0;
+    *in = (int64_t)a, *out = (int64_t)b;
+    return 1;
+}
+
+/* The walk's state, restarted inside the segment. */
+typedef struct {
+    i128 num[3], A[3], E[3][3];
+    int64_t left[3], s[3], v[3];
+    int64_t skipped, steps, remaining; /* crossings before the restart, to run, left */
+} Run;
+
+/* The walk restarted just before it enters `box` widened by `widen` on every side (box
+ * NULL: at its start), with r->steps its crossings up to the one that takes it out; 0
+ * when it is never inside. */
+static int walk_run(const RSeg *g, const Box *box, int widen, Run *r)
+{
+    i128 S = (i128)1 << g->F, first[3] = {0, 0, 0};
+    int64_t count[3] = {0, 0, 0}, in[3] = {0, 0, 0}, out[3] = {0, 0, 0};
+    i128 tin_n = 0, tin_d = 1, tout_n = 1, tout_d = 0; /* T_in = 0, T_out = never */
+    *r = (Run){.skipped = 0};
+    for (int k = 0; k < 3; k++)
+        r->s[k] = 1;
+    for (int k = 0; k < g->dim; k++) {
+        r->v[k] = axis_start(g->P[k], g->Q[k], g->F, &count[k], &first[k]);
+        r->s[k] = g->Q[k] >= g->P[k] ? 1 : -1;
+        r->A[k] = abs64(g->Q[k] - g->P[k]);
+        if (!box)
+            in[k] = 0, out[k] = count[k];
+        else if (!axis_window(r->v[k], r->s[k], count[k], (i128)box->lo[k] - widen,
+                              (i128)box->hi[k] + widen, &in[k], &out[k]))
+            return 0;
+        i128 t_in = first[k] + (in[k] - 1) * S, t_out = first[k] + out[k] * S;
+        if (in[k] > 0 && t_in * tin_d > tin_n * r->A[k]) /* later than T_in */
+            tin_n = t_in, tin_d = r->A[k];
+        if (out[k] < count[k] && (tout_d == 0 || t_out * tout_d < tout_n * r->A[k]))
+            tout_n = t_out, tout_d = r->A[k];
+    }
+    if (tout_d != 0 && tin_n * tout_d > tout_n * tin_d) /* out before in: nothing kept */
+        return 0;
+    for (int k = 0; k < g->dim; k++) {
+        int64_t done = crossings_before(first[k], r->A[k], count[k], S, tin_n, tin_d, 0);
+        int64_t until = tout_d == 0 ? count[k]
+                                    : crossings_before(first[k], r->A[k], count[k], S, tout_n,
+                                                       tout_d, 1);
+        r->v[k] += r->s[k] * done;
+        r->num[k] = first[k] + done * S;
+        r->left[k] = count[k] - done;
+        r->skipped += done;
+        r->steps += until - done;
+        r->remaining += r->left[k];
+    }
+    for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++)
+            r->E[k][l] = r->num[k] * r->A[l] - r->num[l] * r->A[k];
+    return 1;
+}
+
+/* Axis k moves: one crossing done. */
+static void run_move(const RSeg *g, Run *r, int k)
+{
+    i128 S = (i128)1 << g->F;
+    r->left[k] -= 1, r->remaining -= 1, r->steps -= 1;
+    r->v[k] += r->s[k];
+    r->num[k] += S;
+    for (int l = 0; l < g->dim; l++)
+        if (l != k)
+            r->E[k][l] += S * r->A[l], r->E[l][k] = -r->E[k][l];
+}
+
+/* The axis whose next crossing comes first (ties: the one the policy moves first;
+ * corners < 0: the lowest of them). */
+static int run_next(const RSeg *g, const Run *r, int corners, int forward)
+{
+    int best = -1;
+    for (int l = 0; l < g->dim; l++)
+        if (r->left[l] && (best < 0 || r->E[best][l] > 0 ||
+                           (corners >= 0 && r->E[best][l] == 0 &&
+                            first_at_corner(corners, forward, l, best, r->num[best],
+                                            r->A[best]))))
+            best = l;
+    return best;
+}
+
+static void walk_clipped(const RSeg *g, const Box *box, int endpoint, Sink *o)
+{
+    Run r;
+    int forward = lex_forward(g);
+    if (!walk_run(g, box, 0, &r))
+        return;
+    if (endpoint || r.remaining > 0)
+        sink_put(o, r.v);
+    while (r.steps > 0) {
+        run_move(g, &r, run_next(g, &r, g->ties, forward));
+        if (endpoint || r.remaining > 0)
+            sink_put(o, r.v);
+    }
+}
+
+/* ---- the supercover ---- */
+
+/* One axis at an event: the voxel coordinates whose cubes hold the point there (one, or
+ * two when the coordinate is half way) and which of them is marked (below). `event`: the
+ * axis is half way because it moves through a half-integer plane now. */
+typedef struct {
+    int64_t val[2];
+    int mark[2], n, event;
+} Cubes;
+
+enum { AT_P, INSIDE, AT_Q };
+
+/* The voxels first touched at one event (spec.real_supercover: the cubes holding S(t_e),
+ * less those holding S just before), in the spec's order: by t_last, then lexicographic,
+ * ascending when forward. The point's cubes are the product of the axes' values.
+ * At p every voxel is new; those with a marked value (the cube behind p on an axis that
+ * leaves it at once) have t_last = 0 and come first. Inside, the axes crossing now hold
+ * {before, after (marked)}: a voxel is new when some value is marked, and t_last = t_e
+ * (first) unless every crossing axis has moved. At q the axes on a face hold {before,
+ * beyond (marked)}: new when marked, all with t_last = 1. Other voxels of one group share
+ * their t_last (the next event), so the two groups are the whole order. */
+static void event_voxels(Sink *o, Cubes *ax, int forward, int when)
+{
+    int dim = o->dim, n = 1;
+    for (int k = 0; k < dim; k++) {
+        Cubes *x = &ax[k];
+        if (x->n == 2 && (x->val[0] > x->val[1]) == forward) {
+            int64_t v = x->val[0];
+            int m = x->mark[0];
+            x->val[0] = x->val[1], x->mark[0] = x->mark[1];
+            x->val[1] = v, x->mark[1] = m;
+        }
+        n *= x->n;
+    }
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < n; i++) {
+            int64_t v[3];
+            int marked = 0, unmoved = 0, rest = i;
+            for (int k = dim - 1; k >= 0; k--) { /* axis 0 varies slowest: lexicographic */
+                int c = rest % ax[k].n;
+                rest /= ax[k].n;
+                v[k] = ax[k].val[c];
+                marked |= ax[k].mark[c];
+                unmoved |= ax[k].event && !ax[k].mark[c];
+            }
+            if (when != AT_P && !marked)
+                continue;
+            int early = when == AT_P ? marked : (when == INSIDE ? unmoved : 0);
+            if (early == (pass == 0))
+                sink_put(o, v);
+        }
+}
+
+/* Whether X/S is half way between two integers. */
+static int half_way(const RSeg *g, int64_t X)
+{
+    return ((X + ((int64_t)1 << (g->F - 1))) & (((int64_t)1 << g->F) - 1)) == 0;
+}
+
+/* Axis k's cubes away from its own events: the walk's coordinate w, and on a still axis
+ * half way (w = c + 1 by the walk's half-open rule) both c and c + 1. */
+static void still_cubes(const RSeg *g, int k, int64_t w, Cubes *x)
+{
+    *x = (Cubes){{w, w}, {0, 0}, 1, 0};
+    if (g->P[k] == g->Q[k] && half_way(g, g->P[k]))
+        x->val[0] = w - 1, x->n = 2;
+}
+
+/* An axis at its own event: here (unmarked) and there (marked). */
+static void moving_cubes(int64_t here, int64_t there, Cubes *x)
+{
+    *x = (Cubes){{here, there}, {0, 1}, 2, 1};
+}
+
+/* The supercover into o (spec.real_supercover): the walk's events (the crossings of the
+ * half-integer planes strictly inside, equal times together) between t = 0 and t = 1.
+ * With a box, the events whose walk voxel before them lies in the box widened by 1 (a
+ * voxel first touched at an event is within 1 of it on every axis, so no other event
+ * touches the box): the walk restarts before them (walk_run), p's and q's events only
+ * when the run holds them. */
+static void super_run(const RSeg *g, Sink *o)
+{
+    Run r;
+    int forward = lex_forward(g), dim = g->dim, moving = 0;
+    Cubes ax[3];
+    if (!walk_run(g, o->box, 1, &r))
+        return;
+    for (int k = 0; k < dim; k++) {
+        moving |= r.A[k] != 0;
+        still_cubes(g, k, r.v[k], &ax[k]);
+        if (r.A[k] && half_way(g, g->P[k])) /* the walk starts on the side it moves to */
+            moving_cubes(r.v[k], r.v[k] - r.s[k], &ax[k]);
+    }
+    if (r.skipped == 0)
+        event_voxels(o, ax, forward, AT_P);
+    while (r.steps > 0) {
+        int best = run_next(g, &r, -1, forward), now[3] = {0, 0, 0};
+        for (int l = 0; l < dim; l++)
+            now[l] = r.left[l] && (l == best || r.E[best][l] == 0);
+        for (int k = 0; k < dim; k++) {
+            still_cubes(g, k, r.v[k], &ax[k]);
+            if (now[k])
+                moving_cubes(r.v[k], r.v[k] + r.s[k], &ax[k]);
+        }
+        event_voxels(o, ax, forward, INSIDE);
+        for (int k = 0; k < dim; k++)
+            if (now[k])
+                run_move(g, &r, k);
+    }
+    if (!moving || r.remaining > 0)
+        return;
+    for (int k = 0; k < dim; k++) {
+        still_cubes(g, k, r.v[k], &ax[k]);
+        if (r.A[k] && half_way(g, g->Q[k]))
+            moving_cubes(r.v[k], r.v[k] + r.s[k], &ax[k]);
+    }
+    event_voxels(o, ax, forward, AT_Q);
 }
 
 /* ---- float baselines: timed and compared by `voxline bench --endpoints float64`, never
@@ -494,22 +895,23 @@ static PyObject *py_float_lines(PyObject *self, PyObject *args)
         return NULL;
     }
     Buf s = {.held = 0}, e = {.held = 0}, o = {.held = 0}, r = {.held = 0};
-    if (get_buffer(so, &s, 0, m * dim, "starts") < 0 || get_buffer(eo, &e, 0, m * dim, "ends") < 0)
+    if (get_buffer(so, &s, 0, 8, m * dim, "starts") < 0 ||
+        get_buffer(eo, &e, 0, 8, m * dim, "ends") < 0)
         goto done;
     const double *P = s.view.buf, *Q = e.view.buf;
     if (oo == Py_None) {
-        if (get_buffer(ro, &r, 1, m, "lengths") < 0)
+        if (get_buffer(ro, &r, 1, 8, m, "lengths") < 0)
             goto done;
         int64_t *lengths = r.view.buf;
         for (Py_ssize_t j = 0; j < m; j++)
             lengths[j] = family == 0 ? float_line(P + j * dim, Q + j * dim, dim, NULL)
                                      : float_walk(P + j * dim, Q + j * dim, dim, NULL);
     } else {
-        if (get_buffer(oo, &o, 0, m + 1, "offsets") < 0)
+        if (get_buffer(oo, &o, 0, 8, m + 1, "offsets") < 0)
             goto done;
         const int64_t *offs = o.view.buf;
         int64_t total = offs[m];
-        if (get_buffer(ro, &r, 1, dim * total, "rows") < 0)
+        if (get_buffer(ro, &r, 1, 8, dim * total, "rows") < 0)
             goto done;
         int64_t *base = r.view.buf;
         Py_BEGIN_ALLOW_THREADS
@@ -535,28 +937,66 @@ done:
 /* ---- the Python entry points ---- */
 
 typedef struct {
-    int family, policy, dim;
+    int family, policy, dim, endpoint;
     Py_ssize_t m;
     Buf P, Q, F;
+    Box box;
 } Batch;
 
-/* (family, P, Q, F, m, dim, policy, ...): P, Q int64 (m, dim), F int64 (m,). */
-static int read_batch(PyObject *args, Batch *b, PyObject **rest)
+/* The box of a batch: lo, hi int64 sequences of dim entries, or None (no box). */
+static int read_box(PyObject *lo, PyObject *hi, int dim, Box *box)
 {
-    PyObject *po, *qo, *fo;
-    rest[0] = rest[1] = Py_None;
-    if (!PyArg_ParseTuple(args, "iOOOnii|OO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
-                          &b->policy, &rest[0], &rest[1]))
+    box->on = lo != Py_None;
+    if (!box->on)
+        return 0;
+    Buf l = {.held = 0}, h = {.held = 0};
+    int status = -1;
+    if (get_buffer(lo, &l, 0, 8, dim, "lo") == 0 && get_buffer(hi, &h, 0, 8, dim, "hi") == 0) {
+        memcpy(box->lo, l.view.buf, dim * sizeof(int64_t));
+        memcpy(box->hi, h.view.buf, dim * sizeof(int64_t));
+        status = 0;
+    }
+    release(&l);
+    release(&h);
+    return status;
+}
+
+/* (family, P, Q, F, m, dim, policy, out[, offsets][, threads[, lo, hi, endpoint]]): P, Q
+ * int64 (m, dim), F int64 (m,); policy: the ties (line), the corners (walk), or 1 for
+ * endpoint=False (supercover); threads 1 when left out; lo, hi: the box (None: none) and
+ * endpoint (the line's and walk's last voxel kept), by default None, None, True. */
+static int read_batch(PyObject *args, Batch *b, PyObject **rest, int nrest, int *threads)
+{
+    PyObject *po, *qo, *fo, *more[6] = {NULL, NULL, NULL, NULL, NULL, NULL};
+    if (!PyArg_ParseTuple(args, "iOOOnii|OOOOOO", &b->family, &po, &qo, &fo, &b->m, &b->dim,
+                          &b->policy, &more[0], &more[1], &more[2], &more[3], &more[4],
+                          &more[5]))
         return -1;
-    int policies = b->family == LINE ? NTIES : NCORNERS;
-    if ((b->dim != 2 && b->dim != 3) || b->m < 0 || (b->family != LINE && b->family != WALK) ||
+    for (int i = 0; i < nrest; i++)
+        if (!more[i]) {
+            PyErr_SetString(PyExc_TypeError, "missing argument");
+            return -1;
+        }
+    memcpy(rest, more, nrest * sizeof *rest);
+    long wanted = more[nrest] ? PyLong_AsLong(more[nrest]) : 1;
+    if (wanted == -1 && PyErr_Occurred())
+        return -1;
+    *threads = wanted < 1 ? 1 : (wanted > MAX_THREADS ? MAX_THREADS : (int)wanted);
+    b->endpoint = more[nrest + 3] ? PyObject_IsTrue(more[nrest + 3]) : 1;
+    if (b->endpoint < 0)
+        return -1;
+    int policies = b->family == LINE ? NTIES : (b->family == WALK ? NCORNERS : 2);
+    if ((b->dim != 2 && b->dim != 3) || b->m < 0 || b->family < LINE || b->family > SUPER ||
         b->policy < 0 || b->policy >= policies) {
         PyErr_SetString(PyExc_ValueError, "family, dim (2, 3) or policy out of range");
         return -1;
     }
-    if (get_buffer(po, &b->P, 0, b->m * b->dim, "P") < 0 ||
-        get_buffer(qo, &b->Q, 0, b->m * b->dim, "Q") < 0 ||
-        get_buffer(fo, &b->F, 0, b->m, "F") < 0)
+    if (read_box(more[nrest + 1] ? more[nrest + 1] : Py_None,
+                 more[nrest + 2] ? more[nrest + 2] : Py_None, b->dim, &b->box) < 0)
+        return -1;
+    if (get_buffer(po, &b->P, 0, 8, b->m * b->dim, "P") < 0 ||
+        get_buffer(qo, &b->Q, 0, 8, b->m * b->dim, "Q") < 0 ||
+        get_buffer(fo, &b->F, 0, 8, b->m, "F") < 0)
         return -1;
     return 0;
 }
@@ -574,23 +1014,129 @@ static int row(const Batch *b, Py_ssize_t j, RSeg *g)
     return rseg_init(g, b->dim, b->policy, P + j * b->dim, Q + j * b->dim, F[j]);
 }
 
-/* lengths(family, P, Q, F, m, dim, policy, lengths): voxels per row; -1 for a row
- * outside the domain (the caller computes it another way). */
+/* Whether a row goes through a sink: the supercover, and every clipped line or walk. */
+static int sunk(const Batch *b)
+{
+    return b->family == SUPER || b->box.on || !b->endpoint;
+}
+
+static void row_sink(const Batch *b, const RSeg *g, Sink *o)
+{
+    if (b->family == LINE)
+        line_clipped(g, o->box, b->endpoint, o);
+    else if (b->family == WALK)
+        walk_clipped(g, o->box, b->endpoint, o);
+    else
+        super_run(g, o);
+}
+
+static Sink sink_of(const Batch *b, const RSeg *g, int64_t *const *rows, int64_t at,
+                    int64_t limit)
+{
+    return (Sink){.rows = rows, .at = at, .limit = limit, .dim = g->dim,
+                  .drop_q = b->family == SUPER && b->policy, .over = 0, .g = g,
+                  .box = b->box.on ? &b->box : NULL};
+}
+
+static int64_t row_length(const Batch *b, const RSeg *g)
+{
+    if (!sunk(b))
+        return b->family == LINE ? line_length(g) : walk_length(g);
+    Sink o = sink_of(b, g, NULL, 0, 0);
+    row_sink(b, g, &o);
+    return o.at;
+}
+
+/* Row j's voxels into columns lo..hi-1 of rows; 0 when they are not hi - lo voxels
+ * (nothing is written past hi: the line's and walk's counts are checked first, a sink
+ * stops at its limit). */
+static int row_fill(const Batch *b, const RSeg *g, int64_t *const *rows, int64_t lo,
+                    int64_t hi)
+{
+    if (sunk(b)) {
+        Sink o = sink_of(b, g, rows, lo, hi);
+        row_sink(b, g, &o);
+        return !o.over && o.at == hi;
+    }
+    if (row_length(b, g) != hi - lo)
+        return 0;
+    return (b->family == LINE ? line_fill(g, rows, lo) : walk_fill(g, rows, lo)) == hi;
+}
+
+/* One thread's rows first..stop-1: their lengths (lengths != NULL) or their voxels. */
+typedef struct {
+    const Batch *b;
+    int64_t *lengths;
+    const int64_t *offs;
+    int64_t *rows[3];
+    int64_t total;
+    Py_ssize_t first, stop;
+    int bad;
+} Job;
+
+static void *run_job(void *arg)
+{
+    Job *job = arg;
+    const int64_t *offs = job->offs;
+    for (Py_ssize_t j = job->first; j < job->stop && !job->bad; j++) {
+        RSeg g;
+        int inside = row(job->b, j, &g);
+        if (job->lengths) {
+            job->lengths[j] = inside ? row_length(job->b, &g) : -1;
+            continue;
+        }
+        if (!inside)
+            continue;
+        if (offs[j] < 0 || offs[j + 1] < offs[j] || offs[j + 1] > job->total ||
+            !row_fill(job->b, &g, job->rows, offs[j], offs[j + 1]))
+            job->bad = 1;
+    }
+    return NULL;
+}
+
+/* Split rows 0..m-1 into `count` jobs of about equal work (weights: the offsets, or one
+ * per row), run them (the first on this thread) with the GIL released; 0 if a job saw
+ * offsets that do not match its rows. */
+static int run_batch(const Batch *b, int count, int64_t *lengths, const int64_t *offs,
+                     int64_t *base, int64_t total)
+{
+    Job jobs[MAX_THREADS];
+    if (count > b->m)
+        count = b->m > 0 ? (int)b->m : 1;
+    Py_ssize_t next = 0;
+    for (int t = 0; t < count; t++) {
+        Py_ssize_t stop = t == count - 1 ? b->m : next;
+        if (offs) /* job t ends where the voxels pass (t+1)/count of the total */
+            while (stop < b->m && offs[stop] * (i128)count < (i128)total * (t + 1))
+                stop++;
+        else
+            stop = t == count - 1 ? b->m : (Py_ssize_t)((i128)b->m * (t + 1) / count);
+        jobs[t] = (Job){b, lengths, offs, {base, base + total, base + 2 * total}, total,
+                        next, stop, 0};
+        next = stop;
+    }
+    int bad = 0;
+    Py_BEGIN_ALLOW_THREADS
+    run_jobs(run_job, jobs, sizeof jobs[0], count);
+    Py_END_ALLOW_THREADS
+    for (int t = 0; t < count; t++)
+        bad |= jobs[t].bad;
+    return !bad;
+}
+
+/* lengths(family, P, Q, F, m, dim, policy, lengths, threads): voxels per row; -1 for a
+ * row outside the domain (the caller computes it another way). */
 static PyObject *py_lengths(PyObject *self, PyObject *args)
 {
     (void)self;
-    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0, .box.on = 0};
     Buf out = {.held = 0};
-    PyObject *rest[2], *result = NULL;
-    if (read_batch(args, &b, rest) < 0 || get_buffer(rest[0], &out, 1, b.m, "lengths") < 0)
+    PyObject *rest[1], *result = NULL;
+    int threads;
+    if (read_batch(args, &b, rest, 1, &threads) < 0 ||
+        get_buffer(rest[0], &out, 1, 8, b.m, "lengths") < 0)
         goto done;
-    int64_t *lengths = out.view.buf;
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < b.m; j++) {
-        RSeg g;
-        lengths[j] = !row(&b, j, &g) ? -1 : b.family == LINE ? line_length(&g) : walk_length(&g);
-    }
-    Py_END_ALLOW_THREADS
+    run_batch(&b, threads, out.view.buf, NULL, NULL, 0);
     result = Py_NewRef(Py_None);
 done:
     release_batch(&b);
@@ -598,42 +1144,29 @@ done:
     return result;
 }
 
-/* fill(family, P, Q, F, m, dim, policy, offsets, rows): row j's voxels into columns
- * offsets[j].. of the int64 (dim, total) array rows; rows outside the domain are skipped. */
+/* fill(family, P, Q, F, m, dim, policy, offsets, rows, threads): row j's voxels into
+ * columns offsets[j].. of the int64 (dim, total) array rows, the rows split over up to
+ * `threads` threads by voxel count (each row written by one thread: the same result for
+ * any count); rows outside the domain are skipped. */
 static PyObject *py_fill(PyObject *self, PyObject *args)
 {
     (void)self;
-    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0};
+    Batch b = {.P.held = 0, .Q.held = 0, .F.held = 0, .box.on = 0};
     Buf offsets = {.held = 0}, out = {.held = 0};
     PyObject *rest[2], *result = NULL;
-    if (read_batch(args, &b, rest) < 0 ||
-        get_buffer(rest[0], &offsets, 0, b.m + 1, "offsets") < 0)
+    int threads;
+    if (read_batch(args, &b, rest, 2, &threads) < 0 ||
+        get_buffer(rest[0], &offsets, 0, 8, b.m + 1, "offsets") < 0)
         goto done;
     const int64_t *offs = offsets.view.buf;
     int64_t total = offs[b.m];
-    if (get_buffer(rest[1], &out, 1, b.dim * total, "rows") < 0)
+    if (total < 0) {
+        PyErr_SetString(PyExc_ValueError, "offsets[m] must be >= 0");
         goto done;
-    int64_t *base = out.view.buf;
-    int64_t *rows[3] = {base, base + total, base + 2 * total};
-    int bad = 0;
-    Py_BEGIN_ALLOW_THREADS
-    for (Py_ssize_t j = 0; j < b.m && !bad; j++) {
-        RSeg g;
-        if (!row(&b, j, &g))
-            continue;
-        int64_t count = b.family == LINE ? line_length(&g) : walk_length(&g);
-        if (offs[j] < 0 || offs[j + 1] - offs[j] != count || offs[j + 1] > total) {
-            bad = 1;
-            break;
-        }
-        int64_t stop = b.family == LINE ? line_fill(&g, rows, offs[j]) : walk_fill(&g, rows, offs[j]);
-        if (stop != offs[j + 1]) { /* cannot happen: the lengths are the same computation */
-            bad = 1;
-            break;
-        }
     }
-    Py_END_ALLOW_THREADS
-    if (bad)
+    if (get_buffer(rest[1], &out, 1, 8, b.dim * total, "rows") < 0)
+        goto done;
+    if (!run_batch(&b, threads, NULL, offs, out.view.buf, total))
         PyErr_SetString(PyExc_ValueError, "offsets do not match the rows' lengths");
     else
         result = Py_NewRef(Py_None);

@@ -9,16 +9,17 @@ arithmetic is done on the way to the answer.
 
 Paths. A segment in the C domain (:func:`domain`: D = 2 or 3, every coordinate a
 multiple of ``2**-F`` for some ``1 <= F <= 61`` with every ``|x| * 2**F < 2**62``)
-runs ``fast/_real.c`` in fixed point; any other segment (D = 1 or D >= 4, tiny
-magnitudes next to large ones, subnormals, Fractions like 1/3, the extension not
-built) runs the definition itself (:mod:`voxline.spec.real`, :mod:`voxline.spec.real_walk`)
-in exact integers: the caller sees one result either way. The supercover with real
-endpoints has no C path yet: it is always :mod:`voxline.spec.real_supercover`.
+runs ``fast/_real.c`` in fixed point (the line, the walk and the supercover); any other
+segment (D = 1 or D >= 4, tiny magnitudes next to large ones, subnormals, Fractions like
+1/3, the extension not built) runs the definition itself (:mod:`voxline.spec.real`,
+:mod:`voxline.spec.real_walk`, :mod:`voxline.spec.real_supercover`) in exact
+arithmetic: the caller sees one result either way.
 
 Output: int64 voxel arrays (``(count, D)`` from ``line``/``walk``/``supercover``,
 ``(voxels, offsets)`` from ``lines``). ``box=``/``shape=``/``endpoint=`` keep the
-voxels of the full segment's result as the definitions do, by filtering (so a
-segment far larger than its box costs its full length).
+voxels the definitions keep; the kernel clips the line, the walk and the supercover
+from their first kept voxel (O(D) plus the kept voxels).
+``threads=`` shares a batch's kernel rows over threads, the same result for any count.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ DOMAIN = ("D = 2 or 3, and a shift 1 <= F <= 61 with every coordinate of the seg
           "else runs the exact Python path")
 
 Rational = int | Fraction
-_FAMILY_CODE = {"line": 0, "walk": 1}
+_FAMILY_CODE = {"line": 0, "walk": 1, "supercover": 2}
 
 
 def _holds_real(value: object) -> bool:
@@ -145,72 +146,103 @@ def domain(starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray
 
 
 def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
-                 policy: str, endpoint: bool = True) -> np.ndarray:
-    """One segment's voxels as a ``(D, count)`` int64 block, by the definition itself
-    (``endpoint`` is the supercover's: it drops every voxel touched at ``t = 1``)."""
+                 policy: str, endpoint: bool = True, region: Any = None) -> np.ndarray:
+    """One segment's kept voxels as a ``(D, count)`` int64 block, by the definition itself."""
     if family == "line":
-        voxels = spec_real.line(p, q, ties=policy)
+        voxels = spec_real.line(p, q, ties=policy, box=region, endpoint=endpoint)
     elif family == "walk":
-        voxels = real_walk.walk(p, q, corners=policy)
+        voxels = real_walk.walk(p, q, corners=policy, box=region, endpoint=endpoint)
     else:
-        voxels = real_supercover.supercover(p, q, endpoint=endpoint)
+        voxels = real_supercover.supercover(p, q, box=region, endpoint=endpoint)
     block = np.empty((len(p), len(voxels)), dtype=np.int64)
     for i, v in enumerate(voxels):
         block[:, i] = v
     return block
 
 
-def _policy_code(family: str, policy: str) -> int:
+def _policy_code(family: str, policy: str, endpoint: bool) -> int:
+    """The kernel's ``policy``: the ties, the corners, or the supercover's ``endpoint``."""
+    if family == "supercover":
+        return 0 if endpoint else 1
     return TIES.index(policy) if family == "line" else CORNERS.index(policy)
 
 
-def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
-                endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None
-                ) -> tuple[np.ndarray, np.ndarray]:
-    """The unclipped batch: ``(block (D, total) int64, offsets)``; C rows, then the rest.
+def _box_args(region: Any, dim: int) -> tuple[Any, Any]:
+    """The kernel's ``lo``, ``hi``: int64 arrays (a face beyond int64 moved to its end, which
+    keeps the same voxels: every kernel voxel lies inside int64), or ``None, None``."""
+    if region is None:
+        return None, None
+    lo, hi = (np.array([min(max(c, -2**63), 2**63 - 1) for c in face], dtype=np.int64)
+              for face in region)
+    return lo, hi
 
-    ``starts``, ``ends``: float64, or object arrays of exact rationals (then ``fixed``,
-    their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes)."""
+
+def _lengths(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
+             endpoint: bool, fixed: tuple[np.ndarray, ...] | None, threads: int,
+             region: Any = None
+             ) -> tuple[np.ndarray, dict[int, np.ndarray], tuple[Any, ...] | None]:
+    """Every row's kept voxel count: ``(lengths, exact, kernel)``; ``exact`` holds the
+    blocks of the rows outside the kernel (computed by the definition), ``kernel`` the
+    arguments of ``_KERNEL.fill`` around ``offsets, out`` (None when no row runs in C)."""
     m, dim = starts.shape
     lengths = np.full(m, -1, dtype=np.int64)
-    use_c = (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
-             and (fixed is not None or starts.dtype == np.float64))
-    if use_c:
+    kernel = None
+    if (_KERNEL is not None and family in _FAMILY_CODE and dim in (2, 3)
+            and (fixed is not None or starts.dtype == np.float64)):
         P, Q, F = fixed if fixed is not None else domain(starts, ends)[:3]
-        code, pol = _FAMILY_CODE[family], _policy_code(family, policy)
-        _KERNEL.lengths(code, P, Q, F, m, dim, pol, lengths)  # type: ignore[union-attr]
+        kernel = ((_FAMILY_CODE[family], P, Q, F, m, dim, _policy_code(family, policy, endpoint)),
+                  (threads, *_box_args(region, dim), endpoint))
+        _KERNEL.lengths(*kernel[0], lengths, *kernel[1])  # type: ignore[union-attr]
     exact: dict[int, np.ndarray] = {}
     for j in np.flatnonzero(lengths < 0).tolist():
-        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint)
+        exact[j] = _exact_block(family, starts[j].tolist(), ends[j].tolist(), policy, endpoint,
+                                region)
         lengths[j] = exact[j].shape[1]
+    return lengths, exact, kernel
+
+
+def _full_batch(family: str, starts: np.ndarray, ends: np.ndarray, policy: str,
+                endpoint: bool = True, fixed: tuple[np.ndarray, ...] | None = None,
+                threads: int = 1, region: Any = None) -> tuple[np.ndarray, np.ndarray]:
+    """The batch's kept voxels: ``(block (D, total) int64, offsets)``; C rows, then the rest.
+
+    ``starts``, ``ends``: float64, or object arrays of exact rationals (then ``fixed``,
+    their ``(P, Q, F)`` from :func:`fixed_rows`, says which rows the kernel takes).
+    ``threads``: how many threads the kernel's rows may share (the same result for any).
+    ``region`` (a box ``(lo, hi)`` or None) and ``endpoint``: the definitions' clipping,
+    done in the kernel from each row's first kept voxel."""
+    m, dim = starts.shape
+    lengths, exact, kernel = _lengths(family, starts, ends, policy, endpoint, fixed, threads,
+                                      region)
     offsets = batch.offsets_of(lengths)
     total = int(offsets[-1])
     checks.check_length(total, dim, f"the batch of {m} segments" if m != 1 else
                         f"the {family} from p to q")
     block = np.empty((dim, total), dtype=np.int64)
-    if use_c:
-        _KERNEL.fill(code, P, Q, F, m, dim, pol, offsets, block)  # type: ignore[union-attr]
+    if kernel is not None:
+        _KERNEL.fill(*kernel[0], offsets, block, *kernel[1])  # type: ignore[union-attr]
     for j, b in exact.items():
         block[:, offsets[j]:offsets[j + 1]] = b
     return block, offsets
 
 
-def _kept(block: np.ndarray, offsets: np.ndarray, region: Any, endpoint: bool,
-          family: str) -> tuple[np.ndarray, np.ndarray]:
-    """The voxels the definitions keep: the last of each line or walk dropped when
-    ``endpoint`` is False (the supercover has done its own), then those inside
-    ``region``, in order."""
-    if region is None and (endpoint or family == "supercover"):
-        return block, offsets
-    keep = np.ones(block.shape[1], dtype=bool)
-    if not endpoint and family != "supercover":
-        keep[offsets[1:][np.diff(offsets) > 0] - 1] = False
-    if region is not None:
-        lo, hi = ([min(max(c, -2**63), 2**63 - 1) for c in face] for face in region)
-        for k in range(block.shape[0]):
-            keep &= (block[k] >= lo[k]) & (block[k] < hi[k])
-    kept_before = np.concatenate([[0], np.cumsum(keep, dtype=np.int64)])
-    return block[:, keep], kept_before[offsets]
+def _batch_pair(starts: object, ends: object) -> tuple[np.ndarray, np.ndarray]:
+    """Two ``(m, D)`` real batches of one shape, both float64 or both exact objects."""
+    starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
+    if starts_.shape != ends_.shape:
+        raise ValueError(f"starts and ends must have the same shape, got {starts_.shape} "
+                         f"and {ends_.shape}")
+    if object in (starts_.dtype, ends_.dtype):
+        starts_, ends_ = starts_.astype(object), ends_.astype(object)
+    return starts_, ends_
+
+
+def line_lengths(starts: object, ends: object, *, ties: object = "symmetric") -> np.ndarray:
+    """``line_lengths`` for real endpoints: the voxel count (int64) of every line of
+    ``lines(starts, ends, ties=ties)``, from the kernel's counts (no voxel is made) and,
+    outside its domain, the definition's lines."""
+    starts_, ends_ = _batch_pair(starts, ends)
+    return _lengths("line", starts_, ends_, as_policy(ties), True, None, 1)[0]
 
 
 def _policy(family: str, ties: object, corners: object) -> str:
@@ -241,8 +273,8 @@ def segment(family: str, p: object, q: object, *, ties: object = "symmetric",
     keep_end = as_endpoint(endpoint)
     starts, ends = np.empty((1, len(p_)), dtype=object), np.empty((1, len(p_)), dtype=object)
     starts[0, :], ends[0, :] = p_, q_
-    block, offsets = _full_batch(kind, starts, ends, policy, keep_end, fixed_rows(p_, q_))
-    return _kept(block, offsets, region, keep_end, kind)[0]
+    return _full_batch(kind, starts, ends, policy, keep_end, fixed_rows(p_, q_),
+                       region=region)[0]
 
 
 def fixed_rows(p: tuple[Rational, ...], q: tuple[Rational, ...]) -> tuple[np.ndarray, ...]:
@@ -262,21 +294,17 @@ def fixed_rows(p: tuple[Rational, ...], q: tuple[Rational, ...]) -> tuple[np.nda
 
 def lines(starts: object, ends: object, *, ties: object = "symmetric", out: object = None,
           box: object = None, shape: object = None, endpoint: object = True,
-          family: object = "line", corners: object = "symmetric") -> tuple[np.ndarray,
-                                                                             np.ndarray]:
-    """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``."""
+          family: object = "line", corners: object = "symmetric", threads: int = 1
+          ) -> tuple[np.ndarray, np.ndarray]:
+    """``lines`` for real endpoints: ``(voxels (total, D) int64, offsets)``; the kernel's
+    rows shared by up to ``threads`` threads (checked by the caller), the same result."""
     kind = _as_family(family)
-    starts_, ends_ = as_real_batch(starts, "starts"), as_real_batch(ends, "ends")
-    if starts_.shape != ends_.shape:
-        raise ValueError(f"starts and ends must have the same shape, got {starts_.shape} "
-                         f"and {ends_.shape}")
+    starts_, ends_ = _batch_pair(starts, ends)
     policy = _policy(kind, ties, corners)
     region = as_box(box, shape, starts_.shape[1])
     keep_end = as_endpoint(endpoint)
-    if object in (starts_.dtype, ends_.dtype):
-        starts_, ends_ = starts_.astype(object), ends_.astype(object)
-    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end)
-    block, offsets = _kept(block, offsets, region, keep_end, kind)
+    block, offsets = _full_batch(kind, starts_, ends_, policy, keep_end, threads=threads,
+                                 region=region)
     if out is not None:
         target = batch.batch_out(out, block.shape[0], block.shape[1], True)
         batch.write_into(block, target)
@@ -319,5 +347,5 @@ def walk(p: object, q: object, *, corners: object = "symmetric", box: object = N
 def supercover(p: object, q: object, *, box: object = None, shape: object = None,
                endpoint: object = True) -> np.ndarray:
     """``voxline.supercover`` for real endpoints: ``spec.real_supercover.supercover`` as
-    ``(count, D)`` int64 (the exact Python path: no C kernel yet)."""
+    ``(count, D)`` int64."""
     return segment("supercover", p, q, box=box, shape=shape, endpoint=endpoint).T

@@ -32,7 +32,17 @@ def committed(name: str) -> dict:
     return json.loads((ARTIFACTS / f"{name}.json").read_text(encoding="utf-8"))
 
 
-@pytest.mark.parametrize("name", NAMES)
+def _redecided() -> list[object]:
+    """make test re-decides registry.QUICK and the first lemma of every group QUICK
+    misses; every other lemma's re-decision is a ``full`` case (make test-full)."""
+    chosen = set(registry.QUICK)
+    for group in {lemma.group for lemma in registry.LEMMAS}:
+        if not chosen & {lemma.name for lemma in registry.LEMMAS if lemma.group == group}:
+            chosen.add(next(lm.name for lm in registry.LEMMAS if lm.group == group))
+    return [n if n in chosen else pytest.param(n, marks=pytest.mark.full) for n in NAMES]
+
+
+@pytest.mark.parametrize("name", _redecided())
 def test_lemma_reproduces_its_committed_verdict(name):
     lemma = registry.BY_NAME[name]
     old = committed(name)
@@ -49,9 +59,8 @@ def test_lemma_reproduces_its_committed_verdict(name):
 def test_every_record_names_the_z3_budget_it_was_decided_under():
     """A resource count (``z3_rlimit``), the lemma's own, beside the wall-clock net."""
     older = [name for name in NAMES if "z3_rlimit" not in committed(name)]
-    # the real-endpoint records (proofs/real.py) are re-made on their own branch this session
-    assert all(name.startswith("real-") for name in older), older
-    for name in set(NAMES) - set(older):
+    assert not older, older
+    for name in NAMES:
         record = committed(name)
         assert record["z3_rlimit"] == runner.rlimit_of(registry.BY_NAME[name]), name
         assert record["z3_wall_clock_net_s"] == runner.WALL_NET_S, name

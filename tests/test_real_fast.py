@@ -8,6 +8,7 @@ Tests whose name holds ``native`` run under the sanitizers too (make test-saniti
 
 from __future__ import annotations
 
+import itertools
 import math
 from fractions import Fraction
 
@@ -20,7 +21,7 @@ from voxline.spec import real as spec_real
 from voxline.spec import real_supercover, real_walk
 
 import voxline
-from tests.conftest import fewer_examples
+from tests.conftest import THOROUGH, fewer_examples
 from voxline import fast, spec
 
 needs_kernel = pytest.mark.skipif(real._KERNEL is None, reason="fast._real is not built")
@@ -162,6 +163,81 @@ def test_supercover_is_the_spec():
                 == real_supercover.supercover(p, q, endpoint=False))
 
 
+# ---- the supercover in C ----
+
+@needs_kernel
+@fewer_examples(0.5)
+@given(float_segments(), st.booleans())
+@example(([0.5, 0.5], [2.5, -1.5]), True)  # vertices all along, p and q on vertices
+@example(([0.5, 0.5, 0.5], [0.5, 0.5, 0.5]), False)  # one point on a vertex: 8 cubes, all dropped
+@example(([0.25, 0.5], [3.75, 0.5]), True)  # a still axis on a face: two rows
+@example(([3.0, 1.5, 0.5], [-1.0, 2.5, 0.5]), False)  # edges and a still face, backwards
+def test_native_supercover_is_the_spec(segment, endpoint):
+    p, q = segment
+    assume(_in_kernel(p, q))
+    got = _rows(voxline.supercover(p, q, endpoint=endpoint))
+    assert got == real_supercover.supercover(p, q, endpoint=endpoint)
+
+
+#: Every segment between points of a small dyadic grid, per dimension: faces (x.5),
+#: centres and quarter points, so every event kind (p, q or a crossing on a face, edge or
+#: vertex; still axes on a face) occurs, forwards and backwards.
+SMALL_GRIDS = {2: [-1.0, -0.5, 0.0, 0.25, 0.5, 1.5] + ([-0.25, 0.75, 1.0] if THOROUGH else []),
+               3: [-0.5, 0.0, 0.5, 1.25] if THOROUGH else [0.0, 0.5, 1.25]}
+
+
+@needs_kernel
+@pytest.mark.parametrize("dim", [2, 3])
+def test_native_supercover_of_every_small_dyadic_segment_is_the_spec(dim):
+    points = list(itertools.product(SMALL_GRIDS[dim], repeat=dim))
+    segments = [(p, q) for p in points for q in points]
+    starts = np.array([p for p, _ in segments])
+    ends = np.array([q for _, q in segments])
+    assert real.domain(starts, ends)[3].all()
+    for endpoint in (True, False):
+        voxels, offsets = voxline.lines(starts, ends, family="supercover", endpoint=endpoint)
+        for j, (p, q) in enumerate(segments):
+            got = _rows(voxels[offsets[j]:offsets[j + 1]])
+            assert got == real_supercover.supercover(p, q, endpoint=endpoint), (p, q, endpoint)
+
+
+@needs_kernel
+def test_native_fill_refuses_offsets_that_do_not_fit_the_rows():
+    P, Q = np.array([[1, 1]], dtype=np.int64), np.array([[5, -3]], dtype=np.int64)
+    F = np.array([1], dtype=np.int64)  # (0.5, 0.5) -> (2.5, -1.5): 7 voxels
+    lengths = np.zeros(1, dtype=np.int64)
+    real._KERNEL.lengths(2, P, Q, F, 1, 2, 0, lengths)
+    assert lengths.tolist() == [len(real_supercover.supercover((0.5, 0.5), (2.5, -1.5)))]
+    for family in (0, 1, 2):
+        rows = np.full((2, 4), -7, dtype=np.int64)  # room for 4 voxels, offsets say 4
+        with pytest.raises(ValueError, match="offsets do not match"):
+            real._KERNEL.fill(family, P, Q, F, 1, 2, 0, np.array([0, 4]), rows)
+        if family == 2:  # the supercover wrote its first 4 voxels and stopped there
+            assert rows.T.tolist() == [list(v) for v in real_supercover.supercover(
+                (0.5, 0.5), (2.5, -1.5))[:4]]
+
+
+# ---- threads ----
+
+@needs_kernel
+@pytest.mark.parametrize("family", ["line", "walk", "supercover"])
+def test_native_threads_share_the_rows_and_give_the_same_voxels(family):
+    rng = np.random.default_rng(4)
+    starts, ends = rng.uniform(0.5, 12, (200, 3)), rng.uniform(0.5, 12, (200, 3))
+    starts[[5, 77, 150]] = OUTSIDE[1][0] + [0.0]  # rows for the exact path in between
+    one = voxline.lines(starts, ends, family=family, threads=1)
+    for threads in (2, 3, 64, None):
+        many = voxline.lines(starts, ends, family=family, threads=threads)
+        assert np.array_equal(one[0], many[0]) and np.array_equal(one[1], many[1])
+    make = {"line": spec_real.line, "walk": real_walk.walk,
+            "supercover": real_supercover.supercover}[family]
+    for j in (0, 1, 99, 199):
+        assert _rows(one[0][one[1][j]:one[1][j + 1]]) == make(starts[j].tolist(),
+                                                               ends[j].tolist())
+    grid = voxline.rasterize(starts, ends, (8, 8, 8), family=family, threads=4)
+    assert grid.sum() == len(voxline.lines(starts, ends, family=family, shape=(8, 8, 8))[0])
+
+
 @pytest.mark.parametrize("p, q", [((0, 0, 0), (27, 11, 4)), ((3, -2), (-5, 7))])
 def test_integer_valued_floats_give_the_integer_result(p, q):
     floats = [float(c) for c in p], [float(c) for c in q]
@@ -267,11 +343,13 @@ def test_ray_is_the_walk_of_its_segment(origin, direction, t_max, corners):
        st.lists(_ties_and_faces(reach=2), min_size=2, max_size=2))
 @example([0.25, 2.5], [1.0, 1.0])  # leaves through the grid's corner (5.5, 5.5)... at y
 @example([4.5, 4.5], [1.0, 1.0])  # leaves through the vertex (5.5, 5.5) at once
+@example([0.0, 0.0], [0.25, 0.25])  # vertices in the second half of the walk to T = 32
 def test_ray_to_the_grid_edge_is_every_longer_walk_clipped(origin, direction):
-    shape = (6, 6)
+    shape = (6, 6)  # the exit time is below 14 / 0.24: T = 128 and 1000 are past twice it
     got = _rows(voxline.ray(origin, direction, shape=shape))
-    far = [Fraction(o) + 64 * Fraction(d) for o, d in zip(origin, direction, strict=True)]
-    assert got == real_walk.walk(origin, far, shape=shape)
+    for t in (128, 1000):
+        far = [Fraction(o) + t * Fraction(d) for o, d in zip(origin, direction, strict=True)]
+        assert got == real_walk.walk(origin, far, shape=shape), t
 
 
 def test_ray_without_a_grid_needs_t_max():
@@ -324,3 +402,179 @@ def test_without_the_kernel_every_call_is_the_spec(monkeypatch):
     assert _rows(voxline.line(p, q, ties="start")) == spec_real.line(p, q, ties="start")
     voxels, offsets = voxline.lines(np.array([p]), np.array([q]), family="walk", corners="yxz")
     assert _rows(voxels) == real_walk.walk(p, q, corners="yxz")
+
+
+# ---- line_lengths and polyline ----
+
+@pytest.mark.parametrize("ties", spec.TIES)
+def test_line_lengths_of_real_endpoints_are_the_lines_voxel_counts(ties):
+    rng = np.random.default_rng(7)
+    starts, ends = rng.uniform(-3, 9, (40, 2)), rng.uniform(-3, 9, (40, 2))
+    starts[:3], ends[:3] = [[0, 0], [0, 1], [0.5, 0.5]], [[0.75, 1.5], [1.5, 0.25], [0.5, 0.5]]
+    starts[20], ends[20] = OUTSIDE[0]
+    lengths = voxline.line_lengths(starts, ends, ties=ties)
+    assert lengths.dtype == np.int64
+    assert lengths.tolist() == [len(spec_real.line(p, q, ties=ties))
+                                for p, q in zip(starts.tolist(), ends.tolist(), strict=True)]
+    assert lengths.tolist() == np.diff(voxline.lines(starts, ends, ties=ties)[1]).tolist()
+
+
+def test_line_lengths_count_the_voxels_a_tie_merges():
+    p, q = [[0.0, 0.0]], [[0.75, 1.5]]  # the tie at y = 1/2 merges (0, 0) and its neighbour
+    assert [voxline.line_lengths(p, q, ties=t)[0] for t in ("symmetric", "start")] == [2, 3]
+    assert voxline.line_lengths([[Fraction(1, 3), 0]], [[2, 1]]).tolist() == [
+        len(spec_real.line((Fraction(1, 3), 0), (2, 1)))]
+    with pytest.raises(ValueError, match="ties must be one of"):
+        voxline.line_lengths(p, q, ties="round")
+
+
+def _spec_polyline(points, closed, family, policy):
+    """spec.polyline's rule on the real definitions: every segment half-open, the last
+    of an open polyline (or of one whose points are all the same) whole."""
+    from voxline.spec.polyline import segments
+
+    make = {"line": lambda p, q, e: spec_real.line(p, q, ties=policy, endpoint=e),
+            "walk": lambda p, q, e: real_walk.walk(p, q, corners=policy, endpoint=e),
+            "supercover": lambda p, q, e: real_supercover.supercover(p, q, endpoint=e)}[family]
+    pieces = segments([tuple(v) for v in points], closed)
+    one_point = all(tuple(v) == tuple(points[0]) for v in points)
+    voxels, offsets = [], [0]
+    for j, (a, b) in enumerate(pieces):
+        voxels += make(a, b, j == len(pieces) - 1 and (not closed or one_point))
+        offsets.append(len(voxels))
+    return voxels, offsets
+
+
+@fewer_examples(0.3)
+@given(st.lists(st.lists(_ties_and_faces(reach=4), min_size=2, max_size=2), min_size=1,
+                max_size=4),
+       st.booleans(), st.sampled_from(["line", "walk", "supercover"]))
+@example([[0.5, 0.5], [2.5, 0.5], [0.5, 0.5]], True, "supercover")  # closed on a vertex
+@example([[0.25, 0.75], [0.25, 0.75]], False, "line")  # all points the same
+@example([[0.5, 0.0], [2.0, 0.5], [-1.0, 1.5]], False, "walk")
+def test_polyline_of_real_points_is_the_spec_rule_on_real_segments(points, closed, family):
+    policy = "symmetric" if family != "walk" else "yxz"
+    kw = {"ties": policy} if family == "line" else {"corners": policy, "family": family}
+    voxels, offsets = voxline.polyline(points, closed=closed, **kw)
+    expected, expected_offsets = _spec_polyline(points, closed, family, policy)
+    assert _rows(voxels) == expected and offsets.tolist() == expected_offsets
+    table_voxels, table_offsets = voxline.polyline(np.array(points), closed=closed, **kw)
+    assert np.array_equal(table_voxels, voxels) and np.array_equal(table_offsets, offsets)
+
+
+def test_polyline_of_real_points_names_bad_points():
+    with pytest.raises(ValueError, match=r"points\[1\] has 3 coordinates, points\[0\] has 2"):
+        voxline.polyline([(0.5, 0.5), (1.0, 2.0, 3.0)])
+    with pytest.raises(ValueError, match=r"points\[1\]\[0\] must be finite, got float nan"):
+        voxline.polyline([(0.5, 0.5), (math.nan, 2.0)])
+    with pytest.raises(ValueError, match="at least one point"):
+        voxline.polyline(np.zeros((0, 2)) + 0.5)
+    assert voxline.polyline([(Fraction(1, 3), 0), (2, 1)])[0].tolist() == [
+        list(v) for v in spec_real.line((Fraction(1, 3), 0), (2, 1))]
+
+
+# ---- clipping in the kernel ----
+
+@st.composite
+def boxes(draw: st.DrawFn, dim: int) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    lo = draw(st.lists(st.integers(-6, 8), min_size=dim, max_size=dim))
+    return tuple(lo), tuple(a + draw(st.integers(0, 6)) for a in lo)
+
+
+@needs_kernel
+@fewer_examples(0.6)
+@given(float_segments(), st.data(), st.booleans(),
+       st.sampled_from(["line", "walk", "supercover"]))
+@example(([0.5, 0.5], [6.5, 2.5]), None, False, "walk")  # vertices at the box's corners
+@example(([0.0, 0.5], [8.0, 0.5]), None, True, "line")  # a still axis on a face
+def test_native_clipping_is_the_spec(segment, data, endpoint, family):
+    p, q = segment
+    assume(_in_kernel(p, q))
+    box = data.draw(boxes(len(p))) if data is not None else ((1, 0), (5, 2))
+    policy = data.draw(st.sampled_from(spec.TIES if family == "line" else spec.CORNERS)) if (
+        data is not None) else "symmetric"
+    if family == "line":
+        got, want = (voxline.line(p, q, ties=policy, box=box, endpoint=endpoint),
+                     spec_real.line(p, q, ties=policy, box=box, endpoint=endpoint))
+    elif family == "walk":
+        got, want = (voxline.walk(p, q, corners=policy, box=box, endpoint=endpoint),
+                     real_walk.walk(p, q, corners=policy, box=box, endpoint=endpoint))
+    else:
+        got, want = (voxline.supercover(p, q, box=box, endpoint=endpoint),
+                     real_supercover.supercover(p, q, box=box, endpoint=endpoint))
+    assert _rows(got) == want
+
+
+#: Long segments through small boxes, and coordinates near the kernel's limits: |X| =
+#: 2**61 with F = 8, and F = 61 (X = x * 2**F); a box face at the ends of int64.
+LONG = [((0.5, 0.25, 0.125), (2000.5, 600.25, 10.375), ((1000, 0, 0), (1010, 10**6, 10**6))),
+        ((2.0**53, 2.0**-8), (2.0**53 - 40.5, 3.5), ((2**53 - 30, 0), (2**53 - 20, 3))),
+        ((2.0**-61, 0.5), (2 - 2.0**-52, -1.5), ((1, -1), (2, 0))),
+        ((0.25, 1.5), (1.75, 0.125), ((1, 0), (2, 2))),
+        ((-3.5, 200.5, 7.0), (3.5, -200.5, 7.25), ((-1, -3, -(2**63)), (2, 3, 2**63 - 1)))]
+
+
+@needs_kernel
+@pytest.mark.parametrize("p, q, box", LONG)
+@pytest.mark.parametrize("endpoint", [True, False])
+def test_native_clipping_of_long_and_large_segments_is_the_spec(p, q, box, endpoint):
+    assert real.domain(np.array([p]), np.array([q]))[3][0]
+    for ties in ("symmetric", "even") if endpoint else ("start", "floor"):
+        want = spec_real.line(p, q, ties=ties, box=box, endpoint=endpoint)
+        assert _rows(voxline.line(p, q, ties=ties, box=box, endpoint=endpoint)) == want
+    for corners in ("symmetric", "zyx") if endpoint else ("xyz", "yxz"):
+        want = real_walk.walk(p, q, corners=corners, box=box, endpoint=endpoint)
+        assert _rows(voxline.walk(p, q, corners=corners, box=box, endpoint=endpoint)) == want
+
+
+def _split(voxels: np.ndarray, offsets: np.ndarray) -> list[list[tuple[int, ...]]]:
+    return [_rows(voxels[a:b]) for a, b in zip(offsets[:-1], offsets[1:], strict=True)]
+
+
+def _filtered(voxels, offsets, shape, endpoint):
+    """Every row of an unclipped batch kept as the definitions keep it: its last voxel
+    dropped unless ``endpoint``, then the voxels inside ``shape``."""
+    return [[v for v in row[:None if endpoint else -1]
+             if all(0 <= c < s for c, s in zip(v, shape, strict=True))]
+            for row in _split(voxels, offsets)]
+
+
+@needs_kernel
+def test_native_clipped_batches_are_the_spec_row_by_row():
+    rng = np.random.default_rng(11)
+    starts, ends = rng.uniform(-4, 20, (150, 3)), rng.uniform(-4, 20, (150, 3))
+    starts[[3, 90]] = OUTSIDE[1][0] + [0.0]
+    shape = (9, 7, 12)
+    for family in ("line", "walk", "supercover"):
+        for endpoint in (True, False):
+            voxels, offsets = voxline.lines(starts, ends, family=family, shape=shape,
+                                            endpoint=endpoint, threads=3)
+            make = {"line": spec_real.line, "walk": real_walk.walk,
+                    "supercover": real_supercover.supercover}[family]
+            for j in range(0, 150, 7):
+                assert _rows(voxels[offsets[j]:offsets[j + 1]]) == make(
+                    starts[j].tolist(), ends[j].tolist(), shape=shape, endpoint=endpoint)
+            own_end = family == "supercover"  # drops the cubes holding q itself
+            whole = voxline.lines(starts, ends, family=family, endpoint=endpoint or not own_end)
+            assert _filtered(*whole, shape, endpoint or own_end) == _split(voxels, offsets)
+
+
+@needs_kernel
+@pytest.mark.parametrize("p, q, box", [
+    ((0.0, 0.0), (4.0, 2.0), ((0, 1), (5, 3))),  # y = 1/2 on plane x = 1: a tie on lo's face
+    ((4.0, 2.0), (0.0, 0.0), ((0, 1), (5, 3))),
+    ((0.0, 2.0), (4.0, 0.0), ((0, 0), (5, 1))),  # the tie y = 3/2 on hi's face
+    ((0.25, 0.25), (0.375, 0.125), ((0, 0), (1, 1))),  # one voxel: no step
+    ((5.25, 0.5), (6.75, 4.75), ((4, 0), (8, 1))),  # the box only touched at p, on a face
+    ((4.25, -1.5, 5.25), (6.0, 2.0, 4.75), ((3, -2, 3), (5, -1, 8))),  # ... at an edge
+])
+def test_native_clipping_on_the_box_faces_is_the_spec(p, q, box):
+    for ties in spec.TIES:
+        for endpoint in (True, False):
+            want = spec_real.line(p, q, ties=ties, box=box, endpoint=endpoint)
+            assert _rows(voxline.line(p, q, ties=ties, box=box, endpoint=endpoint)) == want
+    for endpoint in (True, False):
+        want = real_walk.walk(p, q, box=box, endpoint=endpoint)
+        assert _rows(voxline.walk(p, q, box=box, endpoint=endpoint)) == want
+        want = real_supercover.supercover(p, q, box=box, endpoint=endpoint)
+        assert _rows(voxline.supercover(p, q, box=box, endpoint=endpoint)) == want
