@@ -41,11 +41,8 @@ LONG_RUNNING = {
 }
 #: What ``make test`` covers: one signal, three commands (the rest: make test-hostile).
 QUICK = {"line-spec", "demo", "prove"}
-#: From the signal to the exit: the watchdog's grace and the time to print and exit, with
-#: room for a loaded machine (a fresh-clone CI run once had three of these commands take
-#: over 8 s at once, while other jobs ran; each passed alone). A command that ignores the
-#: signal still fails: it runs until this limit.
-LIMIT = GRACE_SECONDS + 15
+#: From the signal to the exit: the watchdog's grace and the time to print and exit.
+LIMIT = GRACE_SECONDS + 5
 
 
 def _cases() -> list[object]:
