@@ -21,6 +21,16 @@ def prepared(setup: str, argv: list[str]) -> list[str]:
             *argv]
 
 
+def default_stop_signals() -> None:
+    """For a child, before ``exec``: the stop signals at their defaults, as a user's shell
+    starts a command. A suite started under ``nohup`` or as a background job of a
+    non-interactive shell inherits SIGHUP or SIGINT ignored, and voxline rightly leaves an
+    ignored signal ignored (``test_a_signal_the_parent_ignores_stays_ignored``): the
+    signal tests would then wait for nothing."""
+    for signum in (signal.SIGINT, signal.SIGHUP, signal.SIGTERM, signal.SIGQUIT):
+        signal.signal(signum, signal.SIG_DFL)
+
+
 def voxline(*args: str, timeout: float = 120, **kwargs: object) -> subprocess.CompletedProcess[str]:
     """``voxline ARGS`` in a subprocess, output captured."""
     return subprocess.run([*VOXLINE, *args], capture_output=True, text=True, timeout=timeout,
@@ -50,6 +60,7 @@ def stop_with_signal(argv: list[str], signum: int, *, after: float = 1.5,
     """
     proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=default_stop_signals,  # noqa: PLW1509
                             env=None if env is None else {**os.environ, **env})
     try:
         if ready is not None:

@@ -17,7 +17,7 @@ import pytest
 
 from voxline.signals import GRACE_SECONDS
 
-from .run import FAKE, VOXLINE, prepared, stop_with_signal
+from .run import FAKE, VOXLINE, default_stop_signals, prepared, stop_with_signal
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
@@ -80,7 +80,8 @@ def test_a_signal_the_parent_ignores_stays_ignored():
     # as under nohup: SIGHUP is ignored, so the command goes on; SIGTERM still stops it
     argv = prepared("import signal; signal.signal(signal.SIGHUP, signal.SIG_IGN)",
                     [*VOXLINE, "line", "0", "0", "0", "1000000000000", "0", "0"])
-    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_stop_signals)  # noqa: PLW1509
     try:
         time.sleep(1.5)
         proc.send_signal(signal.SIGHUP)
