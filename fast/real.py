@@ -155,9 +155,29 @@ def _exact_block(family: str, p: Sequence[Rational], q: Sequence[Rational],
     else:
         voxels = real_supercover.supercover(p, q, box=region, endpoint=endpoint)
     block = np.empty((len(p), len(voxels)), dtype=np.int64)
-    for i, v in enumerate(voxels):
-        block[:, i] = v
+    try:
+        for i, v in enumerate(voxels):
+            block[:, i] = v
+    except OverflowError:
+        raise OverflowError(_beyond_int64(family, p, q)) from None
     return block
+
+
+_DEFINITION = {"line": "voxline.spec.real.line", "walk": "voxline.spec.real_walk.walk",
+               "supercover": "voxline.spec.real_supercover.supercover"}
+
+
+def _beyond_int64(family: str, p: Sequence[Rational], q: Sequence[Rational]) -> str:
+    """The error for a segment whose voxels do not fit int64: the endpoint coordinate of
+    largest magnitude named, and the definition that takes any size."""
+    name, k, value = max(((name, k, c) for name, point in (("p", p), ("q", q))
+                          for k, c in enumerate(point)), key=lambda t: abs(t[2]))
+    try:  # the float the user passed, when the value is one
+        shown = float(value) if Fraction(float(value)) == value else value
+    except OverflowError:
+        shown = value
+    return (f"{name}[{k}] = {shown!r}: the voxels of this segment lie outside the int64 range "
+            f"voxline.fast works in; use {_DEFINITION[family]} for coordinates of any size")
 
 
 def _policy_code(family: str, policy: str, endpoint: bool) -> int:

@@ -578,3 +578,14 @@ def test_native_clipping_on_the_box_faces_is_the_spec(p, q, box):
         assert _rows(voxline.walk(p, q, box=box, endpoint=endpoint)) == want
         want = real_supercover.supercover(p, q, box=box, endpoint=endpoint)
         assert _rows(voxline.supercover(p, q, box=box, endpoint=endpoint)) == want
+
+
+@pytest.mark.parametrize("family", ["line", "walk", "supercover"])
+def test_voxels_past_int64_are_an_error_naming_the_coordinate(family):
+    """Endpoints whose voxels do not fit int64 raise OverflowError naming the endpoint
+    coordinate and the definition that takes any size, not NumPy's bare conversion error."""
+    draw = getattr(voxline, family)
+    with pytest.raises(OverflowError, match=r"^p\[0\] = 1e\+300: .*int64.*voxline\.spec\.real"):
+        draw((1e300, 0.5, 0.0), (1e300, 3.0, 0.0))
+    with pytest.raises(OverflowError, match=r"^p\[1\] = -7\.378697629483821e\+19: "):
+        draw((0.5, -2.0**66), (2.5, -2.0**66))
